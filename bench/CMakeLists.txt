@@ -1,0 +1,1 @@
+# Benchmarks (Google Benchmark): they print figures; they are not tests.

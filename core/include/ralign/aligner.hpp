@@ -1,0 +1,64 @@
+// The projecting/smoothing aligner (sections 2-4 of the paper). It holds a
+// reference mesh, its topology and the committed alignment state, and can be
+// called again with moved curves (warm start from the committed state).
+//
+// solve() is pure: it never changes the aligner. align() and advance() commit
+// the new state only when every curve is aligned, so a step that cannot be
+// aligned leaves the aligner as it was.
+#pragma once
+
+#include <vector>
+
+#include "ralign/alignment_state.hpp"
+#include "ralign/curve_spec.hpp"
+#include "ralign/mesh.hpp"
+#include "ralign/options.hpp"
+#include "ralign/report.hpp"
+#include "ralign/topology.hpp"
+
+namespace ralign {
+
+struct Alignment {
+  AlignReport report;
+  AlignmentState state;
+};
+
+enum class Start { Cold, Warm };
+
+class Aligner {
+ public:
+  // Throws MeshError if the mesh fails check_mesh. Triangles are oriented
+  // consistently; an inverted starting mesh is accepted (and untangled).
+  explicit Aligner(Mesh reference, AlignOptions options = {});
+
+  // Cold: from the reference mesh. Warm: from the committed state, falling
+  // back to cold when the warm start cannot reach a full alignment.
+  // Throws CurveError for a malformed document or a curve leaving the mesh.
+  Alignment solve(const std::vector<CurveSpec>& curves, Start start) const;
+
+  AlignReport align(const std::vector<CurveSpec>& curves);    // solve(Cold) + commit if aligned
+  AlignReport advance(const std::vector<CurveSpec>& curves);  // solve(Warm) + commit if aligned
+
+  void commit(AlignmentState state);
+  void reset();  // back to the reference mesh, no alignment
+
+  const Mesh& reference() const { return reference_; }
+  const Topology& topology() const { return topology_; }
+  const AlignOptions& options() const { return options_; }
+  void set_options(const AlignOptions& o) { options_ = o; }
+  const AlignmentState& state() const { return state_; }
+  Mesh current_mesh() const;  // reference topology at the committed positions
+
+  int reference_inverted() const { return reference_inverted_; }
+
+ private:
+  AlignmentState reference_state() const;
+
+  Mesh reference_;
+  Topology topology_;
+  AlignOptions options_;
+  AlignmentState state_;
+  int reference_inverted_ = 0;
+};
+
+}  // namespace ralign

@@ -1,0 +1,37 @@
+// The state an alignment leaves behind, from which the next time step
+// warm-starts: current positions, which node is on which curve (segment and
+// parameter), which nodes are pinned or forced, and the curves themselves.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "ralign/spline.hpp"
+
+namespace ralign {
+
+enum class NodeRole : std::uint8_t {
+  Free,     // smoothed freely
+  Fixed,    // mesh boundary (or otherwise held)
+  Sliding,  // boundary node free to slide along its straight boundary line
+  OnCurve,  // projected: slides along its curve
+  Pinned,   // sits on an end, corner or prescribed point of a curve
+  Forced    // forced projection (section 4.3): held while its neighbours untangle
+};
+
+struct CurvePlace {
+  int curve = -1;
+  int segment = -1;
+  double t = 0;
+  int point = -1;  // for Pinned: the curve point index it sits on
+};
+
+struct AlignmentState {
+  std::vector<Vec3> positions;     // #V current node positions
+  std::vector<NodeRole> role;      // #V
+  std::vector<CurvePlace> place;   // #V, meaningful for OnCurve / Pinned / Forced
+  std::vector<Curve> curves;       // the curves this state is aligned to
+  bool aligned = false;            // positions come from an alignment (else: the reference)
+};
+
+}  // namespace ralign

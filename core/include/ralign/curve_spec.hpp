@@ -1,0 +1,32 @@
+// A curve as a user gives it (the curve document of shared/bench/README.md):
+// interpolating points, open or closed, corner and prescribed indices.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ralign/types.hpp"
+
+namespace ralign {
+
+struct CurveSpec {
+  std::string id;                // unique within a document
+  std::vector<Vec2> points;      // interpolating points, at least 2
+  bool closed = false;
+  std::vector<int> corners;      // the spline is broken at these point indices
+  std::vector<int> prescribed;   // a mesh node must sit exactly on these points
+};
+
+struct CurveDocument {
+  std::vector<CurveSpec> curves;
+  long step = 0;     // streams only
+  double time = 0;   // streams only
+};
+
+// Validates a document: every curve has >= 2 points, finite coordinates, no
+// repeated consecutive points (for a closed curve, last and first count as
+// consecutive), corner and prescribed indices in range, ids non-empty and
+// unique. Throws CurveError naming the curve id and the index.
+void check_curves(const std::vector<CurveSpec>& curves);
+
+}  // namespace ralign

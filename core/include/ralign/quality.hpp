@@ -1,0 +1,37 @@
+// Triangle quality measures (section 3 of the paper).
+//
+// Mean ratio q = 2 sigma / |S|^2 with S = A W^-1 the weighted Jacobian
+// towards the equilateral triangle; in the plane q = 4 sqrt(3) A / sum l^2:
+// 1 for an equilateral triangle, 0 degenerate, negative when inverted.
+// The condition-number quality 2 / kappa(S) = 2 |sigma| / (|S| |S^-1|) ...
+// equals |q| in the plane; it is kept as its own function because the
+// paper reports it and because it differs from q on surfaces.
+#pragma once
+
+#include <vector>
+
+#include "ralign/mesh.hpp"
+
+namespace ralign {
+
+// Signed mean ratio of the plane triangle (a, b, c), counter-clockwise positive.
+double mean_ratio(const Vec2& a, const Vec2& b, const Vec2& c);
+// Unsigned mean ratio of a triangle in space, measured in its own plane.
+double mean_ratio(const Vec3& a, const Vec3& b, const Vec3& c);
+// Condition-number quality 2 / (|S| |S^-1|) of the plane triangle, signed like sigma.
+double condition_number_quality(const Vec2& a, const Vec2& b, const Vec2& c);
+
+// Per-triangle signed mean ratio of a plane mesh (xy coordinates).
+std::vector<double> triangle_qualities(const Mesh& mesh);
+
+struct QualitySummary {
+  int count = 0;
+  int inverted = 0;  // q <= 0
+  double min = 0, mean = 0, max = 0;
+  std::array<int, 10> histogram{};  // counts of q in [0,0.1), ..., [0.9,1.0]; inverted ones not counted
+};
+
+QualitySummary summarize_quality(const std::vector<double>& q);
+QualitySummary summarize_quality(const Mesh& mesh);
+
+}  // namespace ralign

@@ -1,0 +1,51 @@
+// What an alignment did, told truthfully (issue: "the result tells the truth").
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ralign/quality.hpp"
+
+namespace ralign {
+
+// A section of a curve between two consecutive on-curve nodes that are not
+// joined by a mesh edge (or an uncovered end of an open curve).
+struct CurveGap {
+  int from_node = -1, to_node = -1;  // -1 at an uncovered open end
+  double arc_from = 0, arc_to = 0;   // arc-length coordinates along the curve
+  Vec2 from_point{0, 0}, to_point{0, 0};
+};
+
+struct CurveReport {
+  std::string id;
+  double length = 0;
+  double coverage = 0;      // fraction of the arc length interpolated by mesh edges
+  int nodes_on_curve = 0;
+  int pinned_total = 0;     // ends, corners and prescribed points that must be nodes
+  int pinned_met = 0;
+  std::vector<CurveGap> gaps;
+  std::vector<int> nodes;   // on-curve nodes in curve order
+};
+
+enum class AlignStatus {
+  Aligned,     // every curve covered, no inverted triangle
+  Incomplete,  // valid mesh (no inverted triangle) but some curve not fully covered
+  Rejected     // input refused or no valid mesh reached; nothing changed
+};
+
+const char* to_string(AlignStatus s);
+
+struct AlignReport {
+  AlignStatus status = AlignStatus::Rejected;
+  std::string message;               // why, when not Aligned
+  std::vector<CurveReport> curves;
+  QualitySummary quality_before, quality_after;
+  int iterations = 0;                // projecting/smoothing sweeps
+  int nodes_moved = 0;               // nodes whose position changed in this call
+  int forced_projections = 0;
+  bool warm_start = false;
+  bool fell_back_to_cold = false;
+  double seconds = 0;                // compute time
+};
+
+}  // namespace ralign

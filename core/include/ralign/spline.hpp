@@ -1,0 +1,62 @@
+// Parametric cubic splines through a curve's points (section 4.1) and their
+// segments as cubic Bezier curves (eq. 6).
+//
+// Convention (shared/bench/README.md): chord-length knots; an open curve is a
+// natural cubic spline; a closed curve without corners is periodic through
+// all points and back to the first; corners split a curve into pieces, each a
+// natural spline with its own knots (a closed curve wraps around); two points
+// make a straight segment.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "ralign/curve_spec.hpp"
+
+namespace ralign {
+
+// One spline segment Q_i(t) = a + b t + c t^2 + d t^3, t in [0, 1], from P_i to P_i+1.
+struct CubicSegment {
+  Vec2 a, b, c, d;
+
+  Vec2 eval(double t) const { return a + t * (b + t * (c + t * d)); }
+  Vec2 d1(double t) const { return b + t * (2.0 * c + 3.0 * t * d); }
+  Vec2 d2(double t) const { return 2.0 * c + 6.0 * t * d; }
+  // Control points u_0..u_3 of eq. (6).
+  std::array<Vec2, 4> bezier() const;
+  // Bounding box of the control points: contains the segment (convex hull property).
+  Box2 bbox() const;
+  // Arc length over [t0, t1] (Gauss-Legendre quadrature).
+  double length(double t0 = 0.0, double t1 = 1.0) const;
+  // Parameter of the point of the segment closest to p, searched over [0, 1].
+  double closest_t(const Vec2& p) const;
+};
+
+// A curve ready for alignment. Segment i runs from points[i] to
+// points[(i + 1) % n]; an open curve with n points has n - 1 segments, a
+// closed one n. Curve order is (segment, t), wrapping for closed curves.
+struct Curve {
+  std::string id;
+  bool closed = false;
+  std::vector<Vec2> points;
+  std::vector<CubicSegment> segments;
+  std::vector<double> arc_start;   // #segments + 1: arc length at the start of each segment
+  std::vector<int> corners;        // sorted, unique
+  std::vector<int> prescribed;     // sorted, unique
+  // Point indices that must become mesh nodes: the ends of an open curve,
+  // corners and prescribed points (sorted, unique).
+  std::vector<int> pinned;
+
+  int num_segments() const { return static_cast<int>(segments.size()); }
+  double length() const { return arc_start.back(); }
+  // Arc-length coordinate of (segment, t).
+  double arc(int segment, double t) const;
+  Box2 bbox() const;
+};
+
+// Builds the spline of a curve. Throws CurveError (via check_curves rules) on bad input.
+Curve build_curve(const CurveSpec& spec);
+std::vector<Curve> build_curves(const std::vector<CurveSpec>& specs);
+
+}  // namespace ralign

@@ -1,0 +1,1 @@
+# ralign::io — mesh file formats and the JSON curve document.

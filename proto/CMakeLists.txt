@@ -1,0 +1,1 @@
+# ralign/v1 protocol (filled in by the service work).

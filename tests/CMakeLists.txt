@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Data shipped with the shared benchmark folder, when it exists beside the repo.
+get_filename_component(RALIGN_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
+
+# One test binary a folder; every .cpp in it is a test file.
+function(ralign_test_binary name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    RALIGN_SHARED_DIR="${RALIGN_SHARED_DIR}"
+    RALIGN_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    RALIGN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+ralign_test_binary(ralign_core_tests core ralign::core)
+ralign_test_binary(ralign_io_tests io ralign::io ralign::core)
+ralign_test_binary(ralign_e2e_tests e2e ralign::io ralign::core nlohmann_json::nlohmann_json)
+if(RALIGN_BUILD_SERVICE)
+  add_subdirectory(service)
+endif()

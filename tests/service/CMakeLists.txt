@@ -1,0 +1,1 @@
+# Tests of the gRPC service: they start the real ralign-server on loopback.
