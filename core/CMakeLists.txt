@@ -10,10 +10,18 @@ add_library(ralign_core
   src/objective.cpp
   src/local_optimizer.cpp
   src/curve_search.cpp
+  src/workspace.cpp
+  src/projection.cpp
+  src/sweep.cpp
+  src/prescribed_points.cpp
+  src/gap_repair.cpp
+  src/warm_start.cpp
+  src/point_location.cpp
   src/projecting_smoothing.cpp
   src/coverage.cpp
   src/aligner.cpp
   src/report.cpp
+  src/demo_cases.cpp
 )
 add_library(ralign::core ALIAS ralign_core)
 set_target_properties(ralign_core PROPERTIES EXPORT_NAME core OUTPUT_NAME ralign_core)

@@ -1,0 +1,105 @@
+#include "ralign/coverage.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ralign {
+namespace {
+
+double key_arc(const Curve& c, double key) {
+  const int s = std::min(static_cast<int>(std::floor(key)), c.num_segments() - 1);
+  return c.arc(s, key - s);
+}
+
+Vec2 key_point(const Curve& c, double key) {
+  const int s = std::min(static_cast<int>(std::floor(key)), c.num_segments() - 1);
+  return c.segments[s].eval(key - s);
+}
+
+CurveGap make_gap(const Curve& c, int from, int to, double k0, double k1) {
+  CurveGap g;
+  g.from_node = from;
+  g.to_node = to;
+  g.arc_from = key_arc(c, k0);
+  g.arc_to = key_arc(c, k1);
+  g.from_point = key_point(c, k0);
+  g.to_point = key_point(c, k1);
+  return g;
+}
+
+int pinned_met(const Workspace& ws, int c, const std::vector<CurveEntry>& e) {
+  std::vector<int> met;
+  for (const CurveEntry& x : e)
+    if (ws.role[x.node] == NodeRole::Pinned && ws.place[x.node].curve == c)
+      met.push_back(ws.place[x.node].point);
+  for (const auto& [v, place] : ws.extra_places)
+    if (place.curve == c) met.push_back(place.point);
+  const auto& pinned = ws.curves[c].pinned;
+  return static_cast<int>(std::count_if(pinned.begin(), pinned.end(), [&](int p) {
+    return std::find(met.begin(), met.end(), p) != met.end();
+  }));
+}
+
+}  // namespace
+
+std::vector<std::vector<CurveEntry>> curve_orders(const Workspace& ws) {
+  std::vector<std::vector<CurveEntry>> orders(ws.curves.size());
+  for (int v = 0; v < ws.num_nodes(); ++v)
+    if (ws.on_curve(v)) orders[ws.place[v].curve].push_back({v, curve_key(ws.place[v])});
+  for (const auto& [v, place] : ws.extra_places) orders[place.curve].push_back({v, curve_key(place)});
+  for (auto& o : orders)
+    std::sort(o.begin(), o.end(), [](const CurveEntry& a, const CurveEntry& b) { return a.key < b.key; });
+  return orders;
+}
+
+CurveReport curve_report(const Workspace& ws, int c, const std::vector<CurveEntry>& e) {
+  const Curve& curve = ws.curves[c];
+  CurveReport r;
+  r.id = curve.id;
+  r.length = curve.length();
+  r.nodes_on_curve = static_cast<int>(e.size());
+  r.pinned_total = static_cast<int>(curve.pinned.size());
+  r.pinned_met = pinned_met(ws, c, e);
+  for (const CurveEntry& x : e) r.nodes.push_back(x.node);
+  const double S = curve.num_segments();
+  if (e.empty()) {
+    r.gaps.push_back(make_gap(curve, -1, -1, 0.0, S));
+    return r;
+  }
+  double covered = 0;
+  for (size_t i = 0; i + 1 < e.size(); ++i) {
+    const double len = key_arc(curve, e[i + 1].key) - key_arc(curve, e[i].key);
+    if (ws.topo->has_edge(e[i].node, e[i + 1].node))
+      covered += len;
+    else
+      r.gaps.push_back(make_gap(curve, e[i].node, e[i + 1].node, e[i].key, e[i + 1].key));
+  }
+  if (curve.closed) {
+    const double len = curve.length() - key_arc(curve, e.back().key) + key_arc(curve, e.front().key);
+    if (e.size() > 1 && ws.topo->has_edge(e.back().node, e.front().node))
+      covered += len;
+    else
+      r.gaps.push_back(make_gap(curve, e.back().node, e.front().node, e.back().key, e.front().key));
+  } else {
+    if (e.front().key > 1e-12) r.gaps.push_back(make_gap(curve, -1, e.front().node, 0.0, e.front().key));
+    if (e.back().key < S - 1e-12) r.gaps.push_back(make_gap(curve, e.back().node, -1, e.back().key, S));
+  }
+  r.coverage = r.length > 0 ? std::min(1.0, covered / r.length) : 0.0;
+  if (r.gaps.empty()) r.coverage = 1.0;
+  return r;
+}
+
+std::vector<CurveReport> curve_reports(const Workspace& ws) {
+  const auto orders = curve_orders(ws);
+  std::vector<CurveReport> out;
+  for (size_t c = 0; c < ws.curves.size(); ++c) out.push_back(curve_report(ws, static_cast<int>(c), orders[c]));
+  return out;
+}
+
+bool fully_covered(const std::vector<CurveReport>& reports) {
+  return std::all_of(reports.begin(), reports.end(), [](const CurveReport& r) {
+    return r.gaps.empty() && r.pinned_met == r.pinned_total;
+  });
+}
+
+}  // namespace ralign

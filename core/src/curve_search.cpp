@@ -1,0 +1,68 @@
+#include "ralign/curve_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ralign {
+namespace {
+
+struct Sample {
+  double t, value;
+};
+
+Sample best_sample(const LocalMesh& local, const CubicSegment& seg, double lo, double hi, int n,
+                   double delta, int samples, double& spacing) {
+  spacing = (hi - lo) / std::max(1, samples - 1);
+  Sample best{lo, std::numeric_limits<double>::infinity()};
+  for (int k = 0; k < samples; ++k) {
+    const double t = samples == 1 ? lo : lo + k * spacing;
+    const double v = objective_value(local, seg.eval(t), n, delta);
+    if (v < best.value) best = {t, v};
+  }
+  return best;
+}
+
+// Newton on g(t) = Phi(Q(t)) within [a, b], keeping the best value seen.
+Sample refine(const LocalMesh& local, const CubicSegment& seg, Sample s, double a, double b, int n,
+              double delta) {
+  for (int it = 0; it < 8; ++it) {
+    const Vec2 x = seg.eval(s.t), d1 = seg.d1(s.t), d2 = seg.d2(s.t);
+    const ObjectiveValue v = objective(local, x, n, delta);
+    if (!std::isfinite(v.value)) break;
+    const double g1 = v.gradient.dot(d1);
+    const double g2 = d1.dot(v.hessian * d1) + v.gradient.dot(d2);
+    double t = g2 > 0 ? s.t - g1 / g2 : (g1 > 0 ? a : b);
+    t = std::clamp(t, a, b);
+    double value = objective_value(local, seg.eval(t), n, delta);
+    // Bisect back towards the current point until the value drops.
+    for (int k = 0; k < 10 && !(value < s.value); ++k) {
+      t = 0.5 * (t + s.t);
+      value = objective_value(local, seg.eval(t), n, delta);
+    }
+    if (!(value < s.value)) break;
+    const double moved = std::abs(t - s.t);
+    s = {t, value};
+    if (moved < 1e-9) break;
+  }
+  return s;
+}
+
+}  // namespace
+
+SegmentMinimum minimize_on_segment(const LocalMesh& local, const CubicSegment& seg, double t_lo,
+                                   double t_hi, int n, double delta, int samples) {
+  double spacing = 0;
+  Sample s = best_sample(local, seg, t_lo, t_hi, n, delta, samples, spacing);
+  if (std::isfinite(s.value))
+    s = refine(local, seg, s, std::max(t_lo, s.t - spacing), std::min(t_hi, s.t + spacing), n,
+               delta);
+  return {s.t, seg.eval(s.t), s.value};
+}
+
+bool admissible(const LocalMesh& local, const Vec2& x, double epsilon) {
+  for (int m = 0; m < local.size(); ++m)
+    if (!(sigma(x, local.a[m], local.b[m]) > epsilon)) return false;
+  return true;
+}
+
+}  // namespace ralign

@@ -1,0 +1,82 @@
+#include "ralign/projecting_smoothing.hpp"
+
+#include <algorithm>
+
+#include "ralign/coverage.hpp"
+#include "ralign/gap_repair.hpp"
+#include "ralign/prescribed_points.hpp"
+#include "ralign/sweep.hpp"
+
+namespace ralign {
+namespace {
+
+struct Snapshot {
+  std::vector<Vec2> pos;
+  std::vector<NodeRole> role;
+  std::vector<CurvePlace> place;
+  std::vector<std::pair<int, CurvePlace>> extra;
+  bool covered = false;
+  bool valid = false;
+};
+
+void take(const Workspace& ws, bool covered, Snapshot& s) {
+  s.pos = ws.pos;
+  s.role = ws.role;
+  s.place = ws.place;
+  s.extra = ws.extra_places;
+  s.covered = covered;
+  s.valid = true;
+}
+
+void restore(Workspace& ws, const Snapshot& s) {
+  ws.pos = s.pos;
+  ws.role = s.role;
+  ws.place = s.place;
+  ws.extra_places = s.extra;
+}
+
+bool any_forced(const Workspace& ws) {
+  return std::find(ws.role.begin(), ws.role.end(), NodeRole::Forced) != ws.role.end();
+}
+
+bool any_active(const Workspace& ws) {
+  return std::find(ws.active.begin(), ws.active.end(), 1) != ws.active.end();
+}
+
+}  // namespace
+
+RunStats run_projecting_smoothing(Workspace& ws) {
+  RunStats st;
+  GapRepair repair;
+  Snapshot best;
+  if (count_inverted(ws) == 0) take(ws, false, best);
+  pin_points(ws);
+  for (int it = 1; it <= ws.options.max_iterations; ++it) {
+    release_forced(ws);
+    sweep(ws);
+    st.iterations = it;
+    const auto reports = curve_reports(ws);
+    const bool covered = fully_covered(reports);
+    const int inverted = count_inverted(ws);
+    if (inverted == 0 && (covered || !best.covered)) take(ws, covered, best);
+    if (covered && inverted == 0 && st.iterations_to_cover < 0) st.iterations_to_cover = it;
+    if (covered && inverted == 0 && !any_forced(ws) && !any_active(ws)) break;
+    if (!covered) {
+      pin_points(ws);
+      repair_gaps(ws, reports, repair);
+    }
+  }
+  st.forced = repair.forced;
+  st.inverted = count_inverted(ws);
+  st.covered = fully_covered(curve_reports(ws));
+  if ((st.inverted > 0 || !st.covered || any_forced(ws)) && best.valid &&
+      (best.covered || st.inverted > 0)) {
+    restore(ws, best);
+    st.restored = true;
+    st.inverted = count_inverted(ws);
+    st.covered = best.covered;
+  }
+  return st;
+}
+
+}  // namespace ralign

@@ -13,6 +13,7 @@
 #include "ralign/curve_spec.hpp"
 #include "ralign/mesh.hpp"
 #include "ralign/options.hpp"
+#include "ralign/point_location.hpp"
 #include "ralign/report.hpp"
 #include "ralign/topology.hpp"
 
@@ -53,11 +54,15 @@ class Aligner {
 
  private:
   AlignmentState reference_state() const;
+  // Throws CurveError when a curve leaves the mesh.
+  void check_inside(const std::vector<Curve>& curves) const;
+  Alignment solve_from(const AlignmentState& start, std::vector<Curve> curves, bool warm) const;
 
   Mesh reference_;
   Topology topology_;
   AlignOptions options_;
   AlignmentState state_;
+  TriangleLocator locator_;
   int reference_inverted_ = 0;
 };
 

@@ -10,23 +10,25 @@
 namespace ralign {
 
 struct CurveSpec {
-  std::string id;                // unique within a document
-  std::vector<Vec2> points;      // interpolating points, at least 2
+  std::string id;            // unique within a document
+  std::vector<Vec2> points;  // interpolating points, at least 2
   bool closed = false;
-  std::vector<int> corners;      // the spline is broken at these point indices
-  std::vector<int> prescribed;   // a mesh node must sit exactly on these points
+  std::vector<int> corners;     // the spline is broken at these point indices
+  std::vector<int> prescribed;  // a mesh node must sit exactly on these points
 };
 
 struct CurveDocument {
   std::vector<CurveSpec> curves;
-  long step = 0;     // streams only
-  double time = 0;   // streams only
+  long step = 0;    // streams only
+  double time = 0;  // streams only
 };
 
-// Validates a document: every curve has >= 2 points, finite coordinates, no
-// repeated consecutive points (for a closed curve, last and first count as
-// consecutive), corner and prescribed indices in range, ids non-empty and
-// unique. Throws CurveError naming the curve id and the index.
+// Validates a document: every curve has >= 2 points (>= 3 if closed), finite
+// coordinates, no repeated consecutive points (closer than 1e-12 of the
+// curve's size; for a closed curve, last and first count as consecutive, so a
+// closed curve must not repeat its first point at the end), corner and
+// prescribed indices in range, ids non-empty and unique. Throws CurveError
+// naming the curve id (its index if the id is empty) and the point index.
 void check_curves(const std::vector<CurveSpec>& curves);
 
 }  // namespace ralign

@@ -5,10 +5,10 @@ namespace ralign {
 
 struct AlignOptions {
   int n = 1;                    // exponent of |K'_eta|_n, eq. (1)/(3): 1 or 2
-  double epsilon = 0.15;        // admissibility: sigma_m > epsilon * sigma_ref of the local mesh (section 4.2)
+  double epsilon = 0.3;         // admissibility: sigma_m > epsilon * sigma_ref of the local mesh (section 4.2)
   int max_iterations = 30;      // projecting/smoothing sweeps
   bool slide_boundary = false;  // let boundary nodes slide along straight boundary edges
-  double tolerance = 1e-4;      // a node that moves less than tolerance * local size does not wake its neighbours
+  double tolerance = 1e-2;      // a node that moves less than tolerance * local size does not wake its neighbours
 };
 
 }  // namespace ralign

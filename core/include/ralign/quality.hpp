@@ -3,9 +3,8 @@
 // Mean ratio q = 2 sigma / |S|^2 with S = A W^-1 the weighted Jacobian
 // towards the equilateral triangle; in the plane q = 4 sqrt(3) A / sum l^2:
 // 1 for an equilateral triangle, 0 degenerate, negative when inverted.
-// The condition-number quality 2 / kappa(S) = 2 |sigma| / (|S| |S^-1|) ...
-// equals |q| in the plane; it is kept as its own function because the
-// paper reports it and because it differs from q on surfaces.
+// The condition-number quality 2 / kappa(S), kappa = |S| |S^-1|, equals q in
+// the plane; the paper reports it, so it has its own function.
 #pragma once
 
 #include <vector>

@@ -25,11 +25,15 @@ struct CubicSegment {
   Vec2 d2(double t) const { return 2.0 * c + 6.0 * t * d; }
   // Control points u_0..u_3 of eq. (6).
   std::array<Vec2, 4> bezier() const;
-  // Bounding box of the control points: contains the segment (convex hull property).
+  // Bounding box R_Qi of the control points: contains the segment (convex
+  // hull property), padded by eval()'s rounding error so that every computed
+  // point of the segment lies in it too.
   Box2 bbox() const;
-  // Arc length over [t0, t1] (Gauss-Legendre quadrature).
+  // Arc length over [t0, t1] (adaptive 8-point Gauss-Legendre quadrature,
+  // ~1e-12 relative); negative if t1 < t0.
   double length(double t0 = 0.0, double t1 = 1.0) const;
-  // Parameter of the point of the segment closest to p, searched over [0, 1].
+  // Parameter of the point of the segment closest to p: the global minimum of
+  // |Q(t) - p|^2 over [0, 1], endpoints included.
   double closest_t(const Vec2& p) const;
 };
 
@@ -41,21 +45,24 @@ struct Curve {
   bool closed = false;
   std::vector<Vec2> points;
   std::vector<CubicSegment> segments;
-  std::vector<double> arc_start;   // #segments + 1: arc length at the start of each segment
-  std::vector<int> corners;        // sorted, unique
-  std::vector<int> prescribed;     // sorted, unique
+  std::vector<double> arc_start;  // #segments + 1: arc length at the start of each segment
+  std::vector<int> corners;       // sorted, unique
+  std::vector<int> prescribed;    // sorted, unique
   // Point indices that must become mesh nodes: the ends of an open curve,
   // corners and prescribed points (sorted, unique).
   std::vector<int> pinned;
 
   int num_segments() const { return static_cast<int>(segments.size()); }
   double length() const { return arc_start.back(); }
-  // Arc-length coordinate of (segment, t).
+  // Arc-length coordinate of (segment, t), 0 <= segment < num_segments()
+  // (or segment == num_segments() with t == 0, giving length()).
   double arc(int segment, double t) const;
+  // Union of the segments' control-point boxes: contains the curve.
   Box2 bbox() const;
 };
 
-// Builds the spline of a curve. Throws CurveError (via check_curves rules) on bad input.
+// Builds the spline of a curve. Throws CurveError (via check_curves rules) on
+// bad input; build_curves checks the whole document (unique ids) first.
 Curve build_curve(const CurveSpec& spec);
 std::vector<Curve> build_curves(const std::vector<CurveSpec>& specs);
 

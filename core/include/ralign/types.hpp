@@ -1,8 +1,9 @@
 // Plain geometric types shared by the whole core.
 #pragma once
 
-#include <Eigen/Core>
+#include <Eigen/Dense>
 #include <array>
+#include <limits>
 
 namespace ralign {
 

@@ -1,0 +1,28 @@
+// Inputs of the paper's first application (section 5), made in memory so
+// that the demo and the tests need no data files:
+//   triangulated_grid  nx by ny squares over [x0,x1] x [y0,y1], each split
+//                      along its lower-left to upper-right diagonal;
+//                      nodes row by row from the lower left.
+//   naca0012_curve     the NACA0012 profile, chord 1, leading edge at the
+//                      origin, 36 cosine-spaced points (0 = trailing edge,
+//                      18 = leading edge), rotated nose-up about the
+//                      quarter chord by the angle of attack.
+#pragma once
+
+#include "ralign/curve_spec.hpp"
+#include "ralign/mesh.hpp"
+
+namespace ralign {
+
+Mesh triangulated_grid(int nx, int ny, double x0, double x1, double y0, double y1);
+
+// The grid of shared/bench/README.md: 82 x 51 squares of side 0.025 over
+// [-0.5, 1.55] x [-0.6375, 0.6375] (4,316 nodes, 8,364 triangles).
+Mesh naca0012_grid();
+
+// sharp: trailing edge a corner, leading edge prescribed (the bench's
+// naca0012_aoaN.json). Otherwise the paper's set-up: one periodic spline
+// with both edges prescribed (naca0012_smooth_aoaN.json).
+CurveSpec naca0012_curve(double angle_of_attack_degrees, bool sharp);
+
+}  // namespace ralign

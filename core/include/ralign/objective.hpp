@@ -1,0 +1,56 @@
+// The local objective of section 3: the mean-ratio objective of the local
+// mesh N(q) around a free node, with the h(sigma) modification (eq. 2) that
+// removes the barrier so that tangled local meshes can be untangled.
+#pragma once
+
+#include <vector>
+
+#include "ralign/types.hpp"
+
+namespace ralign {
+
+// The local mesh N(q): for each triangle around the free node x, its other
+// two vertices (a, b) with (x, a, b) counter-clockwise.
+struct LocalMesh {
+  std::vector<Vec2> a, b;
+  int size() const { return static_cast<int>(a.size()); }
+  void clear() {
+    a.clear();
+    b.clear();
+  }
+};
+
+// sigma = det S of the triangle (x, a, b), S = A W^-1 towards the equilateral triangle.
+double sigma(const Vec2& x, const Vec2& a, const Vec2& b);
+// Smallest sigma over the local mesh with the free node at x.
+double min_sigma(const LocalMesh& local, const Vec2& x);
+// Reference scale of the local mesh: the mean of |S_m|^2 / 2 (= sigma of an
+// equilateral triangle of the same size), used to make epsilon and delta
+// independent of the element size.
+double sigma_scale(const LocalMesh& local, const Vec2& x);
+// Smallest mean ratio 2 sigma / |S|^2 over the local mesh with the free node at x.
+double min_quality(const LocalMesh& local, const Vec2& x);
+
+// h(sigma) = (sigma + sqrt(sigma^2 + 4 delta^2)) / 2, eq. (2); h(sigma) = sigma when delta = 0.
+double h_sigma(double sigma, double delta);
+
+// delta from the local mesh, after Escobar et al. (the paper's ref. [9]):
+// delta^2 = eps (eps - sigma_min) when sigma_min < eps, else delta = 0, with
+// eps = 1e-3 * sigma_scale. A valid, well-shaped local mesh keeps the pure
+// barrier (delta = 0); a tangled one gets a delta that grows with the tangle.
+double choose_delta(double sigma_min, double scale);
+
+struct ObjectiveValue {
+  double value = 0;
+  Vec2 gradient = Vec2::Zero();
+  Mat2 hessian = Mat2::Zero();
+};
+
+// Phi(x) = sum_m (|S_m|^2 / (2 h(sigma_m)))^n: the n-th power of
+// |K'_eta|_n of eq. (3), which has the same minimiser. With delta = 0 it is
+// +infinity where some sigma_m <= 0 (the barrier of eq. 1).
+double objective_value(const LocalMesh& local, const Vec2& x, int n, double delta);
+// Value, analytic gradient and Hessian.
+ObjectiveValue objective(const LocalMesh& local, const Vec2& x, int n, double delta);
+
+}  // namespace ralign

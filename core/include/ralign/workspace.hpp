@@ -1,0 +1,64 @@
+// The working state of one projecting/smoothing run: current positions,
+// node roles and curve places, the curves and their segment index. The
+// driver functions (sweep, projection, smoothing, gap repair) act on it.
+#pragma once
+
+#include <vector>
+
+#include "ralign/alignment_state.hpp"
+#include "ralign/mesh.hpp"
+#include "ralign/objective.hpp"
+#include "ralign/options.hpp"
+#include "ralign/segment_index.hpp"
+#include "ralign/topology.hpp"
+
+namespace ralign {
+
+struct Workspace {
+  const Mesh* mesh = nullptr;  // reference mesh: topology and z
+  const Topology* topo = nullptr;
+  AlignOptions options;
+
+  std::vector<Vec2> pos;         // #V current positions in the plane
+  std::vector<NodeRole> role;    // #V
+  std::vector<CurvePlace> place; // #V
+  std::vector<std::pair<int, CurvePlace>> extra_places;
+  std::vector<Curve> curves;
+  SegmentIndex index;
+
+  std::vector<double> eps_scale;    // #V: relaxation of epsilon near a gap (section 4.3)
+  std::vector<int> hold;            // #V: sweeps a node stays off the curves after extraction
+  std::vector<char> active;         // #V: to visit in the next sweep
+  std::vector<Vec2> slide_dir;      // #V: unit direction of a Sliding boundary node
+  std::vector<double> size;         // #V: local edge length in the reference mesh
+
+  int num_nodes() const { return static_cast<int>(pos.size()); }
+  bool movable(int v) const {
+    return role[v] == NodeRole::Free || role[v] == NodeRole::OnCurve ||
+           role[v] == NodeRole::Sliding;
+  }
+  bool on_curve(int v) const {
+    return role[v] == NodeRole::OnCurve || role[v] == NodeRole::Pinned ||
+           role[v] == NodeRole::Forced;
+  }
+};
+
+// Fills ws from a state (positions, roles, places) and builds the index.
+void init_workspace(Workspace& ws, const Mesh& mesh, const Topology& topo,
+                    const AlignOptions& options, const AlignmentState& state,
+                    std::vector<Curve> curves);
+// Writes ws back into a state.
+AlignmentState to_state(const Workspace& ws);
+
+// The local mesh N(q) of node v at the current positions.
+void gather_local(const Workspace& ws, int v, LocalMesh& out);
+// R_q: the bounding box of the local mesh of node v.
+Box2 local_box(const Workspace& ws, int v);
+// Marks v and its neighbours active.
+void activate_around(Workspace& ws, int v);
+// Curve order key of a place: segment + t.
+inline double curve_key(const CurvePlace& p) { return p.segment + p.t; }
+// Key of node v on curve c (its own place or a shared pin); NaN when v is not on c.
+double curve_key_of(const Workspace& ws, int v, int c);
+
+}  // namespace ralign

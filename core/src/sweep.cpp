@@ -1,0 +1,208 @@
+#include "ralign/sweep.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ralign/coverage.hpp"
+#include "ralign/local_optimizer.hpp"
+#include "ralign/projection.hpp"
+
+namespace ralign {
+namespace {
+
+struct Neighbours {
+  int prev = -1, next = -1;
+};
+
+// Previous and next on-curve node of every on-curve node, in curve order.
+std::vector<Neighbours> curve_neighbours(const Workspace& ws) {
+  std::vector<Neighbours> nb(ws.num_nodes());
+  const auto orders = curve_orders(ws);
+  for (size_t c = 0; c < orders.size(); ++c) {
+    const auto& e = orders[c];
+    const int m = static_cast<int>(e.size());
+    for (int i = 0; i < m; ++i) {
+      if (ws.place[e[i].node].curve != static_cast<int>(c)) continue;  // a shared pin
+      Neighbours& n = nb[e[i].node];
+      if (i > 0 || ws.curves[c].closed) n.prev = e[(i - 1 + m) % m].node;
+      if (i + 1 < m || ws.curves[c].closed) n.next = e[(i + 1) % m].node;
+      if (m == 1) n.prev = n.next = -1;
+    }
+  }
+  return nb;
+}
+
+double key_of(const Workspace& ws, int v, int c, double fallback) {
+  if (v < 0) return fallback;
+  const double k = curve_key_of(ws, v, c);
+  return std::isnan(k) ? fallback : k;
+}
+
+class Sweeper {
+ public:
+  explicit Sweeper(Workspace& ws) : ws_(ws), nb_(curve_neighbours(ws)) {
+    settings_.n = ws.options.n;
+  }
+
+  void visit(int v) {
+    ++stats_.visited;
+    const Vec2 old = ws_.pos[v];
+    gather_local(ws_, v, local_);
+    switch (ws_.role[v]) {
+      case NodeRole::OnCurve:
+        slide(v);
+        break;
+      case NodeRole::Free:
+        if (ws_.hold[v] > 0) {
+          --ws_.hold[v];
+          smooth(v);
+        } else if (!project(v)) {
+          smooth(v);
+        }
+        break;
+      case NodeRole::Sliding:
+        slide_boundary(v);
+        break;
+      default:
+        return;
+    }
+    const double moved = (ws_.pos[v] - old).norm();
+    if (moved > ws_.options.tolerance * ws_.size[v]) {
+      ++stats_.moved;
+      activate_around(ws_, v);
+    }
+  }
+
+  SweepStats stats() const { return stats_; }
+
+ private:
+  bool project(int v) {
+    CurveCandidate best;
+    if (!best_projection(ws_, v, local_, best, scratch_)) return false;
+    ws_.pos[v] = best.x;
+    ws_.role[v] = NodeRole::OnCurve;
+    ws_.place[v] = {best.curve, best.segment, best.t, -1};
+    ++stats_.projected;
+    return true;
+  }
+
+  void slide(int v) {
+    const int c = ws_.place[v].curve;
+    const double S = ws_.curves[c].num_segments();
+    const double lo = key_of(ws_, nb_[v].prev, c, -1.0);
+    const double hi = key_of(ws_, nb_[v].next, c, S + 1.0);
+    CurveCandidate best;
+    const bool valid = min_sigma(local_, ws_.pos[v]) > 0.0;
+    if (best_slide(ws_, v, local_, lo, hi, best, scratch_)) {
+      const double delta = 1e-2 * sigma_scale(local_, ws_.pos[v]);
+      const double here = objective_value(local_, ws_.pos[v], ws_.options.n, delta);
+      if (best.value < here || !valid) {
+        ws_.pos[v] = best.x;
+        ws_.place[v] = {c, best.segment, best.t, -1};
+      }
+      return;
+    }
+    if (!valid) {  // section 4.3: extract nodes whose position is no longer admissible
+      ws_.role[v] = NodeRole::Free;
+      ws_.place[v] = {};
+      ws_.hold[v] = 2;
+      ++stats_.extracted;
+      smooth(v);
+    }
+  }
+
+  void smooth(int v) { ws_.pos[v] = minimize_free(local_, ws_.pos[v], settings_).x; }
+
+  void slide_boundary(int v) {
+    const Vec2 d = ws_.slide_dir[v];
+    double lo = -std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const int* w = ws_.topo->neighbours_begin(v); w != ws_.topo->neighbours_end(v); ++w) {
+      if (!ws_.topo->is_boundary_node[*w]) continue;
+      const double s = (ws_.pos[*w] - ws_.pos[v]).dot(d);
+      if (s > 0) hi = std::min(hi, 0.9 * s);
+      if (s < 0) lo = std::max(lo, 0.9 * s);
+    }
+    if (!std::isfinite(lo) || !std::isfinite(hi)) return;
+    ws_.pos[v] = minimize_on_line(local_, ws_.pos[v], d, lo, hi, settings_).x;
+  }
+
+  Workspace& ws_;
+  std::vector<Neighbours> nb_;
+  LocalMesh local_;
+  std::vector<SegmentRef> scratch_;
+  MoveSettings settings_;
+  SweepStats stats_;
+};
+
+double distance_to_curves(const Workspace& ws, int v, std::vector<SegmentRef>& scratch) {
+  ws.index.query(local_box(ws, v), scratch);
+  double d = std::numeric_limits<double>::infinity();
+  for (const SegmentRef& r : scratch) {
+    const CubicSegment& s = ws.curves[r.curve].segments[r.segment];
+    d = std::min(d, (s.eval(s.closest_t(ws.pos[v])) - ws.pos[v]).norm());
+  }
+  return d;
+}
+
+// Visiting order: on-curve nodes first, then free nodes near a curve from
+// the closest outwards (the nearest node gets the curve, its neighbours then
+// find their place relative to it), then everything else.
+std::vector<int> visit_order(const Workspace& ws) {
+  std::vector<int> on, rest;
+  std::vector<std::pair<double, int>> near;
+  std::vector<SegmentRef> scratch;
+  for (int v = 0; v < ws.num_nodes(); ++v) {
+    if (!ws.active[v] || !ws.movable(v)) continue;
+    if (ws.role[v] == NodeRole::OnCurve) {
+      on.push_back(v);
+    } else if (ws.role[v] == NodeRole::Free && ws.hold[v] == 0) {
+      const double d = distance_to_curves(ws, v, scratch);
+      if (std::isfinite(d))
+        near.push_back({d / ws.size[v], v});
+      else
+        rest.push_back(v);
+    } else {
+      rest.push_back(v);
+    }
+  }
+  std::sort(near.begin(), near.end());
+  for (const auto& [d, v] : near) on.push_back(v);
+  on.insert(on.end(), rest.begin(), rest.end());
+  return on;
+}
+
+}  // namespace
+
+SweepStats sweep(Workspace& ws) {
+  const std::vector<int> order = visit_order(ws);
+  std::fill(ws.active.begin(), ws.active.end(), 0);
+  Sweeper s(ws);
+  for (int v : order) s.visit(v);
+  return s.stats();
+}
+
+int release_forced(Workspace& ws) {
+  int released = 0;
+  LocalMesh local;
+  for (int v = 0; v < ws.num_nodes(); ++v) {
+    if (ws.role[v] != NodeRole::Forced) continue;
+    gather_local(ws, v, local);
+    if (min_sigma(local, ws.pos[v]) > 0.0) {
+      ws.role[v] = NodeRole::OnCurve;
+      activate_around(ws, v);
+      ++released;
+    }
+  }
+  return released;
+}
+
+int count_inverted(const Workspace& ws) {
+  int n = 0;
+  for (const Triangle& t : ws.mesh->triangles) {
+    const Vec2 e1 = ws.pos[t[1]] - ws.pos[t[0]], e2 = ws.pos[t[2]] - ws.pos[t[0]];
+    n += e1.x() * e2.y() - e1.y() * e2.x() <= 0.0;
+  }
+  return n;
+}
+
+}  // namespace ralign
