@@ -1,0 +1,99 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ralign/aligner.hpp"
+#include "ralign/demo_cases.hpp"
+#include "ralign/errors.hpp"
+
+using namespace ralign;
+
+namespace {
+
+CurveSpec circle(const std::string& id, Vec2 centre, double r, int n) {
+  CurveSpec c;
+  c.id = id;
+  c.closed = true;
+  for (int k = 0; k < n; ++k)
+    c.points.emplace_back(centre.x() + r * std::cos(2 * M_PI * k / n), centre.y() + r * std::sin(2 * M_PI * k / n));
+  return c;
+}
+
+void expect_aligned(const Aligner& al, const AlignReport& r) {
+  EXPECT_EQ(r.status, AlignStatus::Aligned) << r.message;
+  for (const CurveReport& c : r.curves) {
+    EXPECT_DOUBLE_EQ(c.coverage, 1.0) << c.id;
+    EXPECT_TRUE(c.gaps.empty()) << c.id;
+    EXPECT_EQ(c.pinned_met, c.pinned_total) << c.id;
+  }
+  EXPECT_EQ(count_inverted(al.current_mesh()), 0);
+}
+
+}  // namespace
+
+TEST(Aligner, AlignsACircleInAGrid) {
+  Aligner al(triangulated_grid(30, 30, 0, 1, 0, 1));
+  const AlignReport r = al.align({circle("c", Vec2(0.5, 0.5), 0.27, 24)});
+  expect_aligned(al, r);
+  EXPECT_GT(r.quality_after.min, 0.3);
+  EXPECT_GT(r.curves[0].nodes_on_curve, 20);
+  // On-curve nodes sit on the circle (the spline is within ~1e-4 of it).
+  for (int v : r.curves[0].nodes)
+    EXPECT_NEAR((al.current_mesh().xy(v) - Vec2(0.5, 0.5)).norm(), 0.27, 2e-4);
+}
+
+TEST(Aligner, BoundaryNodesStayFixedByDefault) {
+  const Mesh grid = triangulated_grid(20, 20, 0, 1, 0, 1);
+  Aligner al(grid);
+  al.align({circle("c", Vec2(0.5, 0.5), 0.3, 20)});
+  const Mesh m = al.current_mesh();
+  for (int v = 0; v < m.num_nodes(); ++v)
+    if (al.topology().is_boundary_node[v]) EXPECT_EQ(m.nodes[v], grid.nodes[v]);
+}
+
+TEST(Aligner, CurveLeavingTheMeshIsAnErrorNamingIt) {
+  Aligner al(triangulated_grid(10, 10, 0, 1, 0, 1));
+  try {
+    al.align({circle("escapee", Vec2(0.9, 0.5), 0.3, 12)});
+    FAIL() << "expected CurveError";
+  } catch (const CurveError& e) {
+    EXPECT_NE(std::string(e.what()).find("escapee"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(al.state().aligned);
+}
+
+TEST(Aligner, WarmStartFollowsAMovingCurve) {
+  Aligner al(triangulated_grid(40, 40, 0, 1, 0, 1));
+  expect_aligned(al, al.align({circle("c", Vec2(0.4, 0.5), 0.2, 24)}));
+  for (int step = 1; step <= 10; ++step) {
+    const AlignReport r = al.advance({circle("c", Vec2(0.4 + 0.02 * step, 0.5), 0.2, 24)});
+    expect_aligned(al, r);
+    EXPECT_TRUE(r.warm_start);
+  }
+}
+
+TEST(Aligner, SolveIsPureAndIncompleteStepsDoNotCommit) {
+  Aligner al(triangulated_grid(20, 20, 0, 1, 0, 1));
+  expect_aligned(al, al.align({circle("c", Vec2(0.5, 0.5), 0.25, 16)}));
+  const AlignmentState before = al.state();
+  // A tiny circle, much smaller than an element, with 8 prescribed points:
+  // they cannot all be distinct nodes joined by edges.
+  CurveSpec tiny = circle("tiny", Vec2(0.52, 0.51), 0.004, 8);
+  tiny.prescribed = {0, 1, 2, 3, 4, 5, 6, 7};
+  AlignOptions o = al.options();
+  o.max_iterations = 6;
+  al.set_options(o);
+  const AlignReport r = al.advance({tiny});
+  EXPECT_NE(r.status, AlignStatus::Aligned);
+  EXPECT_FALSE(r.message.empty());
+  EXPECT_EQ(al.state().positions, before.positions);
+}
+
+TEST(Aligner, NacaPaperCase) {
+  for (double aoa : {0.0, 30.0}) {
+    Aligner al(naca0012_grid());
+    const AlignReport r = al.align({naca0012_curve(aoa, false)});
+    expect_aligned(al, r);
+    EXPECT_GE(r.quality_after.min, aoa == 0 ? 0.357 : 0.44);
+  }
+}

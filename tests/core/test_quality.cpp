@@ -1,0 +1,54 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ralign/demo_cases.hpp"
+#include "ralign/quality.hpp"
+
+using namespace ralign;
+
+TEST(Quality, EquilateralIsOne) {
+  const Vec2 a(0, 0), b(1, 0), c(0.5, std::sqrt(3.0) / 2);
+  EXPECT_NEAR(mean_ratio(a, b, c), 1.0, 1e-14);
+  EXPECT_NEAR(condition_number_quality(a, b, c), 1.0, 1e-14);
+}
+
+TEST(Quality, RightIsoscelesIsSqrt3Over2) {
+  EXPECT_NEAR(mean_ratio(Vec2(0, 0), Vec2(1, 0), Vec2(1, 1)), std::sqrt(3.0) / 2, 1e-14);
+}
+
+TEST(Quality, InvertedIsNegativeDegenerateIsZero) {
+  EXPECT_LT(mean_ratio(Vec2(0, 0), Vec2(0, 1), Vec2(1, 0)), 0.0);
+  EXPECT_EQ(mean_ratio(Vec2(0, 0), Vec2(1, 0), Vec2(2, 0)), 0.0);
+  EXPECT_LT(condition_number_quality(Vec2(0, 0), Vec2(0, 1), Vec2(1, 0)), 0.0);
+}
+
+TEST(Quality, ConditionNumberEqualsMeanRatioInThePlane) {
+  const Vec2 a(0.1, -0.3), b(1.7, 0.2), c(0.4, 0.9);
+  EXPECT_NEAR(condition_number_quality(a, b, c), mean_ratio(a, b, c), 1e-13);
+}
+
+TEST(Quality, SpaceTriangleMeasuredInItsPlane) {
+  const Vec3 a(0, 0, 0), b(1, 0, 1), c(0, 1, 0);
+  const double l1 = 2, l2 = 1, l3 = 3;  // squared lengths
+  const double area = 0.5 * Vec3(1, 0, 1).cross(Vec3(0, 1, 0)).norm();
+  EXPECT_NEAR(mean_ratio(a, b, c), 4 * std::sqrt(3.0) * area / (l1 + l2 + l3), 1e-14);
+}
+
+TEST(Quality, SummaryOfTheNacaGrid) {
+  const QualitySummary s = summarize_quality(naca0012_grid());
+  EXPECT_EQ(s.count, 8364);
+  EXPECT_EQ(s.inverted, 0);
+  EXPECT_NEAR(s.min, 0.866, 1e-3);
+  EXPECT_NEAR(s.mean, 0.866, 1e-3);
+  EXPECT_EQ(s.histogram[8], 8364);
+}
+
+TEST(Quality, HistogramCountsInvertedApart) {
+  const QualitySummary s = summarize_quality(std::vector<double>{-0.2, 0.05, 0.55, 1.0});
+  EXPECT_EQ(s.inverted, 1);
+  EXPECT_EQ(s.histogram[0], 1);
+  EXPECT_EQ(s.histogram[5], 1);
+  EXPECT_EQ(s.histogram[9], 1);
+  EXPECT_DOUBLE_EQ(s.min, -0.2);
+}
