@@ -16,7 +16,7 @@ function(ralign_test_binary name dir)
     RALIGN_SHARED_DIR="${RALIGN_SHARED_DIR}"
     RALIGN_BINARY_DIR="${PROJECT_BINARY_DIR}"
     RALIGN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} TEST_PREFIX "${dir}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
 ralign_test_binary(ralign_core_tests core ralign::core)

@@ -103,3 +103,23 @@ bool fully_covered(const std::vector<CurveReport>& reports) {
 }
 
 }  // namespace ralign
+
+namespace ralign {
+
+bool fully_covered(const Workspace& ws) {
+  const auto orders = curve_orders(ws);
+  for (size_t c = 0; c < orders.size(); ++c) {
+    const auto& e = orders[c];
+    const Curve& curve = ws.curves[c];
+    if (e.size() < 2) return false;
+    for (size_t i = 0; i + 1 < e.size(); ++i)
+      if (!ws.topo->has_edge(e[i].node, e[i + 1].node)) return false;
+    if (curve.closed && !ws.topo->has_edge(e.back().node, e.front().node)) return false;
+    if (!curve.closed && (e.front().key > 1e-12 || e.back().key < curve.num_segments() - 1e-12))
+      return false;
+    if (pinned_met(ws, static_cast<int>(c), e) < static_cast<int>(curve.pinned.size())) return false;
+  }
+  return true;
+}
+
+}  // namespace ralign

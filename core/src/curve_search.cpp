@@ -10,13 +10,17 @@ struct Sample {
   double t, value;
 };
 
+// Best sample among the admissible ones (sigma_m > epsilon): sampling the
+// cheap sigma first skips the objective where the node cannot go.
 Sample best_sample(const LocalMesh& local, const CubicSegment& seg, double lo, double hi, int n,
-                   double delta, int samples, double& spacing) {
+                   double delta, double eps, int samples, double& spacing) {
   spacing = (hi - lo) / std::max(1, samples - 1);
   Sample best{lo, std::numeric_limits<double>::infinity()};
   for (int k = 0; k < samples; ++k) {
     const double t = samples == 1 ? lo : lo + k * spacing;
-    const double v = objective_value(local, seg.eval(t), n, delta);
+    const Vec2 x = seg.eval(t);
+    if (!(min_sigma(local, x) > eps)) continue;
+    const double v = objective_value(local, x, n, delta);
     if (v < best.value) best = {t, v};
   }
   return best;
@@ -50,9 +54,9 @@ Sample refine(const LocalMesh& local, const CubicSegment& seg, Sample s, double 
 }  // namespace
 
 SegmentMinimum minimize_on_segment(const LocalMesh& local, const CubicSegment& seg, double t_lo,
-                                   double t_hi, int n, double delta, int samples) {
+                                   double t_hi, int n, double delta, int samples, double eps) {
   double spacing = 0;
-  Sample s = best_sample(local, seg, t_lo, t_hi, n, delta, samples, spacing);
+  Sample s = best_sample(local, seg, t_lo, t_hi, n, delta, eps, samples, spacing);
   if (std::isfinite(s.value))
     s = refine(local, seg, s, std::max(t_lo, s.t - spacing), std::min(t_hi, s.t + spacing), n,
                delta);

@@ -9,24 +9,11 @@
 namespace ralign {
 namespace {
 
-// Sweeps a gap is given with relaxed epsilon before nodes are forced.
-constexpr int kRelaxSweeps = 2;
+// Sweeps a gap is given targeted projections with a relaxed epsilon
+// before a node is forced; epsilon is halved each sweep down to a floor.
+constexpr int kRelaxSweeps = 3;
 constexpr int kMaxPath = 6;
-
-// Halves epsilon on the two rings around the gap ends (eps -> 0 after a few).
-void relax(Workspace& ws, int a, int b) {
-  for (int end : {a, b}) {
-    std::vector<int> ring{end};
-    for (const int* w = ws.topo->neighbours_begin(end); w != ws.topo->neighbours_end(end); ++w)
-      ring.push_back(*w);
-    for (int v : ring) {
-      for (const int* w = ws.topo->neighbours_begin(v); w != ws.topo->neighbours_end(v); ++w) {
-        ws.eps_scale[*w] = ws.eps_scale[*w] < 0.1 ? 0.0 : 0.5 * ws.eps_scale[*w];
-        ws.active[*w] = 1;
-      }
-    }
-  }
-}
+constexpr double kMinEpsScale = 0.1;
 
 // Shortest path a -> b through free nodes; the intermediate nodes, empty if none.
 std::vector<int> free_path(const Workspace& ws, int a, int b) {
@@ -55,31 +42,60 @@ std::vector<int> free_path(const Workspace& ws, int a, int b) {
   return {};
 }
 
-// Forces the path's nodes onto the curve between the gap's ends, each in its
-// own slice of the key interval, at the minimum of the modified objective.
-int force_path(Workspace& ws, int c, int a, int b, const std::vector<int>& path) {
+// The key interval of slice i of n between the gap's ends.
+std::pair<double, double> slice(const Workspace& ws, int c, int a, int b, int i, int n) {
   const Curve& curve = ws.curves[c];
   const double S = curve.num_segments();
   const double ka = curve_key_of(ws, a, c);
   double kb = curve_key_of(ws, b, c);
   if (curve.closed && kb <= ka) kb += S;
-  const double step = (kb - ka) / static_cast<double>(path.size() + 1);
-  for (size_t i = 0; i < path.size(); ++i) {
-    const double mid = ka + step * static_cast<double>(i + 1);
-    double lo = mid - 0.5 * step, hi = mid + 0.5 * step;
-    if (curve.closed) {
-      lo = std::fmod(lo, S);
-      hi = std::fmod(hi, S);
-    }
-    const CurveCandidate p = forced_position(ws, path[i], c, lo, hi);
-    if (p.curve < 0) continue;
-    const int v = path[i];
-    ws.pos[v] = p.x;
-    ws.role[v] = NodeRole::Forced;
-    ws.place[v] = {c, p.segment, p.t, -1};
-    activate_around(ws, v);
+  const double step = (kb - ka) / (n + 1);
+  double lo = ka + step * (i + 0.5), hi = ka + step * (i + 1.5);
+  if (n == 1) lo = ka, hi = kb;
+  if (curve.closed) {
+    lo = std::fmod(lo, S);
+    hi = std::fmod(hi, S);
   }
-  return static_cast<int>(path.size());
+  return {lo, hi};
+}
+
+// Section 4.3, first remedy: a smaller epsilon for the nodes that would
+// close the gap, each looked for only inside the gap.
+bool targeted_projection(Workspace& ws, int c, int a, int b, const std::vector<int>& path,
+                         double scale) {
+  LocalMesh local;
+  bool any = false;
+  const int n = static_cast<int>(path.size());
+  for (int i = 0; i < n; ++i) {
+    const int v = path[i];
+    gather_local(ws, v, local);
+    const auto [lo, hi] = slice(ws, c, a, b, i, n);
+    const double eps = ws.options.epsilon * scale * sigma_scale(local, ws.pos[v]);
+    CurveCandidate p;
+    if (!best_in_interval(ws, v, local, c, lo, hi, eps, p)) continue;
+    ws.pos[v] = p.x;
+    ws.role[v] = NodeRole::OnCurve;
+    ws.place[v] = {c, p.segment, p.t, -1};
+    ws.eps_scale[v] = std::min(ws.eps_scale[v], scale);
+    activate_around(ws, v);
+    any = true;
+  }
+  return any;
+}
+
+// Section 4.3, last remedy: the first node of the path is forced onto the
+// gap at the minimum of the modified objective, and held there while its
+// neighbours untangle.
+void force_first(Workspace& ws, int c, int a, int b, const std::vector<int>& path) {
+  const int v = path.front();
+  const auto [lo, hi] = slice(ws, c, a, b, 0, static_cast<int>(path.size()));
+  const CurveCandidate p = forced_position(ws, v, c, lo, hi);
+  if (p.curve < 0) return;
+  ws.pos[v] = p.x;
+  ws.role[v] = NodeRole::Forced;
+  ws.place[v] = {c, p.segment, p.t, -1};
+  ws.eps_scale[v] = kMinEpsScale;  // once untangled it must not be extracted at once
+  activate_around(ws, v);
 }
 
 }  // namespace
@@ -93,17 +109,15 @@ int repair_gaps(Workspace& ws, const std::vector<CurveReport>& reports, GapRepai
       if (a < 0 || b < 0) continue;  // an uncovered open end: pin_points retries it
       const int n = state.age[{a, b}] + 1;
       age[{a, b}] = n;
-      ++actions;
-      if (n <= kRelaxSweeps) {
-        relax(ws, a, b);
-        continue;
-      }
       const std::vector<int> path = free_path(ws, a, b);
-      if (path.empty()) {
-        relax(ws, a, b);
-        continue;
+      if (path.empty()) continue;
+      ++actions;
+      const double scale = std::max(kMinEpsScale, std::pow(0.5, n));
+      if (n <= kRelaxSweeps && targeted_projection(ws, c, a, b, path, scale)) continue;
+      if (n > kRelaxSweeps) {
+        force_first(ws, c, a, b, path);
+        ++state.forced;
       }
-      state.forced += force_path(ws, c, a, b, path);
     }
   }
   state.age = std::move(age);

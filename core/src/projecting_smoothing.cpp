@@ -1,6 +1,8 @@
 #include "ralign/projecting_smoothing.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 
 #include "ralign/coverage.hpp"
 #include "ralign/gap_repair.hpp"
@@ -53,22 +55,24 @@ RunStats run_projecting_smoothing(Workspace& ws) {
   pin_points(ws);
   for (int it = 1; it <= ws.options.max_iterations; ++it) {
     release_forced(ws);
-    sweep(ws);
+    const SweepStats ss = sweep(ws);
     st.iterations = it;
-    const auto reports = curve_reports(ws);
-    const bool covered = fully_covered(reports);
+    const bool covered = fully_covered(ws);
     const int inverted = count_inverted(ws);
     if (inverted == 0 && (covered || !best.covered)) take(ws, covered, best);
     if (covered && inverted == 0 && st.iterations_to_cover < 0) st.iterations_to_cover = it;
+    if (std::getenv("RALIGN_TRACE"))
+      std::fprintf(stderr, "sweep %d: visited %d moved %d projected %d extracted %d covered %d inverted %d\n",
+                   it, ss.visited, ss.moved, ss.projected, ss.extracted, covered, inverted);
     if (covered && inverted == 0 && !any_forced(ws) && !any_active(ws)) break;
     if (!covered) {
       pin_points(ws);
-      repair_gaps(ws, reports, repair);
+      repair_gaps(ws, curve_reports(ws), repair);
     }
   }
   st.forced = repair.forced;
   st.inverted = count_inverted(ws);
-  st.covered = fully_covered(curve_reports(ws));
+  st.covered = fully_covered(ws);
   if ((st.inverted > 0 || !st.covered || any_forced(ws)) && best.valid &&
       (best.covered || st.inverted > 0)) {
     restore(ws, best);

@@ -59,7 +59,7 @@ void consider(const Workspace& ws, int v, const LocalMesh& local, int c, const P
   const CubicSegment& seg = curve.segments[p.segment];
   const int samples = sample_count(curve, p.segment, p.t0, p.t1, ws.size[v]);
   const SegmentMinimum m =
-      minimize_on_segment(local, seg, p.t0, p.t1, ws.options.n, delta, samples);
+      minimize_on_segment(local, seg, p.t0, p.t1, ws.options.n, delta, samples, eps);
   if (!std::isfinite(m.value) || !admissible(local, m.x, eps)) return;
   if (!found || m.value < best.value) {
     best = {c, p.segment, m.t, m.x, m.value};
@@ -104,6 +104,16 @@ bool best_slide(const Workspace& ws, int v, const LocalMesh& local, double lo, d
     });
     if (near) consider(ws, v, local, c, p, delta, eps, best, found);
   }
+  return found;
+}
+
+bool best_in_interval(const Workspace& ws, int v, const LocalMesh& local, int c, double lo,
+                      double hi, double eps, CurveCandidate& best) {
+  std::vector<Piece> pieces;
+  key_pieces(ws.curves[c], lo, hi, pieces);
+  const double delta = search_delta(local, ws.pos[v]);
+  bool found = false;
+  for (const Piece& p : pieces) consider(ws, v, local, c, p, delta, eps, best, found);
   return found;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "ralign/coverage.hpp"
+#include "ralign/curve_search.hpp"
 #include "ralign/local_optimizer.hpp"
 #include "ralign/projection.hpp"
 
@@ -102,7 +103,8 @@ class Sweeper {
       }
       return;
     }
-    if (!valid) {  // section 4.3: extract nodes whose position is no longer admissible
+    // Section 4.3: extract nodes whose position is no longer admissible.
+    if (!valid || !admissible(local_, ws_.pos[v], admissible_epsilon(ws_, v, local_))) {
       ws_.role[v] = NodeRole::Free;
       ws_.place[v] = {};
       ws_.hold[v] = 2;

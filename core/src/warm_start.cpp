@@ -43,9 +43,10 @@ bool carry_place(const Curve& old_c, const Curve& new_c, int ci, CurvePlace& p) 
 
 Vec2 place_point(const Curve& c, const CurvePlace& p) { return c.segments[p.segment].eval(p.t); }
 
-// Rings of free nodes around the moved nodes, up to `rings` deep.
-std::vector<int> band(const Workspace& ws, const std::vector<int>& seeds, int rings,
-                      std::vector<int>& depth) {
+// Free nodes within `rings` of the seeds, with their ring number in depth
+// (0 for the seeds, -1 outside).
+std::vector<int> free_rings(const Workspace& ws, const std::vector<int>& seeds, int rings,
+                            std::vector<int>& depth) {
   depth.assign(ws.num_nodes(), -1);
   std::vector<int> frontier = seeds, all;
   for (int v : seeds) depth[v] = 0;
@@ -84,47 +85,90 @@ void spread(Workspace& ws, const std::vector<int>& free_band, const std::vector<
   for (int v : free_band) ws.pos[v] += disp[v];
 }
 
+
+// "Where that stays admissible": a carried node whose local mesh is not
+// valid at its new place goes back to its reference position, free; a
+// pinned one is pinned again from scratch by pin_points.
+void drop_inadmissible(Workspace& ws, const std::vector<int>& carried) {
+  LocalMesh local;
+  for (int pass = 0; pass < 3; ++pass) {
+    bool changed = false;
+    for (int v : carried) {
+      if (!ws.on_curve(v)) continue;
+      gather_local(ws, v, local);
+      if (min_sigma(local, ws.pos[v]) > 0.25 * ws.options.epsilon * sigma_scale(local, ws.pos[v]))
+        continue;
+      ws.pos[v] = ws.mesh->nodes[v].head<2>();
+      ws.role[v] = NodeRole::Free;
+      ws.place[v] = {};
+      changed = true;
+    }
+    if (!changed) break;
+  }
+  std::vector<std::pair<int, CurvePlace>> extra;
+  for (const auto& e : ws.extra_places)
+    if (ws.role[e.first] == NodeRole::Pinned) extra.push_back(e);
+  ws.extra_places = std::move(extra);
+}
+
 }  // namespace
+
+// A chain node that has drifted this far (in element sizes) from its
+// reference position lets go of the curve: the chain slips through the
+// mesh as the curves move instead of dragging, and twisting, the mesh along.
+constexpr double kSlip = 0.75;
+constexpr int kResetRings = 2;
 
 int carry_to_moved_curves(Workspace& ws, const std::vector<Curve>& old_curves) {
   std::map<std::string, int> by_id;
   for (int c = 0; c < static_cast<int>(ws.curves.size()); ++c) by_id[ws.curves[c].id] = c;
   std::vector<Vec2> disp(ws.num_nodes(), Vec2::Zero());
-  std::vector<int> moved;
+  std::vector<int> carried, released;
   double max_move = 0;
   for (int v = 0; v < ws.num_nodes(); ++v) {
     if (!ws.on_curve(v)) continue;
     const auto it = by_id.find(old_curves[ws.place[v].curve].id);
-    if (it == by_id.end()) {  // its curve was removed
-      ws.role[v] = NodeRole::Free;
-      ws.place[v] = {};
-      moved.push_back(v);
-      continue;
+    if (it != by_id.end()) {
+      const Curve& nc = ws.curves[it->second];
+      carry_place(old_curves[ws.place[v].curve], nc, it->second, ws.place[v]);
+      ws.role[v] = ws.place[v].point >= 0 ? NodeRole::Pinned : NodeRole::OnCurve;
+      const Vec2 to = place_point(nc, ws.place[v]);
+      if ((to - ws.mesh->nodes[v].head<2>()).norm() <= kSlip * ws.size[v]) {
+        disp[v] = to - ws.pos[v];
+        max_move = std::max(max_move, disp[v].norm() / ws.size[v]);
+        ws.pos[v] = to;
+        carried.push_back(v);
+        continue;
+      }
     }
-    const Curve& nc = ws.curves[it->second];
-    carry_place(old_curves[ws.place[v].curve], nc, it->second, ws.place[v]);
-    ws.role[v] = ws.place[v].point >= 0 ? NodeRole::Pinned : NodeRole::OnCurve;
-    disp[v] = place_point(nc, ws.place[v]) - ws.pos[v];
-    ws.pos[v] += disp[v];
-    max_move = std::max(max_move, disp[v].norm() / ws.size[v]);
-    moved.push_back(v);
+    ws.role[v] = NodeRole::Free;  // removed curve, or slipped
+    ws.place[v] = {};
+    released.push_back(v);
   }
   std::vector<std::pair<int, CurvePlace>> extra;
   for (auto [v, p] : ws.extra_places) {
     const auto it = by_id.find(old_curves[p.curve].id);
-    if (it == by_id.end() || p.point < 0) continue;
+    if (it == by_id.end() || p.point < 0 || ws.role[v] != NodeRole::Pinned) continue;
     if (carry_place(old_curves[p.curve], ws.curves[it->second], it->second, p) && p.point >= 0)
       extra.push_back({v, p});
   }
   ws.extra_places = std::move(extra);
-  // The band grows with the motion: a few rings per element size moved.
-  const int rings = std::clamp(static_cast<int>(std::ceil(2.0 * max_move)) + 2, 2, 12);
+  // Around released nodes the mesh goes back to the reference.
   std::vector<int> depth;
-  const std::vector<int> free_band = band(ws, moved, rings, depth);
-  spread(ws, free_band, depth, disp, 2 * rings);
-  for (int v : moved) activate_around(ws, v);
-  for (int v : free_band) activate_around(ws, v);
-  return static_cast<int>(moved.size() + free_band.size());
+  std::vector<int> reset = free_rings(ws, released, kResetRings, depth);
+  reset.insert(reset.end(), released.begin(), released.end());
+  for (int v : reset) ws.pos[v] = ws.mesh->nodes[v].head<2>();
+  drop_inadmissible(ws, carried);
+  // The carried nodes' motion is spread over a band that grows with it.
+  const int rings = std::clamp(static_cast<int>(std::ceil(2.0 * max_move)) + 2, 2, 12);
+  const std::vector<int> band = free_rings(ws, carried, rings, depth);
+  spread(ws, band, depth, disp, 2 * rings);
+  for (int v : carried)
+    if (disp[v].norm() > ws.options.tolerance * ws.size[v]) activate_around(ws, v);
+  for (int v : reset) activate_around(ws, v);
+  for (int v : band)
+    if (disp[v].norm() > ws.options.tolerance * ws.size[v]) activate_around(ws, v);
+  return static_cast<int>(carried.size() + reset.size() + band.size());
 }
 
 }  // namespace ralign

@@ -47,8 +47,11 @@ TEST(Aligner, BoundaryNodesStayFixedByDefault) {
   Aligner al(grid);
   al.align({circle("c", Vec2(0.5, 0.5), 0.3, 20)});
   const Mesh m = al.current_mesh();
-  for (int v = 0; v < m.num_nodes(); ++v)
-    if (al.topology().is_boundary_node[v]) EXPECT_EQ(m.nodes[v], grid.nodes[v]);
+  for (int v = 0; v < m.num_nodes(); ++v) {
+    if (al.topology().is_boundary_node[v]) {
+      EXPECT_EQ(m.nodes[v], grid.nodes[v]);
+    }
+  }
 }
 
 TEST(Aligner, CurveLeavingTheMeshIsAnErrorNamingIt) {

@@ -23,5 +23,7 @@ CurveReport curve_report(const Workspace& ws, int c, const std::vector<CurveEntr
 std::vector<CurveReport> curve_reports(const Workspace& ws);
 
 bool fully_covered(const std::vector<CurveReport>& reports);
+// The same verdict without measuring arc lengths (for the sweep loop).
+bool fully_covered(const Workspace& ws);
 
 }  // namespace ralign

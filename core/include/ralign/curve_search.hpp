@@ -2,6 +2,8 @@
 // objective with the free node on a spline segment, x = Q_i(t).
 #pragma once
 
+#include <limits>
+
 #include "ralign/objective.hpp"
 #include "ralign/spline.hpp"
 
@@ -13,11 +15,13 @@ struct SegmentMinimum {
   double value = 0;
 };
 
-// Global minimum of Phi(Q(t)) for t in [t_lo, t_hi]: dense sampling, then a
-// safeguarded Newton refinement around the best sample. delta > 0 keeps Phi
-// finite everywhere, so that the search sees the whole segment.
+// Minimum of Phi(Q(t)) for t in [t_lo, t_hi] among the samples where every
+// sigma_m > eps (pass -infinity for no restriction), then a safeguarded
+// Newton refinement around the best one. delta > 0 keeps Phi finite
+// everywhere. value is +infinity when no sample qualifies.
 SegmentMinimum minimize_on_segment(const LocalMesh& local, const CubicSegment& seg, double t_lo,
-                                   double t_hi, int n, double delta, int samples);
+                                   double t_hi, int n, double delta, int samples,
+                                   double eps = -std::numeric_limits<double>::infinity());
 
 // The admissibility test of section 4.2: sigma_m(x) > epsilon for every
 // triangle of the local mesh.

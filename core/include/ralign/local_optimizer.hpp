@@ -17,7 +17,7 @@ struct MoveResult {
 
 struct MoveSettings {
   int n = 1;
-  int max_iterations = 12;
+  int max_iterations = 3;  // a sweep revisits the node, so a few Newton steps suffice
   double step_tolerance = 1e-6;  // relative to the local size
 };
 

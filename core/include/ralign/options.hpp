@@ -8,7 +8,7 @@ struct AlignOptions {
   double epsilon = 0.3;         // admissibility: sigma_m > epsilon * sigma_ref of the local mesh (section 4.2)
   int max_iterations = 30;      // projecting/smoothing sweeps
   bool slide_boundary = false;  // let boundary nodes slide along straight boundary edges
-  double tolerance = 1e-2;      // a node that moves less than tolerance * local size does not wake its neighbours
+  double tolerance = 3e-2;      // a node that moves less than tolerance * local size does not wake its neighbours
 };
 
 }  // namespace ralign

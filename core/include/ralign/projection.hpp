@@ -30,6 +30,11 @@ bool best_projection(const Workspace& ws, int v, const LocalMesh& local, CurveCa
 bool best_slide(const Workspace& ws, int v, const LocalMesh& local, double lo, double hi,
                 CurveCandidate& best, std::vector<SegmentRef>& scratch);
 
+// Best position of node v on curve c strictly between the keys lo and hi
+// that is admissible with the given epsilon.
+bool best_in_interval(const Workspace& ws, int v, const LocalMesh& local, int c, double lo,
+                      double hi, double eps, CurveCandidate& best);
+
 // Minimum of the modified objective (delta > 0) for node v over the curve
 // keys (lo, hi) of curve c, admissible or not: the place of a forced
 // projection (section 4.3).

@@ -1,0 +1,188 @@
+// The curve document in JSON: the types are checked here, field by field,
+// so that a message names the curve and the field; the semantics (point
+// counts, index ranges, unique ids, ...) are check_curves' job.
+#include "ralign/io/curve_json.hpp"
+
+#include <cerrno>
+#include <climits>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "ralign/errors.hpp"
+
+namespace ralign::io {
+
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+  throw CurveError(where + ": " + what);
+}
+
+// "curve 'wing'" when the curve has a usable id, else "curve 3" (its index).
+std::string curve_name(const json& curve, std::size_t index) {
+  auto id = curve.find("id");
+  if (id != curve.end() && id->is_string() && !id->get_ref<const std::string&>().empty()) {
+    return "curve '" + id->get<std::string>() + "'";
+  }
+  return "curve " + std::to_string(index);
+}
+
+bool fits(const json& v, long long lo, long long hi) {
+  if (v.is_number_unsigned())
+    return v.get<unsigned long long>() <= static_cast<unsigned long long>(hi);
+  long long x = v.get<long long>();
+  return x >= lo && x <= hi;
+}
+
+Vec2 parse_point(const json& p, const std::string& where) {
+  if (!p.is_array()) fail(where, "not an array [x, y]");
+  if (p.size() != 2 && p.size() != 3) {
+    fail(where, "has " + std::to_string(p.size()) + " coordinates, expected [x, y] or [x, y, z]");
+  }
+  static const char* const kNames[] = {"x", "y", "z"};
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (!p[k].is_number()) fail(where, std::string(kNames[k]) + " is not a number");
+  }
+  return {p[0].get<double>(), p[1].get<double>()};
+}
+
+std::vector<Vec2> parse_points(const json& curve, const std::string& where) {
+  auto points = curve.find("points");
+  if (points == curve.end()) fail(where, "missing \"points\"");
+  if (!points->is_array()) fail(where, "points is not an array");
+  std::vector<Vec2> result;
+  for (std::size_t i = 0; i < points->size(); ++i) {
+    result.push_back(parse_point((*points)[i], where + " point " + std::to_string(i)));
+  }
+  return result;
+}
+
+std::vector<int> parse_indices(const json& curve, const char* key, const std::string& where) {
+  auto list = curve.find(key);
+  if (list == curve.end()) return {};
+  if (!list->is_array()) fail(where, std::string(key) + " is not an array of point indices");
+  std::vector<int> result;
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const json& v = (*list)[i];
+    const std::string field = std::string(key) + "[" + std::to_string(i) + "]";
+    if (!v.is_number_integer()) fail(where, field + " is not an integer");
+    if (!fits(v, INT_MIN, INT_MAX)) fail(where, field + " = " + v.dump() + " is out of range");
+    result.push_back(v.get<int>());
+  }
+  return result;
+}
+
+CurveSpec parse_curve(const json& curve, std::size_t index, const std::string& source) {
+  if (!curve.is_object()) fail(source, "curve " + std::to_string(index) + " is not an object");
+  const std::string where = source + ": " + curve_name(curve, index);
+  CurveSpec spec;
+  if (auto id = curve.find("id"); id != curve.end()) {
+    if (!id->is_string()) fail(where, "id is not a string");
+    spec.id = id->get<std::string>();
+  }
+  spec.points = parse_points(curve, where);
+  if (auto closed = curve.find("closed"); closed != curve.end()) {
+    if (!closed->is_boolean()) fail(where, "closed is not true or false");
+    spec.closed = closed->get<bool>();
+  }
+  spec.corners = parse_indices(curve, "corners", where);
+  spec.prescribed = parse_indices(curve, "prescribed", where);
+  return spec;
+}
+
+CurveDocument parse_document(const json& j, const std::string& source) {
+  if (!j.is_object()) fail(source, "a curve document is a JSON object with \"curves\"");
+  auto curves = j.find("curves");
+  if (curves == j.end()) fail(source, "missing \"curves\"");
+  if (!curves->is_array()) fail(source, "\"curves\" is not an array");
+  CurveDocument doc;
+  for (std::size_t i = 0; i < curves->size(); ++i)
+    doc.curves.push_back(parse_curve((*curves)[i], i, source));
+  if (auto step = j.find("step"); step != j.end()) {
+    if (!step->is_number_integer() || !fits(*step, LONG_MIN, LONG_MAX))
+      fail(source, "step is not an integer");
+    doc.step = step->get<long>();
+  }
+  if (auto time = j.find("time"); time != j.end()) {
+    if (!time->is_number()) fail(source, "time is not a number");
+    doc.time = time->get<double>();
+  }
+  return doc;  // "plane" and other unknown keys: ignored
+}
+
+// nlohmann's what() starts with "[json.exception.parse_error.101] ": noise for a user.
+std::string without_exception_id(const char* what) {
+  std::string s(what);
+  std::size_t close = s.rfind("] ", s.find(':'));
+  return s.front() == '[' && close != std::string::npos ? s.substr(close + 2) : s;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CurveError("cannot open " + path + ": " + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+CurveDocument parse_curve_document(const std::string& json_text, const std::string& source) {
+  json j;
+  try {
+    j = json::parse(json_text);
+  } catch (const json::parse_error& e) {
+    fail(source,
+         "invalid JSON at byte " + std::to_string(e.byte) + ": " + without_exception_id(e.what()));
+  } catch (const json::exception& e) {  // e.g. out_of_range: a number too large for a double
+    fail(source, "invalid JSON: " + without_exception_id(e.what()));
+  }
+  CurveDocument doc = parse_document(j, source);
+  try {
+    check_curves(doc.curves);
+  } catch (const CurveError& e) {
+    fail(source, e.what());
+  }
+  return doc;
+}
+
+CurveDocument read_curve_document(const std::string& path) {
+  return parse_curve_document(read_text(path), path);
+}
+
+std::vector<CurveDocument> parse_curve_stream(const std::string& text, const std::string& source) {
+  std::vector<CurveDocument> docs;
+  std::istringstream lines(text);
+  std::string line;
+  for (int number = 1; std::getline(lines, line); ++number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    docs.push_back(parse_curve_document(line, source + ":" + std::to_string(number)));
+  }
+  return docs;
+}
+
+std::vector<CurveDocument> read_curve_stream(const std::string& path) {
+  return parse_curve_stream(read_text(path), path);
+}
+
+std::string to_json(const CurveDocument& doc) {
+  // ordered_json keeps the README's key order, which reads better than sorted keys.
+  nlohmann::ordered_json curves = nlohmann::ordered_json::array();
+  for (const CurveSpec& c : doc.curves) {
+    nlohmann::ordered_json points = nlohmann::ordered_json::array();
+    for (const Vec2& p : c.points) points.push_back({p.x(), p.y()});
+    curves.push_back({{"id", c.id},
+                      {"points", points},
+                      {"closed", c.closed},
+                      {"corners", c.corners},
+                      {"prescribed", c.prescribed}});
+  }
+  nlohmann::ordered_json j = {{"curves", curves}, {"step", doc.step}, {"time", doc.time}};
+  return j.dump();
+}
+
+}  // namespace ralign::io

@@ -1,0 +1,20 @@
+// Wavefront OBJ: "v x y z" and "f a b c" (1-based).
+#include <sstream>
+
+#include "formats.hpp"
+
+namespace ralign::io::detail {
+
+std::string write_obj(const Mesh& mesh) {
+  std::ostringstream out;
+  use_round_trip_precision(out);
+  out << "# ralign mesh: " << mesh.num_nodes() << " nodes, " << mesh.num_triangles()
+      << " triangles\n";
+  for (const Vec3& p : mesh.nodes) out << "v " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+  for (const Triangle& t : mesh.triangles) {
+    out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+  }
+  return out.str();
+}
+
+}  // namespace ralign::io::detail
