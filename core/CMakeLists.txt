@@ -16,7 +16,9 @@ add_library(ralign_core
   src/prescribed_points.cpp
   src/gap_repair.cpp
   src/warm_start.cpp
+  src/box_grid.cpp
   src/point_location.cpp
+  src/surface.cpp
   src/projecting_smoothing.cpp
   src/coverage.cpp
   src/aligner.cpp

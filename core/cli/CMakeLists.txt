@@ -1,1 +1,27 @@
-# ralign command
+# ralign command: align, quality, demo. A thin layer over ralign::core and
+# ralign::io; argument parsing (CLI11) lives only in main.cpp.
+add_executable(ralign
+  main.cpp
+  align_command.cpp
+  quality_command.cpp
+  demo_command.cpp
+  report_json.cpp
+  svg_picture.cpp
+  output_fields.cpp
+  text_summary.cpp
+  alignment_outputs.cpp
+)
+target_link_libraries(ralign PRIVATE
+  ralign::core ralign::io CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+
+install(TARGETS ralign RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The end-to-end tests run this binary: building them builds it too. The test
+# target is defined later (tests/), hence the deferred call at the end of the
+# top-level directory.
+function(ralign_e2e_tests_need_cli)
+  if(TARGET ralign_e2e_tests)
+    add_dependencies(ralign_e2e_tests ralign)
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL ralign_e2e_tests_need_cli)

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "ralign/coverage.hpp"
@@ -33,13 +34,34 @@ bool straight_boundary(const Mesh& mesh, const Topology& topo, int v, Vec2& dir)
   return true;
 }
 
+// Mean ratio per triangle; on a surface measured in 3-D, each triangle in
+// its own plane, negative when flipped against the reference normal.
 QualitySummary quality_of(const Workspace& ws) {
   std::vector<double> q(ws.mesh->triangles.size());
   for (size_t f = 0; f < q.size(); ++f) {
     const Triangle& t = ws.mesh->triangles[f];
-    q[f] = mean_ratio(ws.pos[t[0]], ws.pos[t[1]], ws.pos[t[2]]);
+    if (!ws.surface) {
+      q[f] = mean_ratio(ws.pos[t[0]], ws.pos[t[1]], ws.pos[t[2]]);
+      continue;
+    }
+    const Vec3 &a = ws.pos3[t[0]], &b = ws.pos3[t[1]], &c = ws.pos3[t[2]];
+    const double sign =
+        (b - a).cross(c - a).dot(ws.ref_surface->normal(static_cast<int>(f))) > 0 ? 1 : -1;
+    q[f] = sign * mean_ratio(a, b, c);
   }
   return summarize_quality(q);
+}
+
+// All curves of a document share one plane.
+CurvePlane common_plane(const std::vector<CurveSpec>& specs) {
+  if (specs.empty()) return {};
+  for (const CurveSpec& c : specs)
+    if (!(c.plane == specs.front().plane))
+      throw CurveError("curve '" + c.id + "' is drawn in another plane than curve '" +
+                       specs.front().id + "': the curves of a document share one plane");
+  if (!(specs.front().plane.normal.norm() > 0))
+    throw CurveError("curve '" + specs.front().id + "': the plane's normal is zero");
+  return specs.front().plane;
 }
 
 std::string describe_gaps(const std::vector<CurveReport>& reports) {
@@ -63,7 +85,8 @@ Aligner::Aligner(Mesh reference, AlignOptions options)
       topology_(build_topology(reference_)),
       options_(options),
       locator_(reference_) {
-  reference_inverted_ = count_inverted(reference_);
+  planar_ = is_planar(reference_);
+  reference_inverted_ = planar_ ? count_inverted(reference_) : 0;
   state_ = reference_state();
 }
 
@@ -73,6 +96,12 @@ AlignmentState Aligner::reference_state() const {
   const int nv = reference_.num_nodes();
   s.role.assign(nv, NodeRole::Free);
   s.place.assign(nv, {});
+  if (!planar_) {
+    const std::vector<char> feature = feature_nodes(reference_, topology_, options_.feature_angle);
+    for (int v = 0; v < nv; ++v)
+      if (feature[v] || topology_.is_boundary_node[v]) s.role[v] = NodeRole::Fixed;
+    return s;
+  }
   for (int v = 0; v < nv; ++v) {
     if (!topology_.is_boundary_node[v]) continue;
     Vec2 dir;
@@ -99,14 +128,45 @@ void Aligner::check_inside(const std::vector<Curve>& curves) const {
   }
 }
 
+bool Aligner::surface_mode(const CurvePlane& plane) const {
+  const Vec3 n = plane.normal.normalized();
+  return !planar_ || std::abs(n.x()) > 1e-12 || std::abs(n.y()) > 1e-12;
+}
+
+void Aligner::check_lift(const std::vector<Curve>& curves, const ReferenceSurface& surface) const {
+  for (const Curve& c : curves) {
+    for (int s = 0; s < c.num_segments(); ++s) {
+      for (int k = 0; k < 8; ++k) {
+        const Vec2 p = c.segments[s].eval(k / 8.0);
+        SurfacePoint hit;
+        const int hits = surface.lift(p, hit);
+        if (hits == 1) continue;
+        std::ostringstream m;
+        m << "curve '" << c.id << "' near (" << p.x() << ", " << p.y() << ") of its plane, segment "
+          << s << ": "
+          << (hits == 0 ? "leaves the surface (nothing to lift onto along the plane's normal)"
+                        : "the surface folds over the plane there (the lift is ambiguous)");
+        throw CurveError(m.str());
+      }
+    }
+  }
+}
+
 Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start) const {
   std::vector<Curve> curves = build_curves(specs);
-  check_inside(curves);
+  const CurvePlane plane = common_plane(specs);
+  std::unique_ptr<ReferenceSurface> surface;
+  if (surface_mode(plane)) {
+    surface = std::make_unique<ReferenceSurface>(reference_, topology_, PlaneFrame::from(plane));
+    check_lift(curves, *surface);
+  } else {
+    check_inside(curves);
+  }
   const bool warm = start == Start::Warm && state_.aligned;
-  Alignment a = solve_from(warm ? state_ : reference_state(), curves, warm);
+  Alignment a = solve_from(warm ? state_ : reference_state(), curves, warm, surface.get());
   if (warm && a.report.status != AlignStatus::Aligned) {
     const double warm_seconds = a.report.seconds;
-    Alignment cold = solve_from(reference_state(), std::move(curves), false);
+    Alignment cold = solve_from(reference_state(), std::move(curves), false, surface.get());
     cold.report.warm_start = true;
     cold.report.fell_back_to_cold = true;
     cold.report.seconds += warm_seconds;
@@ -117,13 +177,25 @@ Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start) const
   return a;
 }
 
-Alignment Aligner::solve_from(const AlignmentState& start, std::vector<Curve> curves,
-                              bool warm) const {
+Alignment Aligner::solve_from(const AlignmentState& start, std::vector<Curve> curves, bool warm,
+                              const ReferenceSurface* surface) const {
   const auto t0 = std::chrono::steady_clock::now();
   Workspace ws;
   init_workspace(ws, reference_, topology_, options_, start, std::move(curves));
+  if (surface) {
+    ws.surface = true;
+    ws.options.tolerance = options_.surface_tolerance;
+    ws.ref_surface = surface;
+    ws.pos3 = start.positions;
+    ws.face.resize(ws.num_nodes());
+    for (int v = 0; v < ws.num_nodes(); ++v) {
+      ws.face[v] = surface->face_of_node(v);
+      ws.pos[v] = surface->plane().to_plane(ws.pos3[v]);
+    }
+  }
   for (int v = 0; v < ws.num_nodes(); ++v)
-    if (ws.role[v] == NodeRole::Sliding) straight_boundary(reference_, topology_, v, ws.slide_dir[v]);
+    if (ws.role[v] == NodeRole::Sliding)
+      straight_boundary(reference_, topology_, v, ws.slide_dir[v]);
   Alignment out;
   AlignReport& r = out.report;
   r.quality_before = quality_of(ws);
@@ -138,7 +210,9 @@ Alignment Aligner::solve_from(const AlignmentState& start, std::vector<Curve> cu
   r.forced_projections = st.forced;
   r.curves = curve_reports(ws);
   r.quality_after = quality_of(ws);
-  for (int v = 0; v < ws.num_nodes(); ++v) r.nodes_moved += ws.pos[v] != start.positions[v].head<2>();
+  out.state = to_state(ws);
+  for (int v = 0; v < ws.num_nodes(); ++v)
+    r.nodes_moved += out.state.positions[v] != start.positions[v];
   if (r.quality_after.inverted > 0) {
     r.status = AlignStatus::Rejected;
     r.message = "no untangled mesh could be reached (" + std::to_string(r.quality_after.inverted) +
@@ -149,7 +223,6 @@ Alignment Aligner::solve_from(const AlignmentState& start, std::vector<Curve> cu
   } else {
     r.status = AlignStatus::Aligned;
   }
-  out.state = to_state(ws);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

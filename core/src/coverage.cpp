@@ -46,9 +46,11 @@ std::vector<std::vector<CurveEntry>> curve_orders(const Workspace& ws) {
   std::vector<std::vector<CurveEntry>> orders(ws.curves.size());
   for (int v = 0; v < ws.num_nodes(); ++v)
     if (ws.on_curve(v)) orders[ws.place[v].curve].push_back({v, curve_key(ws.place[v])});
-  for (const auto& [v, place] : ws.extra_places) orders[place.curve].push_back({v, curve_key(place)});
+  for (const auto& [v, place] : ws.extra_places)
+    orders[place.curve].push_back({v, curve_key(place)});
   for (auto& o : orders)
-    std::sort(o.begin(), o.end(), [](const CurveEntry& a, const CurveEntry& b) { return a.key < b.key; });
+    std::sort(o.begin(), o.end(),
+              [](const CurveEntry& a, const CurveEntry& b) { return a.key < b.key; });
   return orders;
 }
 
@@ -75,14 +77,17 @@ CurveReport curve_report(const Workspace& ws, int c, const std::vector<CurveEntr
       r.gaps.push_back(make_gap(curve, e[i].node, e[i + 1].node, e[i].key, e[i + 1].key));
   }
   if (curve.closed) {
-    const double len = curve.length() - key_arc(curve, e.back().key) + key_arc(curve, e.front().key);
+    const double len =
+        curve.length() - key_arc(curve, e.back().key) + key_arc(curve, e.front().key);
     if (e.size() > 1 && ws.topo->has_edge(e.back().node, e.front().node))
       covered += len;
     else
       r.gaps.push_back(make_gap(curve, e.back().node, e.front().node, e.back().key, e.front().key));
   } else {
-    if (e.front().key > 1e-12) r.gaps.push_back(make_gap(curve, -1, e.front().node, 0.0, e.front().key));
-    if (e.back().key < S - 1e-12) r.gaps.push_back(make_gap(curve, e.back().node, -1, e.back().key, S));
+    if (e.front().key > 1e-12)
+      r.gaps.push_back(make_gap(curve, -1, e.front().node, 0.0, e.front().key));
+    if (e.back().key < S - 1e-12)
+      r.gaps.push_back(make_gap(curve, e.back().node, -1, e.back().key, S));
   }
   r.coverage = r.length > 0 ? std::min(1.0, covered / r.length) : 0.0;
   if (r.gaps.empty()) r.coverage = 1.0;
@@ -92,7 +97,8 @@ CurveReport curve_report(const Workspace& ws, int c, const std::vector<CurveEntr
 std::vector<CurveReport> curve_reports(const Workspace& ws) {
   const auto orders = curve_orders(ws);
   std::vector<CurveReport> out;
-  for (size_t c = 0; c < ws.curves.size(); ++c) out.push_back(curve_report(ws, static_cast<int>(c), orders[c]));
+  for (size_t c = 0; c < ws.curves.size(); ++c)
+    out.push_back(curve_report(ws, static_cast<int>(c), orders[c]));
   return out;
 }
 
@@ -117,7 +123,8 @@ bool fully_covered(const Workspace& ws) {
     if (curve.closed && !ws.topo->has_edge(e.back().node, e.front().node)) return false;
     if (!curve.closed && (e.front().key > 1e-12 || e.back().key < curve.num_segments() - 1e-12))
       return false;
-    if (pinned_met(ws, static_cast<int>(c), e) < static_cast<int>(curve.pinned.size())) return false;
+    if (pinned_met(ws, static_cast<int>(c), e) < static_cast<int>(curve.pinned.size()))
+      return false;
   }
   return true;
 }

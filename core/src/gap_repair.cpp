@@ -72,8 +72,8 @@ bool targeted_projection(Workspace& ws, int c, int a, int b, const std::vector<i
     const auto [lo, hi] = slice(ws, c, a, b, i, n);
     const double eps = ws.options.epsilon * scale * sigma_scale(local, ws.pos[v]);
     CurveCandidate p;
-    if (!best_in_interval(ws, v, local, c, lo, hi, eps, p)) continue;
-    ws.pos[v] = p.x;
+    if (!over_plane(ws, v) || !best_in_interval(ws, v, local, c, lo, hi, eps, p)) continue;
+    if (!move_node(ws, v, p.x)) continue;
     ws.role[v] = NodeRole::OnCurve;
     ws.place[v] = {c, p.segment, p.t, -1};
     ws.eps_scale[v] = std::min(ws.eps_scale[v], scale);
@@ -90,8 +90,7 @@ void force_first(Workspace& ws, int c, int a, int b, const std::vector<int>& pat
   const int v = path.front();
   const auto [lo, hi] = slice(ws, c, a, b, 0, static_cast<int>(path.size()));
   const CurveCandidate p = forced_position(ws, v, c, lo, hi);
-  if (p.curve < 0) return;
-  ws.pos[v] = p.x;
+  if (p.curve < 0 || !over_plane(ws, v) || !move_node(ws, v, p.x)) return;
   ws.role[v] = NodeRole::Forced;
   ws.place[v] = {c, p.segment, p.t, -1};
   ws.eps_scale[v] = kMinEpsScale;  // once untangled it must not be extracted at once

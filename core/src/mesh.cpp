@@ -125,7 +125,8 @@ std::vector<std::array<int, 3>> triangle_neighbours(const Mesh& mesh) {
   for (int f = 0; f < mesh.num_triangles(); ++f) {
     const Triangle& t = mesh.triangles[f];
     for (int k = 0; k < 3; ++k) {
-      auto [it, inserted] = owners.emplace(edge_key(t[k], t[(k + 1) % 3]), std::array<int, 2>{f, -1});
+      auto [it, inserted] =
+          owners.emplace(edge_key(t[k], t[(k + 1) % 3]), std::array<int, 2>{f, -1});
       if (!inserted) it->second[1] = f;
     }
   }
@@ -180,6 +181,16 @@ int orient_consistently(Mesh& mesh) {
       }
     }
   }
+  // A closed surface projects to no net area: orient it by its volume instead.
+  std::vector<double> abs_area(area.size(), 0.0), volume(area.size(), 0.0);
+  for (int f = 0; f < mesh.num_triangles(); ++f) {
+    const Triangle& t = mesh.triangles[f];
+    const double v = mesh.nodes[t[0]].dot(mesh.nodes[t[1]].cross(mesh.nodes[t[2]]));
+    abs_area[component[f]] += std::abs(signed_area(mesh, f));
+    volume[component[f]] += flip[f] ? -v : v;
+  }
+  for (size_t c = 0; c < area.size(); ++c)
+    if (std::abs(area[c]) <= 1e-9 * abs_area[c]) area[c] = volume[c];
   int flipped = 0;
   for (int f = 0; f < mesh.num_triangles(); ++f) {
     const bool reverse = flip[f] != (area[component[f]] < 0.0);

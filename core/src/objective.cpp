@@ -6,41 +6,68 @@
 namespace ralign {
 namespace {
 
-// With W the equilateral Jacobian, |S|^2 = 4/3 (|e1|^2 + |e2|^2 - e1.e2) and
-// det S = 2/sqrt(3) det[e1 e2], e1 = a - x, e2 = b - x.
-const double kSigmaFactor = 2.0 / std::sqrt(3.0);
-const double kNormFactor = 4.0 / 3.0;
+double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
 
-double norm2(const Vec2& e1, const Vec2& e2) {
-  return kNormFactor * (e1.squaredNorm() + e2.squaredNorm() - e1.dot(e2));
+// The weighted Jacobian S = A W^-1 of triangle m with the free node at x,
+// A = [a - x, b - x], and the quantities the objective needs.
+struct Triangle2 {
+  Mat2 S;
+  double sigma;  // det S
+  double F;      // |S|^2
+};
+
+// det of L W^-1: sigma = det(A) * this.
+double sigma_factor(const LocalMesh& local, int m) {
+  const double w = equilateral_winv().determinant();
+  return local.metric.empty() ? w : w * local.metric[m].determinant();
 }
 
-double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
+Triangle2 weighted_jacobian(const LocalMesh& local, int m, const Vec2& x) {
+  Mat2 A;
+  A.col(0) = local.a[m] - x;
+  A.col(1) = local.b[m] - x;
+  Triangle2 t;
+  t.S = local.metric.empty() ? Mat2(A * equilateral_winv())
+                             : Mat2(local.metric[m] * A * equilateral_winv());
+  t.sigma = cross(A.col(0), A.col(1)) * sigma_factor(local, m);
+  t.F = t.S.squaredNorm();
+  return t;
+}
 
 }  // namespace
 
+const Mat2& equilateral_winv() {
+  static const Mat2 w = [] {
+    Mat2 W;
+    W << 1.0, 0.5, 0.0, std::sqrt(3.0) / 2.0;
+    return Mat2(W.inverse());
+  }();
+  return w;
+}
+
 double sigma(const Vec2& x, const Vec2& a, const Vec2& b) {
-  return kSigmaFactor * cross(a - x, b - x);
+  return cross(a - x, b - x) * equilateral_winv().determinant();
 }
 
 double min_sigma(const LocalMesh& local, const Vec2& x) {
   double s = std::numeric_limits<double>::infinity();
-  for (int m = 0; m < local.size(); ++m) s = std::min(s, sigma(x, local.a[m], local.b[m]));
+  for (int m = 0; m < local.size(); ++m)
+    s = std::min(s, cross(local.a[m] - x, local.b[m] - x) * sigma_factor(local, m));
   return s;
 }
 
 double sigma_scale(const LocalMesh& local, const Vec2& x) {
   if (local.size() == 0) return 1.0;
   double sum = 0;
-  for (int m = 0; m < local.size(); ++m) sum += 0.5 * norm2(local.a[m] - x, local.b[m] - x);
+  for (int m = 0; m < local.size(); ++m) sum += 0.5 * weighted_jacobian(local, m, x).F;
   return sum / local.size();
 }
 
 double min_quality(const LocalMesh& local, const Vec2& x) {
   double q = std::numeric_limits<double>::infinity();
   for (int m = 0; m < local.size(); ++m) {
-    const Vec2 e1 = local.a[m] - x, e2 = local.b[m] - x;
-    q = std::min(q, 2.0 * kSigmaFactor * cross(e1, e2) / norm2(e1, e2));
+    const Triangle2 t = weighted_jacobian(local, m, x);
+    q = std::min(q, 2.0 * t.sigma / t.F);
   }
   return q;
 }
@@ -58,10 +85,10 @@ double choose_delta(double sigma_min, double scale) {
 double objective_value(const LocalMesh& local, const Vec2& x, int n, double delta) {
   double phi = 0;
   for (int m = 0; m < local.size(); ++m) {
-    const Vec2 e1 = local.a[m] - x, e2 = local.b[m] - x;
-    const double h = h_sigma(kSigmaFactor * cross(e1, e2), delta);
+    const Triangle2 t = weighted_jacobian(local, m, x);
+    const double h = h_sigma(t.sigma, delta);
     if (h <= 0.0) return std::numeric_limits<double>::infinity();
-    const double f = norm2(e1, e2) / (2.0 * h);
+    const double f = t.F / (2.0 * h);
     phi += n == 1 ? f : std::pow(f, n);
   }
   return phi;
@@ -69,15 +96,18 @@ double objective_value(const LocalMesh& local, const Vec2& x, int n, double delt
 
 ObjectiveValue objective(const LocalMesh& local, const Vec2& x, int n, double delta) {
   ObjectiveValue out;
-  const Mat2 hess_F = 2.0 * kNormFactor * Mat2::Identity();
   for (int m = 0; m < local.size(); ++m) {
     const Vec2& a = local.a[m];
     const Vec2& b = local.b[m];
-    const Vec2 e1 = a - x, e2 = b - x;
-    const double s = kSigmaFactor * cross(e1, e2);
-    const Vec2 grad_s = kSigmaFactor * Vec2(a.y() - b.y(), b.x() - a.x());
-    const double F = norm2(e1, e2);
-    const Vec2 grad_F = kNormFactor * (2.0 * x - a - b);
+    const Triangle2 t = weighted_jacobian(local, m, x);
+    // S = S0 - (L x) w^T with w^T = (1, 1) W^-1, so grad |S|^2 = -2 L^T S w
+    // and its Hessian is 2 |w|^2 L^T L; sigma is linear in x.
+    const Vec2 w = equilateral_winv().transpose() * Vec2(1.0, 1.0);
+    const Mat2 L = local.metric.empty() ? Mat2(Mat2::Identity()) : local.metric[m];
+    const Vec2 grad_F = -2.0 * L.transpose() * (t.S * w);
+    const Mat2 hess_F = 2.0 * w.squaredNorm() * L.transpose() * L;
+    const Vec2 grad_s = sigma_factor(local, m) * Vec2(a.y() - b.y(), b.x() - a.x());
+    const double s = t.sigma, F = t.F;
     // h and its derivatives in sigma.
     double h = s, h1 = 1.0, h2 = 0.0;
     if (delta != 0.0) {
@@ -106,7 +136,8 @@ ObjectiveValue objective(const LocalMesh& local, const Vec2& x, int n, double de
       const double fn1 = std::pow(f, n - 1);
       out.value += fn1 * f;
       out.gradient += n * fn1 * grad_f;
-      out.hessian += n * (fn1 * hess_f + (n - 1) * std::pow(f, n - 2) * grad_f * grad_f.transpose());
+      out.hessian +=
+          n * (fn1 * hess_f + (n - 1) * std::pow(f, n - 2) * grad_f * grad_f.transpose());
     }
   }
   return out;

@@ -32,7 +32,9 @@ int pinned_at(const Workspace& ws, const Vec2& x) {
 }
 
 bool may_pin(const Workspace& ws, int v, int c) {
-  return ws.role[v] == NodeRole::Free || (ws.role[v] == NodeRole::OnCurve && ws.place[v].curve == c);
+  const bool role_ok =
+      ws.role[v] == NodeRole::Free || (ws.role[v] == NodeRole::OnCurve && ws.place[v].curve == c);
+  return role_ok && over_plane(ws, v);
 }
 
 // Best candidate by local quality at x; -1 when no candidate stays valid.
@@ -75,8 +77,7 @@ int pin_points(Workspace& ws) {
       int nearest = -1;
       int v = best_candidate(ws, x, c, nearest);
       if (v < 0) v = nearest;
-      if (v < 0) continue;
-      ws.pos[v] = x;
+      if (v < 0 || !move_node(ws, v, x)) continue;
       ws.role[v] = NodeRole::Pinned;
       ws.place[v] = place;
       activate_around(ws, v);

@@ -62,8 +62,10 @@ RunStats run_projecting_smoothing(Workspace& ws) {
     if (inverted == 0 && (covered || !best.covered)) take(ws, covered, best);
     if (covered && inverted == 0 && st.iterations_to_cover < 0) st.iterations_to_cover = it;
     if (std::getenv("RALIGN_TRACE"))
-      std::fprintf(stderr, "sweep %d: visited %d moved %d projected %d extracted %d covered %d inverted %d\n",
-                   it, ss.visited, ss.moved, ss.projected, ss.extracted, covered, inverted);
+      std::fprintf(
+          stderr,
+          "sweep %d: visited %d moved %d projected %d extracted %d covered %d inverted %d\n", it,
+          ss.visited, ss.moved, ss.projected, ss.extracted, covered, inverted);
     if (covered && inverted == 0 && !any_forced(ws) && !any_active(ws)) break;
     if (!covered) {
       pin_points(ws);

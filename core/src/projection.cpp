@@ -128,7 +128,8 @@ CurveCandidate forced_position(const Workspace& ws, int v, int c, double lo, dou
   for (const Piece& p : pieces) {
     const CubicSegment& seg = ws.curves[c].segments[p.segment];
     const int samples = sample_count(ws.curves[c], p.segment, p.t0, p.t1, ws.size[v]);
-    const SegmentMinimum m = minimize_on_segment(local, seg, p.t0, p.t1, ws.options.n, delta, samples);
+    const SegmentMinimum m =
+        minimize_on_segment(local, seg, p.t0, p.t1, ws.options.n, delta, samples);
     if (m.value < best.value || best.curve < 0) best = {c, p.segment, m.t, m.x, m.value};
   }
   return best;

@@ -67,6 +67,8 @@ QualitySummary summarize_quality(const std::vector<double>& q) {
   return s;
 }
 
-QualitySummary summarize_quality(const Mesh& mesh) { return summarize_quality(triangle_qualities(mesh)); }
+QualitySummary summarize_quality(const Mesh& mesh) {
+  return summarize_quality(triangle_qualities(mesh));
+}
 
 }  // namespace ralign

@@ -48,7 +48,24 @@ class Sweeper {
   void visit(int v) {
     ++stats_.visited;
     const Vec2 old = ws_.pos[v];
-    gather_local(ws_, v, local_);
+    const Vec3 old3 = ws_.surface ? ws_.pos3[v] : Vec3::Zero();
+    if (ws_.surface && !over_plane(ws_, v)) {
+      smooth_on_local_plane(v);  // away from the plane of the curves (ref. [1])
+    } else {
+      gather_local(ws_, v, local_);
+      move(v);
+    }
+    const double moved = ws_.surface ? (ws_.pos3[v] - old3).norm() : (ws_.pos[v] - old).norm();
+    if (moved > ws_.options.tolerance * ws_.size[v]) {
+      ++stats_.moved;
+      activate_around(ws_, v);
+    }
+  }
+
+  SweepStats stats() const { return stats_; }
+
+ private:
+  void move(int v) {
     switch (ws_.role[v]) {
       case NodeRole::OnCurve:
         slide(v);
@@ -67,20 +84,12 @@ class Sweeper {
       default:
         return;
     }
-    const double moved = (ws_.pos[v] - old).norm();
-    if (moved > ws_.options.tolerance * ws_.size[v]) {
-      ++stats_.moved;
-      activate_around(ws_, v);
-    }
   }
 
-  SweepStats stats() const { return stats_; }
-
- private:
   bool project(int v) {
     CurveCandidate best;
     if (!best_projection(ws_, v, local_, best, scratch_)) return false;
-    ws_.pos[v] = best.x;
+    if (!move_node(ws_, v, best.x)) return false;
     ws_.role[v] = NodeRole::OnCurve;
     ws_.place[v] = {best.curve, best.segment, best.t, -1};
     ++stats_.projected;
@@ -97,10 +106,8 @@ class Sweeper {
     if (best_slide(ws_, v, local_, lo, hi, best, scratch_)) {
       const double delta = 1e-2 * sigma_scale(local_, ws_.pos[v]);
       const double here = objective_value(local_, ws_.pos[v], ws_.options.n, delta);
-      if (best.value < here || !valid) {
-        ws_.pos[v] = best.x;
+      if ((best.value < here || !valid) && move_node(ws_, v, best.x))
         ws_.place[v] = {c, best.segment, best.t, -1};
-      }
       return;
     }
     // Section 4.3: extract nodes whose position is no longer admissible.
@@ -113,7 +120,20 @@ class Sweeper {
     }
   }
 
-  void smooth(int v) { ws_.pos[v] = minimize_free(local_, ws_.pos[v], settings_).x; }
+  void smooth(int v) { move_node(ws_, v, minimize_free(local_, ws_.pos[v], settings_).x); }
+
+  // Surface smoothing on the node's own plane, mapped back onto the
+  // reference surface by closest point.
+  void smooth_on_local_plane(int v) {
+    if (ws_.role[v] != NodeRole::Free) return;
+    const PlaneFrame frame = PlaneFrame::at(ws_.pos3[v], star_normal(ws_, v));
+    gather_local_in(ws_, v, frame, local_);
+    const Vec2 q = minimize_free(local_, Vec2::Zero(), settings_).x;
+    const SurfacePoint p = ws_.ref_surface->closest(frame.to_space(q), ws_.face[v]);
+    ws_.pos3[v] = p.x;
+    ws_.face[v] = p.face;
+    ws_.pos[v] = ws_.ref_surface->plane().to_plane(p.x);
+  }
 
   void slide_boundary(int v) {
     const Vec2 d = ws_.slide_dir[v];
@@ -125,7 +145,7 @@ class Sweeper {
       if (s < 0) lo = std::max(lo, 0.9 * s);
     }
     if (!std::isfinite(lo) || !std::isfinite(hi)) return;
-    ws_.pos[v] = minimize_on_line(local_, ws_.pos[v], d, lo, hi, settings_).x;
+    move_node(ws_, v, minimize_on_line(local_, ws_.pos[v], d, lo, hi, settings_).x);
   }
 
   Workspace& ws_;
@@ -157,7 +177,7 @@ std::vector<int> visit_order(const Workspace& ws) {
     if (!ws.active[v] || !ws.movable(v)) continue;
     if (ws.role[v] == NodeRole::OnCurve) {
       on.push_back(v);
-    } else if (ws.role[v] == NodeRole::Free && ws.hold[v] == 0) {
+    } else if (ws.role[v] == NodeRole::Free && ws.hold[v] == 0 && over_plane(ws, v)) {
       const double d = distance_to_curves(ws, v, scratch);
       if (std::isfinite(d))
         near.push_back({d / ws.size[v], v});
@@ -200,6 +220,14 @@ int release_forced(Workspace& ws) {
 
 int count_inverted(const Workspace& ws) {
   int n = 0;
+  if (ws.surface) {  // judged against the reference normals
+    for (int f = 0; f < ws.mesh->num_triangles(); ++f) {
+      const Triangle& t = ws.mesh->triangles[f];
+      const Vec3 c = (ws.pos3[t[1]] - ws.pos3[t[0]]).cross(ws.pos3[t[2]] - ws.pos3[t[0]]);
+      n += c.dot(ws.ref_surface->normal(f)) <= 0.0;
+    }
+    return n;
+  }
   for (const Triangle& t : ws.mesh->triangles) {
     const Vec2 e1 = ws.pos[t[1]] - ws.pos[t[0]], e2 = ws.pos[t[2]] - ws.pos[t[0]];
     n += e1.x() * e2.y() - e1.y() * e2.x() <= 0.0;

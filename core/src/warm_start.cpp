@@ -82,9 +82,8 @@ void spread(Workspace& ws, const std::vector<int>& free_band, const std::vector<
     }
     for (int v : free_band) disp[v] = next[v];
   }
-  for (int v : free_band) ws.pos[v] += disp[v];
+  for (int v : free_band) move_node(ws, v, ws.pos[v] + disp[v]);
 }
-
 
 // "Where that stays admissible": a carried node whose local mesh is not
 // valid at its new place goes back to its reference position, free; a
@@ -98,7 +97,7 @@ void drop_inadmissible(Workspace& ws, const std::vector<int>& carried) {
       gather_local(ws, v, local);
       if (min_sigma(local, ws.pos[v]) > 0.25 * ws.options.epsilon * sigma_scale(local, ws.pos[v]))
         continue;
-      ws.pos[v] = ws.mesh->nodes[v].head<2>();
+      reset_node(ws, v);
       ws.role[v] = NodeRole::Free;
       ws.place[v] = {};
       changed = true;
@@ -133,12 +132,16 @@ int carry_to_moved_curves(Workspace& ws, const std::vector<Curve>& old_curves) {
       carry_place(old_curves[ws.place[v].curve], nc, it->second, ws.place[v]);
       ws.role[v] = ws.place[v].point >= 0 ? NodeRole::Pinned : NodeRole::OnCurve;
       const Vec2 to = place_point(nc, ws.place[v]);
-      if ((to - ws.mesh->nodes[v].head<2>()).norm() <= kSlip * ws.size[v]) {
-        disp[v] = to - ws.pos[v];
-        max_move = std::max(max_move, disp[v].norm() / ws.size[v]);
-        ws.pos[v] = to;
-        carried.push_back(v);
-        continue;
+      const Vec2 ref = ws.surface ? ws.ref_surface->plane().to_plane(ws.mesh->nodes[v])
+                                  : Vec2(ws.mesh->nodes[v].head<2>());
+      if ((to - ref).norm() <= kSlip * ws.size[v]) {
+        const Vec2 from = ws.pos[v];
+        if (move_node(ws, v, to)) {
+          disp[v] = to - from;
+          max_move = std::max(max_move, disp[v].norm() / ws.size[v]);
+          carried.push_back(v);
+          continue;
+        }
       }
     }
     ws.role[v] = NodeRole::Free;  // removed curve, or slipped
@@ -157,7 +160,7 @@ int carry_to_moved_curves(Workspace& ws, const std::vector<Curve>& old_curves) {
   std::vector<int> depth;
   std::vector<int> reset = free_rings(ws, released, kResetRings, depth);
   reset.insert(reset.end(), released.begin(), released.end());
-  for (int v : reset) ws.pos[v] = ws.mesh->nodes[v].head<2>();
+  for (int v : reset) reset_node(ws, v);
   drop_inadmissible(ws, carried);
   // The carried nodes' motion is spread over a band that grows with it.
   const int rings = std::clamp(static_cast<int>(std::ceil(2.0 * max_move)) + 2, 2, 12);

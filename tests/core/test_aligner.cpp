@@ -15,7 +15,8 @@ CurveSpec circle(const std::string& id, Vec2 centre, double r, int n) {
   c.id = id;
   c.closed = true;
   for (int k = 0; k < n; ++k)
-    c.points.emplace_back(centre.x() + r * std::cos(2 * M_PI * k / n), centre.y() + r * std::sin(2 * M_PI * k / n));
+    c.points.emplace_back(centre.x() + r * std::cos(2 * M_PI * k / n),
+                          centre.y() + r * std::sin(2 * M_PI * k / n));
   return c;
 }
 

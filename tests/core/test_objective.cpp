@@ -30,9 +30,11 @@ void check_derivatives(const LocalMesh& m, const Vec2& x, int n, double delta) {
   for (int i = 0; i < 2; ++i) {
     Vec2 e = Vec2::Zero();
     e[i] = h;
-    const double fd = (objective_value(m, x + e, n, delta) - objective_value(m, x - e, n, delta)) / (2 * h);
+    const double fd =
+        (objective_value(m, x + e, n, delta) - objective_value(m, x - e, n, delta)) / (2 * h);
     EXPECT_NEAR(v.gradient[i], fd, 1e-6 * (1 + std::abs(fd))) << "gradient " << i;
-    const Vec2 gd = (objective(m, x + e, n, delta).gradient - objective(m, x - e, n, delta).gradient) / (2 * h);
+    const Vec2 gd =
+        (objective(m, x + e, n, delta).gradient - objective(m, x - e, n, delta).gradient) / (2 * h);
     for (int j = 0; j < 2; ++j)
       EXPECT_NEAR(v.hessian(j, i), gd[j], 1e-5 * (1 + std::abs(gd[j]))) << "hessian " << j << i;
   }
@@ -54,7 +56,7 @@ TEST(Objective, SigmaOfEquilateralEqualsItsScale) {
 TEST(Objective, HSigmaMatchesEq2) {
   EXPECT_DOUBLE_EQ(h_sigma(0.3, 0.0), 0.3);
   EXPECT_NEAR(h_sigma(0.0, 0.1), 0.1, 1e-15);  // delta = h(0)
-  EXPECT_GT(h_sigma(-1.0, 0.1), 0.0);           // positive everywhere
+  EXPECT_GT(h_sigma(-1.0, 0.1), 0.0);          // positive everywhere
   EXPECT_LT(h_sigma(-1.0, 0.1), h_sigma(-0.5, 0.1));
 }
 

@@ -102,11 +102,31 @@ TEST(CurveJson, ToJsonRoundTripsEveryBit) {
                       {{0.1, 1.0 / 3.0}, {-0.0, 1e-300}, {M_PI, -2.5e-310}, {12345.678, 0.7}},
                       true,
                       {2},
-                      {0, 3}});
-  d.curves.push_back({"flap \"2\"", {{0, 0}, {1, 1}}, false, {}, {}});
+                      {0, 3},
+                      {}});
+  d.curves.push_back(
+      {"flap \"2\"", {{0, 0}, {1, 1}}, false, {}, {}, {Vec3(0, 0, -1), Vec3(0, 1, 1)}});
   const std::string text = to_json(d);
   EXPECT_EQ(text.find('\n'), std::string::npos) << "one line, fit for .jsonl";
-  expect_same(d, parse_curve_document(text, "rt.json"));
+  const CurveDocument back = parse_curve_document(text, "rt.json");
+  expect_same(d, back);
+  EXPECT_TRUE(back.curves[0].plane == CurvePlane{});
+  EXPECT_TRUE(back.curves[1].plane == d.curves[1].plane);
+}
+
+TEST(CurveJson, PlaneOfTheDocumentAppliesToItsCurves) {
+  const CurveDocument d = parse_curve_document(
+      R"({"plane": {"origin": [0, 0, -1], "normal": [0, 0, 2]},
+          "curves": [{"id": "a", "points": [[0, 0], [1, 0]]},
+                     {"id": "b", "points": [[0, 0], [1, 0]], "plane": {"normal": [1, 0, 0]}}]})",
+      "p.json");
+  EXPECT_EQ(d.curves[0].plane.origin, Vec3(0, 0, -1));
+  EXPECT_EQ(d.curves[0].plane.normal, Vec3(0, 0, 2));
+  EXPECT_EQ(d.curves[1].plane.normal, Vec3(1, 0, 0));
+  EXPECT_THROW(parse_curve_document(R"({"plane": {"normal": [0, 0, 0]}, "curves": []})", "z.json"),
+               CurveError);
+  EXPECT_THROW(parse_curve_document(R"({"plane": {"origin": [0, 0]}, "curves": []})", "o.json"),
+               CurveError);
 }
 
 // --- accepted variants ---

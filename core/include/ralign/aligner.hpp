@@ -15,6 +15,7 @@
 #include "ralign/options.hpp"
 #include "ralign/point_location.hpp"
 #include "ralign/report.hpp"
+#include "ralign/surface.hpp"
 #include "ralign/topology.hpp"
 
 namespace ralign {
@@ -56,7 +57,12 @@ class Aligner {
   AlignmentState reference_state() const;
   // Throws CurveError when a curve leaves the mesh.
   void check_inside(const std::vector<Curve>& curves) const;
-  Alignment solve_from(const AlignmentState& start, std::vector<Curve> curves, bool warm) const;
+  // Surfaces: every curve must lift onto the surface exactly once.
+  void check_lift(const std::vector<Curve>& curves, const ReferenceSurface& surface) const;
+  // True when the mesh is not in the plane z = 0 or the curves' plane is tilted.
+  bool surface_mode(const CurvePlane& plane) const;
+  Alignment solve_from(const AlignmentState& start, std::vector<Curve> curves, bool warm,
+                       const ReferenceSurface* surface) const;
 
   Mesh reference_;
   Topology topology_;
@@ -64,6 +70,7 @@ class Aligner {
   AlignmentState state_;
   TriangleLocator locator_;
   int reference_inverted_ = 0;
+  bool planar_ = true;
 };
 
 }  // namespace ralign

@@ -28,14 +28,14 @@ struct CurvePlace {
 };
 
 struct AlignmentState {
-  std::vector<Vec3> positions;     // #V current node positions
-  std::vector<NodeRole> role;      // #V
-  std::vector<CurvePlace> place;   // #V, meaningful for OnCurve / Pinned / Forced
+  std::vector<Vec3> positions;    // #V current node positions
+  std::vector<NodeRole> role;     // #V
+  std::vector<CurvePlace> place;  // #V, meaningful for OnCurve / Pinned / Forced
   // Further curve memberships of pinned nodes shared by several curves (a
   // point where curves meet): node and place.
   std::vector<std::pair<int, CurvePlace>> extra_places;
-  std::vector<Curve> curves;       // the curves this state is aligned to
-  bool aligned = false;            // positions come from an alignment (else: the reference)
+  std::vector<Curve> curves;  // the curves this state is aligned to
+  bool aligned = false;       // positions come from an alignment (else: the reference)
 };
 
 }  // namespace ralign

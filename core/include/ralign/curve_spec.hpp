@@ -9,18 +9,27 @@
 
 namespace ralign {
 
+// The plane P a curve is drawn in (section 2): C(u) is Q(u) lifted from P
+// onto the surface along P's normal. Default: z = 0 with normal +z.
+struct CurvePlane {
+  Vec3 origin{0, 0, 0};
+  Vec3 normal{0, 0, 1};
+  bool operator==(const CurvePlane& o) const { return origin == o.origin && normal == o.normal; }
+};
+
 struct CurveSpec {
   std::string id;            // unique within a document
   std::vector<Vec2> points;  // interpolating points, at least 2
   bool closed = false;
   std::vector<int> corners;     // the spline is broken at these point indices
   std::vector<int> prescribed;  // a mesh node must sit exactly on these points
+  CurvePlane plane;             // the plane the points are given in
 };
 
 struct CurveDocument {
-  std::vector<CurveSpec> curves;
-  long step = 0;    // streams only
-  double time = 0;  // streams only
+  std::vector<CurveSpec> curves;  // each with the document's plane unless it names its own
+  long step = 0;                  // streams only
+  double time = 0;                // streams only
 };
 
 // Validates a document: every curve has >= 2 points (>= 3 if closed), finite

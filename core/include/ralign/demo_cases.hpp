@@ -25,4 +25,17 @@ Mesh naca0012_grid();
 // with both edges prescribed (naca0012_smooth_aoaN.json).
 CurveSpec naca0012_curve(double angle_of_attack_degrees, bool sharp);
 
+// Surface demos (section 4.4 and the paper's orographic application).
+// A terrain: the height field z = terrain_height(x, y) with two hills over
+// [0, 1]^2, n by n squares (n = 59: 6,962 triangles).
+double terrain_height(double x, double y);
+Mesh terrain_mesh(int n = 59);
+// Contour-like curves in the plane z = 0: a closed curve around the first
+// hill, an open one across the valley, a closed one with three corners.
+std::vector<CurveSpec> terrain_curves();
+// The unit sphere (an icosahedron subdivided `levels` times).
+Mesh sphere_mesh(int levels = 4);
+// A closed curve in the plane z = 0 of radius r, lifted onto the upper half.
+CurveSpec sphere_cap_curve(double r = 0.5, int points = 24);
+
 }  // namespace ralign

@@ -9,15 +9,15 @@
 namespace ralign {
 
 struct MoveResult {
-  Vec2 x;           // the new position (x0 when nothing better was found)
-  double value;     // objective there
+  Vec2 x;        // the new position (x0 when nothing better was found)
+  double value;  // objective there
   int iterations;
-  bool untangled;   // the local mesh was tangled at x0 and is valid at x
+  bool untangled;  // the local mesh was tangled at x0 and is valid at x
 };
 
 struct MoveSettings {
   int n = 1;
-  int max_iterations = 3;  // a sweep revisits the node, so a few Newton steps suffice
+  int max_iterations = 3;        // a sweep revisits the node, so a few Newton steps suffice
   double step_tolerance = 1e-6;  // relative to the local size
 };
 

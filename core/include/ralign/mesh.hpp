@@ -14,8 +14,8 @@ namespace ralign {
 using Triangle = std::array<int, 3>;
 
 struct Mesh {
-  std::vector<Vec3> nodes;           // #V positions
-  std::vector<Triangle> triangles;   // #F index triples into nodes
+  std::vector<Vec3> nodes;          // #V positions
+  std::vector<Triangle> triangles;  // #F index triples into nodes
 
   int num_nodes() const { return static_cast<int>(nodes.size()); }
   int num_triangles() const { return static_cast<int>(triangles.size()); }

@@ -4,11 +4,15 @@
 namespace ralign {
 
 struct AlignOptions {
-  int n = 1;                    // exponent of |K'_eta|_n, eq. (1)/(3): 1 or 2
-  double epsilon = 0.3;         // admissibility: sigma_m > epsilon * sigma_ref of the local mesh (section 4.2)
+  int n = 1;  // exponent of |K'_eta|_n, eq. (1)/(3): 1 or 2
+  double epsilon =
+      0.3;  // admissibility: sigma_m > epsilon * sigma_ref of the local mesh (section 4.2)
   int max_iterations = 30;      // projecting/smoothing sweeps
   bool slide_boundary = false;  // let boundary nodes slide along straight boundary edges
-  double tolerance = 3e-2;      // a node that moves less than tolerance * local size does not wake its neighbours
+  double feature_angle = 40.0;  // surfaces: nodes on edges sharper than this (degrees) stay fixed
+  double surface_tolerance = 3e-3;  // the same on surfaces, where the whole mesh is smoothed
+  double tolerance =
+      3e-2;  // a node that moves less than tolerance * local size does not wake its neighbours
 };
 
 }  // namespace ralign

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "ralign/box_grid.hpp"
 #include "ralign/mesh.hpp"
 
 namespace ralign {
@@ -17,10 +18,7 @@ class TriangleLocator {
   int locate(const Mesh& mesh, const Vec2& p) const;
 
  private:
-  Box2 extent_;
-  double cell_ = 1.0;
-  int nx_ = 0, ny_ = 0;
-  std::vector<int> offset_, items_;
+  BoxGrid grid_;
 };
 
 }  // namespace ralign

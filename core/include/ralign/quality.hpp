@@ -27,7 +27,8 @@ struct QualitySummary {
   int count = 0;
   int inverted = 0;  // q <= 0
   double min = 0, mean = 0, max = 0;
-  std::array<int, 10> histogram{};  // counts of q in [0,0.1), ..., [0.9,1.0]; inverted ones not counted
+  std::array<int, 10>
+      histogram{};  // counts of q in [0,0.1), ..., [0.9,1.0]; inverted ones not counted
 };
 
 QualitySummary summarize_quality(const std::vector<double>& q);

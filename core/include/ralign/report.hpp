@@ -19,12 +19,12 @@ struct CurveGap {
 struct CurveReport {
   std::string id;
   double length = 0;
-  double coverage = 0;      // fraction of the arc length interpolated by mesh edges
+  double coverage = 0;  // fraction of the arc length interpolated by mesh edges
   int nodes_on_curve = 0;
-  int pinned_total = 0;     // ends, corners and prescribed points that must be nodes
+  int pinned_total = 0;  // ends, corners and prescribed points that must be nodes
   int pinned_met = 0;
   std::vector<CurveGap> gaps;
-  std::vector<int> nodes;   // on-curve nodes in curve order
+  std::vector<int> nodes;  // on-curve nodes in curve order
 };
 
 enum class AlignStatus {
@@ -37,15 +37,15 @@ const char* to_string(AlignStatus s);
 
 struct AlignReport {
   AlignStatus status = AlignStatus::Rejected;
-  std::string message;               // why, when not Aligned
+  std::string message;  // why, when not Aligned
   std::vector<CurveReport> curves;
   QualitySummary quality_before, quality_after;
-  int iterations = 0;                // projecting/smoothing sweeps
-  int nodes_moved = 0;               // nodes whose position changed in this call
+  int iterations = 0;   // projecting/smoothing sweeps
+  int nodes_moved = 0;  // nodes whose position changed in this call
   int forced_projections = 0;
   bool warm_start = false;
   bool fell_back_to_cold = false;
-  double seconds = 0;                // compute time
+  double seconds = 0;  // compute time
 };
 
 }  // namespace ralign

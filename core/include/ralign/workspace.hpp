@@ -10,6 +10,7 @@
 #include "ralign/objective.hpp"
 #include "ralign/options.hpp"
 #include "ralign/segment_index.hpp"
+#include "ralign/surface.hpp"
 #include "ralign/topology.hpp"
 
 namespace ralign {
@@ -19,18 +20,25 @@ struct Workspace {
   const Topology* topo = nullptr;
   AlignOptions options;
 
-  std::vector<Vec2> pos;         // #V current positions in the plane
-  std::vector<NodeRole> role;    // #V
-  std::vector<CurvePlace> place; // #V
+  std::vector<Vec2> pos;          // #V current positions in the plane
+  std::vector<NodeRole> role;     // #V
+  std::vector<CurvePlace> place;  // #V
   std::vector<std::pair<int, CurvePlace>> extra_places;
   std::vector<Curve> curves;
   SegmentIndex index;
 
-  std::vector<double> eps_scale;    // #V: relaxation of epsilon near a gap (section 4.3)
-  std::vector<int> hold;            // #V: sweeps a node stays off the curves after extraction
-  std::vector<char> active;         // #V: to visit in the next sweep
-  std::vector<Vec2> slide_dir;      // #V: unit direction of a Sliding boundary node
-  std::vector<double> size;         // #V: local edge length in the reference mesh
+  std::vector<double> eps_scale;  // #V: relaxation of epsilon near a gap (section 4.3)
+  std::vector<int> hold;          // #V: sweeps a node stays off the curves after extraction
+  std::vector<char> active;       // #V: to visit in the next sweep
+  std::vector<Vec2> slide_dir;    // #V: unit direction of a Sliding boundary node
+  std::vector<double> size;       // #V: local edge length in the reference mesh
+
+  // Surface mode (a mesh off the plane z = 0): nodes live on the reference
+  // surface at pos3; pos holds their coordinates in the curves' plane P.
+  bool surface = false;
+  const ReferenceSurface* ref_surface = nullptr;
+  std::vector<Vec3> pos3;  // #V
+  std::vector<int> face;   // #V: reference face each node lies on
 
   int num_nodes() const { return static_cast<int>(pos.size()); }
   bool movable(int v) const {
@@ -50,8 +58,21 @@ void init_workspace(Workspace& ws, const Mesh& mesh, const Topology& topo,
 // Writes ws back into a state.
 AlignmentState to_state(const Workspace& ws);
 
-// The local mesh N(q) of node v at the current positions.
+// The local mesh N(q) of node v at the current positions, in the plane P
+// (on a surface with the ideal triangles of section 4.4).
 void gather_local(const Workspace& ws, int v, LocalMesh& out);
+// The same in an arbitrary plane frame, with q's coordinates relative to it.
+void gather_local_in(const Workspace& ws, int v, const PlaneFrame& frame, LocalMesh& out);
+// On a surface: whether the star of v faces the plane P, so that it can be
+// optimised in P and meet the curves there. Always true in the plane.
+bool over_plane(const Workspace& ws, int v);
+// Moves node v to the plane point x (lifted onto the surface in surface
+// mode). False, and nothing changed, when the lift is missing or ambiguous.
+bool move_node(Workspace& ws, int v, const Vec2& x);
+// Puts node v back at its reference position.
+void reset_node(Workspace& ws, int v);
+// Unit normal of the star of v (area-weighted, current positions).
+Vec3 star_normal(const Workspace& ws, int v);
 // R_q: the bounding box of the local mesh of node v.
 Box2 local_box(const Workspace& ws, int v);
 // Marks v and its neighbours active.

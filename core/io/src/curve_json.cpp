@@ -76,7 +76,27 @@ std::vector<int> parse_indices(const json& curve, const char* key, const std::st
   return result;
 }
 
-CurveSpec parse_curve(const json& curve, std::size_t index, const std::string& source) {
+Vec3 parse_vec3(const json& j, const std::string& where, const char* name) {
+  if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() || !j[2].is_number())
+    fail(where, std::string("plane ") + name + " is not 3 numbers");
+  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
+}
+
+// "plane": {"origin": [x, y, z], "normal": [nx, ny, nz]}; both optional.
+CurvePlane parse_plane(const json& owner, const std::string& where, const CurvePlane& fallback) {
+  auto p = owner.find("plane");
+  if (p == owner.end()) return fallback;
+  if (!p->is_object()) fail(where, "plane is not an object with origin and normal");
+  CurvePlane plane;
+  if (auto o = p->find("origin"); o != p->end()) plane.origin = parse_vec3(*o, where, "origin");
+  if (auto n = p->find("normal"); n != p->end()) plane.normal = parse_vec3(*n, where, "normal");
+  if (!plane.origin.allFinite() || !plane.normal.allFinite() || plane.normal.norm() == 0)
+    fail(where, "plane normal is zero or not finite");
+  return plane;
+}
+
+CurveSpec parse_curve(const json& curve, std::size_t index, const std::string& source,
+                      const CurvePlane& doc_plane) {
   if (!curve.is_object()) fail(source, "curve " + std::to_string(index) + " is not an object");
   const std::string where = source + ": " + curve_name(curve, index);
   CurveSpec spec;
@@ -91,6 +111,7 @@ CurveSpec parse_curve(const json& curve, std::size_t index, const std::string& s
   }
   spec.corners = parse_indices(curve, "corners", where);
   spec.prescribed = parse_indices(curve, "prescribed", where);
+  spec.plane = parse_plane(curve, where, doc_plane);
   return spec;
 }
 
@@ -100,8 +121,9 @@ CurveDocument parse_document(const json& j, const std::string& source) {
   if (curves == j.end()) fail(source, "missing \"curves\"");
   if (!curves->is_array()) fail(source, "\"curves\" is not an array");
   CurveDocument doc;
+  const CurvePlane plane = parse_plane(j, source, CurvePlane{});
   for (std::size_t i = 0; i < curves->size(); ++i)
-    doc.curves.push_back(parse_curve((*curves)[i], i, source));
+    doc.curves.push_back(parse_curve((*curves)[i], i, source, plane));
   if (auto step = j.find("step"); step != j.end()) {
     if (!step->is_number_integer() || !fits(*step, LONG_MIN, LONG_MAX))
       fail(source, "step is not an integer");
@@ -111,7 +133,7 @@ CurveDocument parse_document(const json& j, const std::string& source) {
     if (!time->is_number()) fail(source, "time is not a number");
     doc.time = time->get<double>();
   }
-  return doc;  // "plane" and other unknown keys: ignored
+  return doc;  // unknown keys: ignored
 }
 
 // nlohmann's what() starts with "[json.exception.parse_error.101] ": noise for a user.
@@ -175,11 +197,16 @@ std::string to_json(const CurveDocument& doc) {
   for (const CurveSpec& c : doc.curves) {
     nlohmann::ordered_json points = nlohmann::ordered_json::array();
     for (const Vec2& p : c.points) points.push_back({p.x(), p.y()});
-    curves.push_back({{"id", c.id},
-                      {"points", points},
-                      {"closed", c.closed},
-                      {"corners", c.corners},
-                      {"prescribed", c.prescribed}});
+    nlohmann::ordered_json curve = {{"id", c.id},
+                                    {"points", points},
+                                    {"closed", c.closed},
+                                    {"corners", c.corners},
+                                    {"prescribed", c.prescribed}};
+    if (!(c.plane == CurvePlane{})) {
+      const Vec3 &o = c.plane.origin, &n = c.plane.normal;
+      curve["plane"] = {{"origin", {o.x(), o.y(), o.z()}}, {"normal", {n.x(), n.y(), n.z()}}};
+    }
+    curves.push_back(curve);
   }
   nlohmann::ordered_json j = {{"curves", curves}, {"step", doc.step}, {"time", doc.time}};
   return j.dump();

@@ -1,0 +1,37 @@
+// The three subcommands of `ralign`. Each returns the process exit code:
+//   0  done (align: every curve aligned)
+//   1  align: not aligned (incomplete: the valid mesh is still written;
+//      rejected: no untangled mesh reached, no mesh written)
+//   2  bad input: ralign::InputError (mesh, curve document, file names)
+//   3  other failure (e.g. an output file cannot be written)
+// Bad input is thrown as ralign::InputError; main() turns it into exit 2.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ralign/options.hpp"
+
+namespace ralign::cli {
+
+struct AlignArgs {
+  std::string mesh, curves, out;
+  std::string report, picture;  // empty: not written
+  std::vector<double> zoom;     // empty, or x0 y0 x1 y1 of a zoomed panel in the picture
+  AlignOptions options;
+};
+
+struct QualityArgs {
+  std::string mesh;
+  bool json = false;
+};
+
+struct DemoArgs {
+  std::string out_dir = "ralign-demo";
+};
+
+int run_align(const AlignArgs& args);
+int run_quality(const QualityArgs& args);
+int run_demo(const DemoArgs& args);
+
+}  // namespace ralign::cli

@@ -1,0 +1,105 @@
+// ralign: align a plane triangle mesh with interior curves (projecting/
+// smoothing). This file only wires the command line; the subcommands live in
+// align_command.cpp, quality_command.cpp and demo_command.cpp.
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "commands.hpp"
+#include "ralign/errors.hpp"
+
+namespace {
+
+constexpr int kBadInput = 2, kFailure = 3;
+
+void add_align(CLI::App& app, ralign::cli::AlignArgs& a) {
+  CLI::App* cmd = app.add_subcommand("align", "Align a mesh with the curves of a curve document");
+  cmd->add_option("--mesh", a.mesh, "Input mesh (.msh, .vtk, .vtu, .obj, .off)")->required();
+  cmd->add_option("--curves", a.curves, "Curve document (JSON)")->required();
+  cmd->add_option("--out", a.out,
+                  "Aligned mesh, format by extension (.vtu, .vtk, .msh, .obj, .off)")
+      ->required();
+  cmd->add_option("--report", a.report, "JSON report of the alignment");
+  cmd->add_option("--picture", a.picture, "SVG picture of the aligned mesh");
+  cmd->add_option("--zoom", a.zoom, "Zoom box of the picture: X0 Y0 X1 Y1")->expected(4);
+  cmd->add_option("--max-iterations", a.options.max_iterations, "Projecting/smoothing sweeps")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmd->add_option("--epsilon", a.options.epsilon,
+                  "Admissibility threshold: sigma > epsilon * sigma_ref (section 4.2)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--n", a.options.n, "Exponent n of the objective's norm, eq. (1)")
+      ->check(CLI::IsMember({1, 2}))
+      ->capture_default_str();
+  cmd->add_flag("--slide-boundary", a.options.slide_boundary,
+                "Let boundary nodes slide along straight boundary edges");
+}
+
+void add_quality(CLI::App& app, ralign::cli::QualityArgs& a) {
+  CLI::App* cmd = app.add_subcommand("quality", "Quality summary of a mesh file");
+  cmd->add_option("mesh", a.mesh, "Mesh file")->required();
+  cmd->add_flag("--json", a.json, "Print JSON instead of text");
+}
+
+void add_demo(CLI::App& app, ralign::cli::DemoArgs& a) {
+  CLI::App* cmd =
+      app.add_subcommand("demo", "The paper's NACA0012 case at 0 and 30 degrees, in memory");
+  cmd->add_option("--out-dir", a.out_dir, "Output folder")->capture_default_str();
+}
+
+void set_up_logging(const std::string& level) {
+  auto logger = spdlog::stderr_color_mt("ralign");
+  spdlog::set_default_logger(logger);
+  spdlog::set_pattern("[%l] %v");
+  spdlog::set_level(spdlog::level::from_str(level));
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"ralign: align a plane triangle mesh with interior curves"};
+  app.require_subcommand(1);
+  app.fallthrough();
+  std::string log_level = "info";
+  app.add_option("--log-level", log_level, "Log level on stderr")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
+      ->capture_default_str();
+  ralign::cli::AlignArgs align_args;
+  ralign::cli::QualityArgs quality_args;
+  ralign::cli::DemoArgs demo_args;
+  add_align(app, align_args);
+  add_quality(app, quality_args);
+  add_demo(app, demo_args);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);  // prints help or the usage error
+    return code == 0 ? 0 : kBadInput;
+  }
+  set_up_logging(log_level);
+  try {
+    if (app.got_subcommand("align")) return ralign::cli::run_align(align_args);
+    if (app.got_subcommand("quality")) return ralign::cli::run_quality(quality_args);
+    return ralign::cli::run_demo(demo_args);
+  } catch (const ralign::InputError& e) {
+    std::cerr << "ralign: error: " << e.what() << '\n';
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "ralign: failed: " << e.what() << '\n';
+    return kFailure;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {  // e.g. the logger cannot be set up
+    std::cerr << "ralign: failed: " << e.what() << '\n';
+    return kFailure;
+  }
+}

@@ -1,0 +1,71 @@
+#include "report_json.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+namespace ralign::cli {
+namespace {
+
+nlohmann::json point_json(const Vec2& p) { return nlohmann::json::array({p.x(), p.y()}); }
+
+nlohmann::json gap_json(const CurveGap& g) {
+  return {{"arc_from", g.arc_from},           {"arc_to", g.arc_to},
+          {"from", point_json(g.from_point)}, {"to", point_json(g.to_point)},
+          {"from_node", g.from_node},         {"to_node", g.to_node}};
+}
+
+}  // namespace
+
+nlohmann::json quality_json(const QualitySummary& q) {
+  return {{"count", q.count}, {"inverted", q.inverted}, {"min", q.min},
+          {"mean", q.mean},   {"max", q.max},           {"histogram", q.histogram}};
+}
+
+nlohmann::json curve_json(const CurveReport& c) {
+  nlohmann::json gaps = nlohmann::json::array();
+  for (const CurveGap& g : c.gaps) gaps.push_back(gap_json(g));
+  return {{"id", c.id},
+          {"length", c.length},
+          {"coverage", c.coverage},
+          {"nodes_on_curve", c.nodes_on_curve},
+          {"pinned_met", c.pinned_met},
+          {"pinned_total", c.pinned_total},
+          {"gaps", gaps},
+          {"nodes", c.nodes}};
+}
+
+nlohmann::json report_json(const AlignReport& r) {
+  nlohmann::json curves = nlohmann::json::array();
+  for (const CurveReport& c : r.curves) curves.push_back(curve_json(c));
+  return {{"status", to_string(r.status)},
+          {"message", r.message},
+          {"curves", curves},
+          {"quality_before", quality_json(r.quality_before)},
+          {"quality_after", quality_json(r.quality_after)},
+          {"iterations", r.iterations},
+          {"forced_projections", r.forced_projections},
+          {"nodes_moved", r.nodes_moved},
+          {"warm_start", r.warm_start},
+          {"fell_back_to_cold", r.fell_back_to_cold},
+          {"seconds", r.seconds}};
+}
+
+nlohmann::json options_json(const AlignOptions& o) {
+  return {{"n", o.n},
+          {"epsilon", o.epsilon},
+          {"max_iterations", o.max_iterations},
+          {"slide_boundary", o.slide_boundary},
+          {"tolerance", o.tolerance}};
+}
+
+void write_json_file(const std::string& path, const nlohmann::json& j) {
+  std::ofstream out(path);
+  if (!out)
+    throw std::runtime_error("cannot open " + path + " for writing: " + std::strerror(errno));
+  out << j.dump(2) << '\n';
+  if (!out) throw std::runtime_error("error writing " + path);
+}
+
+}  // namespace ralign::cli

@@ -1,0 +1,26 @@
+// AlignReport and QualitySummary as JSON (the --report file of `ralign align`
+// and `ralign quality --json`). Field names follow the C++ structs:
+//   quality  {count, inverted, min, mean, max, histogram: [10 counts of q in [0,0.1) .. [0.9,1]]}
+//   curve    {id, length, coverage, nodes_on_curve, pinned_met, pinned_total,
+//             gaps: [{arc_from, arc_to, from: [x,y], to: [x,y], from_node, to_node}], nodes}
+//   report   {status, message, curves, quality_before, quality_after, iterations,
+//             forced_projections, nodes_moved, warm_start, fell_back_to_cold, seconds}
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "ralign/options.hpp"
+#include "ralign/quality.hpp"
+#include "ralign/report.hpp"
+
+namespace ralign::cli {
+
+nlohmann::json quality_json(const QualitySummary& q);
+nlohmann::json curve_json(const CurveReport& c);
+nlohmann::json report_json(const AlignReport& r);
+nlohmann::json options_json(const AlignOptions& o);
+
+// Writes j (indented) to path; std::runtime_error naming the path on failure.
+void write_json_file(const std::string& path, const nlohmann::json& j);
+
+}  // namespace ralign::cli

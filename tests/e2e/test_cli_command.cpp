@@ -1,0 +1,212 @@
+// The `ralign` binary run as a subprocess: align, quality and demo on files
+// in a temp folder, and bad inputs giving exit code 2 with a message that
+// names the problem.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "e2e_support.hpp"
+#include "ralign/demo_cases.hpp"
+#include "ralign/io/mesh_io.hpp"
+
+namespace ralign::e2e {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json curve_json(const CurveSpec& c) {
+  nlohmann::json pts = nlohmann::json::array();
+  for (const Vec2& p : c.points) pts.push_back({p.x(), p.y()});
+  return {{"id", c.id},
+          {"points", pts},
+          {"closed", c.closed},
+          {"corners", c.corners},
+          {"prescribed", c.prescribed}};
+}
+
+class RalignCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!fs::exists(ralign_binary()))
+      FAIL() << ralign_binary() << " is missing: build the `ralign` target";
+    dir_ = make_temp_dir("ralign-e2e-");
+    grid_ = triangulated_grid(30, 30, 0.0, 1.0, 0.0, 1.0);
+    io::write_mesh((dir_ / "grid.msh").string(), grid_);
+    write_curves("disc.json", {circle("disc", {0.5, 0.5}, 0.3, 20)});
+  }
+  void TearDown() override {
+    if (!dir_.empty()) fs::remove_all(dir_);
+  }
+
+  void write_curves(const std::string& name, const std::vector<CurveSpec>& curves) {
+    nlohmann::json doc = {{"curves", nlohmann::json::array()}};
+    for (const CurveSpec& c : curves) doc["curves"].push_back(curve_json(c));
+    write_text(dir_ / name, doc.dump());
+  }
+
+  RunResult run(const std::string& args) {
+    const RunResult r = run_ralign(args, dir_);
+    std::printf("[ ralign   ] %s -> exit %d\n", args.c_str(), r.exit_code);
+    return r;
+  }
+
+  fs::path dir_;
+  Mesh grid_;
+};
+
+TEST_F(RalignCommand, AlignWritesTheMeshTheReportAndThePicture) {
+  const RunResult r =
+      run("align --mesh grid.msh --curves disc.json --out out.vtu --report report.json "
+          "--picture picture.svg --zoom 0.1 0.1 0.9 0.9");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("status: aligned"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("curve 'disc': coverage 1.0000"), std::string::npos) << r.out;
+
+  ASSERT_TRUE(fs::exists(dir_ / "out.vtu"));
+  const Mesh out = io::read_mesh((dir_ / "out.vtu").string()).mesh;
+  EXPECT_EQ(out.num_nodes(), grid_.num_nodes());
+  EXPECT_TRUE(out.triangles == grid_.triangles);
+  EXPECT_EQ(count_inverted(out), 0);
+  const std::string vtu = read_text(dir_ / "out.vtu");
+  for (const char* field : {"on_curve", "role", "displacement_x", "displacement_y", "quality"})
+    EXPECT_NE(vtu.find(std::string("Name=\"") + field + "\""), std::string::npos) << field;
+
+  const nlohmann::json rep = nlohmann::json::parse(read_text(dir_ / "report.json"));
+  EXPECT_EQ(rep["status"], "aligned");
+  ASSERT_EQ(rep["curves"].size(), 1u);
+  EXPECT_EQ(rep["curves"][0]["id"], "disc");
+  EXPECT_EQ(rep["curves"][0]["coverage"].get<double>(), 1.0);
+  EXPECT_TRUE(rep["curves"][0]["gaps"].empty());
+  EXPECT_EQ(rep["quality_after"]["inverted"], 0);
+  EXPECT_GT(rep["quality_after"]["min"].get<double>(), 0.2);
+  EXPECT_EQ(rep["input"]["triangles"], grid_.num_triangles());
+
+  const std::string svg = read_text(dir_ / "picture.svg");
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  EXPECT_NE(svg.find("<circle"), std::string::npos);  // the on-curve nodes
+}
+
+TEST_F(RalignCommand, AlignWritesAnyMeshFormatByExtension) {
+  for (const char* out : {"out.msh", "out.vtk", "out.obj", "out.off"}) {
+    const RunResult r =
+        run(std::string("align --mesh grid.msh --curves disc.json --out ") + out + " --n 2");
+    ASSERT_EQ(r.exit_code, 0) << out << ": " << r.err;
+    const Mesh m = io::read_mesh((dir_ / out).string()).mesh;
+    EXPECT_EQ(m.num_nodes(), grid_.num_nodes()) << out;
+    EXPECT_EQ(count_inverted(m), 0) << out;
+  }
+}
+
+// Pinned corners closer together than the mesh size cannot all become nodes
+// joined by edges: exit 1, and the valid (untangled) mesh is still written.
+TEST_F(RalignCommand, IncompleteAlignmentExitsOneAndStillWritesTheMesh) {
+  CurveSpec zig;
+  zig.id = "zigzag";
+  for (int i = 0; i <= 30; ++i) zig.points.emplace_back(0.2 + 0.6 * i / 30.0, i % 2 ? 0.52 : 0.48);
+  for (int i = 1; i < 30; ++i) zig.corners.push_back(i);
+  write_curves("zigzag.json", {zig});
+  const RunResult r =
+      run("align --mesh grid.msh --curves zigzag.json --out out.vtu --report report.json");
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("status: incomplete"), std::string::npos) << r.out;
+  ASSERT_TRUE(fs::exists(dir_ / "out.vtu"));
+  const Mesh out = io::read_mesh((dir_ / "out.vtu").string()).mesh;
+  EXPECT_EQ(count_inverted(out), 0);
+  EXPECT_FALSE(out.nodes == grid_.nodes);  // the partial alignment, not the input
+  const nlohmann::json rep = nlohmann::json::parse(read_text(dir_ / "report.json"));
+  EXPECT_EQ(rep["status"], "incomplete");
+  EXPECT_LT(rep["curves"][0]["coverage"].get<double>(), 1.0);
+  EXPECT_FALSE(rep["curves"][0]["gaps"].empty());
+  EXPECT_NE(rep["message"].get<std::string>().find("'zigzag'"), std::string::npos);
+}
+
+TEST_F(RalignCommand, QualityPrintsASummary) {
+  const RunResult text = run("quality grid.msh");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("961 nodes, 1800 triangles"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("min 0.866"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("[0.8, 0.9)"), std::string::npos) << text.out;
+
+  const RunResult json = run("quality --json grid.msh");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  EXPECT_EQ(j["triangles"], 1800);
+  EXPECT_NEAR(j["quality"]["min"].get<double>(), std::sqrt(3.0) / 2, 1e-12);
+  EXPECT_EQ(j["quality"]["histogram"][8], 1800);
+}
+
+TEST_F(RalignCommand, DemoWritesEveryCaseAndAligns) {
+  const RunResult r = run("demo --out-dir demo-out");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  for (const char* c :
+       {"naca0012_aoa0", "naca0012_aoa30", "naca0012_aoa0_sharp", "naca0012_aoa30_sharp"}) {
+    for (const char* ext : {".vtu", ".json", ".svg"})
+      EXPECT_TRUE(fs::exists(dir_ / "demo-out" / (std::string(c) + ext))) << c << ext;
+    const nlohmann::json rep =
+        nlohmann::json::parse(read_text(dir_ / "demo-out" / (std::string(c) + ".json")));
+    EXPECT_EQ(rep["status"], "aligned") << c;
+    EXPECT_EQ(rep["curves"][0]["coverage"].get<double>(), 1.0) << c;
+  }
+  EXPECT_NE(r.out.find("0.357"), std::string::npos) << r.out;  // the paper's column
+}
+
+// Bad input: exit 2 and stderr naming the problem.
+void expect_bad_input(const RunResult& r, const std::vector<std::string>& words) {
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  for (const std::string& w : words)
+    EXPECT_NE(r.err.find(w), std::string::npos) << "stderr lacks '" << w << "': " << r.err;
+}
+
+TEST_F(RalignCommand, MissingMeshFile) {
+  expect_bad_input(run("align --mesh nowhere.msh --curves disc.json --out out.vtu"),
+                   {"nowhere.msh"});
+  expect_bad_input(run("quality nowhere.off"), {"nowhere.off"});
+}
+
+TEST_F(RalignCommand, MissingCurveFile) {
+  expect_bad_input(run("align --mesh grid.msh --curves nothing.json --out out.vtu"),
+                   {"nothing.json"});
+}
+
+TEST_F(RalignCommand, MalformedJson) {
+  write_text(dir_ / "broken.json", "{\"curves\": [{\"id\": \"a\", \"points\": [[0.1, 0.1],");
+  expect_bad_input(run("align --mesh grid.msh --curves broken.json --out out.vtu"),
+                   {"broken.json"});
+  EXPECT_FALSE(fs::exists(dir_ / "out.vtu"));
+}
+
+TEST_F(RalignCommand, CurveLeavingTheMesh) {
+  write_curves("escapee.json", {circle("escapee", {0.95, 0.5}, 0.2, 12)});
+  expect_bad_input(run("align --mesh grid.msh --curves escapee.json --out out.vtu"),
+                   {"'escapee'", "leaves the mesh"});
+  EXPECT_FALSE(fs::exists(dir_ / "out.vtu"));
+}
+
+TEST_F(RalignCommand, MeshIndexOutOfRange) {
+  write_text(dir_ / "bad.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 9\n");
+  expect_bad_input(run("align --mesh bad.off --curves disc.json --out out.vtu"), {"bad.off", "9"});
+  expect_bad_input(run("quality bad.off"), {"bad.off"});
+}
+
+TEST_F(RalignCommand, UsageErrors) {
+  expect_bad_input(run("align --mesh grid.msh --curves disc.json"), {"--out"});
+  expect_bad_input(run("align --mesh grid.msh --curves disc.json --out o.vtu --n 3"), {"--n"});
+  expect_bad_input(run("frobnicate"), {"subcommand"});
+  expect_bad_input(run(""), {"subcommand"});
+}
+
+TEST_F(RalignCommand, UnknownOutputFormat) {
+  expect_bad_input(run("align --mesh grid.msh --curves disc.json --out out.xyz"), {"out.xyz"});
+}
+
+TEST_F(RalignCommand, HelpExitsZero) {
+  const RunResult r = run("align --help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("--curves"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace ralign::e2e
