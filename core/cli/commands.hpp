@@ -28,6 +28,7 @@ struct QualityArgs {
 
 struct DemoArgs {
   std::string out_dir = "ralign-demo";
+  bool surface = false;  // the surface demos (terrain, sphere) instead of NACA0012
 };
 
 int run_align(const AlignArgs& args);

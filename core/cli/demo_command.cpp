@@ -57,10 +57,49 @@ void print_row(const DemoCase& c, const AlignReport& r) {
               r.iterations, r.quality_after.inverted, r.seconds * 1e3, paper_column(c).c_str());
 }
 
+struct SurfaceCase {
+  std::string name;
+  Mesh mesh;
+  std::vector<CurveSpec> curves;
+};
+
+// Section 4.4: a terrain with contour-like curves (closed, open, cornered)
+// and a sphere with a curve on its upper cap, in the plane z = 0.
+int run_surface_demo(const DemoArgs& args) {
+  std::vector<SurfaceCase> cases;
+  cases.push_back({"terrain_contour", terrain_mesh(), {terrain_curves()[0]}});
+  cases.push_back({"terrain_all", terrain_mesh(), terrain_curves()});
+  cases.push_back({"sphere_cap", sphere_mesh(4), {sphere_cap_curve()}});
+  std::printf("%-18s %6s %-10s %8s %15s %15s %4s %6s %8s\n", "case", "tris", "status", "coverage",
+              "min q start>end", "mean start>end", "iter", "flip", "ms");
+  bool all_aligned = true;
+  for (const SurfaceCase& c : cases) {
+    const Aligner aligner(c.mesh);
+    const Alignment a = aligner.solve(c.curves, Start::Cold);
+    const std::string base = (std::filesystem::path(args.out_dir) / c.name).string();
+    OutputPaths paths{base + ".vtu", base + ".json", base + ".svg",
+                      curves_box(a.state.curves, 0.08), c.name};
+    write_alignment_outputs(aligner.reference(), a, paths, {{"case", c.name}});
+    const AlignReport& r = a.report;
+    std::printf("%-18s %6d %-10s %8.4f   %.3f > %.3f   %.4f > %.4f %4d %6d %8.1f\n", c.name.c_str(),
+                c.mesh.num_triangles(), to_string(r.status), min_coverage(r), r.quality_before.min,
+                r.quality_after.min, r.quality_before.mean, r.quality_after.mean, r.iterations,
+                r.quality_after.inverted, r.seconds * 1e3);
+    if (r.status != AlignStatus::Aligned) {
+      all_aligned = false;
+      spdlog::error("{}: {}", c.name, r.message);
+    }
+  }
+  std::printf("\nwrote terrain_contour, terrain_all, sphere_cap .{vtu,json,svg} in %s\n",
+              args.out_dir.c_str());
+  return all_aligned ? 0 : 1;
+}
+
 }  // namespace
 
 int run_demo(const DemoArgs& args) {
   std::filesystem::create_directories(args.out_dir);
+  if (args.surface) return run_surface_demo(args);
   const Mesh grid = naca0012_grid();
   std::printf("NACA0012 in the uniform grid: %d nodes, %d triangles, quality 0.866 everywhere\n\n",
               grid.num_nodes(), grid.num_triangles());

@@ -49,6 +49,8 @@ void add_demo(CLI::App& app, ralign::cli::DemoArgs& a) {
   CLI::App* cmd =
       app.add_subcommand("demo", "The paper's NACA0012 case at 0 and 30 degrees, in memory");
   cmd->add_option("--out-dir", a.out_dir, "Output folder")->capture_default_str();
+  cmd->add_flag("--surface", a.surface,
+                "Curves on surfaces instead: a terrain with contour curves, a sphere cap");
 }
 
 void set_up_logging(const std::string& level) {

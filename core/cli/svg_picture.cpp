@@ -86,9 +86,36 @@ Box2 triangle_box(const Mesh& mesh, const Triangle& t) {
   return b;
 }
 
+// A surface is seen from above (+z): faces turned away are not drawn.
+std::vector<char> hidden_faces(const Mesh& mesh) {
+  std::vector<char> hidden(mesh.triangles.size(), 0);
+  if (is_planar(mesh)) return hidden;  // inverted plane triangles are shown, in purple
+  for (int f = 0; f < mesh.num_triangles(); ++f) hidden[f] = signed_area(mesh, f) <= 0;
+  return hidden;
+}
+
+// Mean ratio per triangle, in 3-D for a surface.
+std::vector<double> picture_qualities(const Mesh& mesh) {
+  if (is_planar(mesh)) return triangle_qualities(mesh);
+  std::vector<double> q;
+  for (const Triangle& t : mesh.triangles)
+    q.push_back(mean_ratio(mesh.nodes[t[0]], mesh.nodes[t[1]], mesh.nodes[t[2]]));
+  return q;
+}
+
+// An edge is drawn when both its nodes belong to a drawn face.
+std::vector<char> shown_nodes(const Mesh& mesh, const std::vector<char>& hidden) {
+  std::vector<char> shown(mesh.nodes.size(), 0);
+  for (int f = 0; f < mesh.num_triangles(); ++f)
+    if (!hidden[f])
+      for (int v : mesh.triangles[f]) shown[v] = 1;
+  return shown;
+}
+
 void draw_panel(std::ostream& out, const SvgScene& s, const Panel& p, int id,
                 const std::vector<double>& quality, const std::vector<std::pair<int, int>>& edges,
-                const std::optional<Box2>& outline) {
+                const std::vector<char>& hidden, const std::optional<Box2>& outline) {
+  const std::vector<char> shown = shown_nodes(s.mesh, hidden);
   const bool zoomed = id > 0;
   out << "<clipPath id=\"panel" << id << "\"><rect x=\"" << fmt(p.left) << "\" y=\"" << fmt(p.top)
       << "\" width=\"" << fmt(p.width) << "\" height=\"" << fmt(p.height)
@@ -97,7 +124,7 @@ void draw_panel(std::ostream& out, const SvgScene& s, const Panel& p, int id,
       << "\" height=\"" << fmt(p.height) << "\" fill=\"#f4f4f4\"/>\n";
   for (size_t f = 0; f < s.mesh.triangles.size(); ++f) {
     const Triangle& t = s.mesh.triangles[f];
-    if (!triangle_box(s.mesh, t).intersects(p.world)) continue;
+    if (hidden[f] || !triangle_box(s.mesh, t).intersects(p.world)) continue;
     out << "<polygon points=\"" << xy(p.px(s.mesh.xy(t[0]))) << ' ' << xy(p.px(s.mesh.xy(t[1])))
         << ' ' << xy(p.px(s.mesh.xy(t[2]))) << "\" fill=\"" << quality_colour(quality[f])
         << "\"/>\n";
@@ -105,6 +132,7 @@ void draw_panel(std::ostream& out, const SvgScene& s, const Panel& p, int id,
   out << "<path fill=\"none\" stroke=\"#808080\" stroke-width=\"" << (zoomed ? "0.7" : "0.4")
       << "\" d=\"";
   for (const auto& [a, b] : edges) {
+    if (!shown[a] || !shown[b]) continue;
     Box2 eb;
     eb.extend(s.mesh.xy(a));
     eb.extend(s.mesh.xy(b));
@@ -172,7 +200,8 @@ Box2 curves_box(const std::vector<Curve>& curves, double pad) {
 }
 
 void write_svg(std::ostream& out, const SvgScene& s, const std::optional<Box2>& zoom) {
-  const std::vector<double> quality = triangle_qualities(s.mesh);
+  const std::vector<double> quality = picture_qualities(s.mesh);
+  const std::vector<char> hidden = hidden_faces(s.mesh);
   const auto edges = unique_edges(s.mesh);
   const Panel whole = make_panel(mesh_box(s.mesh), kMargin + kTitle);
   std::optional<Panel> zoomed;
@@ -189,12 +218,12 @@ void write_svg(std::ostream& out, const SvgScene& s, const std::optional<Box2>& 
   draw_caption(
       out, kMargin, whole.top - 6,
       s.title + "  (shading: quality, red < 0.3 to white >= 0.85; dots: nodes on a curve)");
-  draw_panel(out, s, whole, 0, quality, edges, zoomed ? zoom : std::nullopt);
+  draw_panel(out, s, whole, 0, quality, edges, hidden, zoomed ? zoom : std::nullopt);
   if (zoomed) {
     draw_caption(out, kMargin, zoomed->top - 6,
                  "zoom [" + fmt(zoom->lo.x()) + ", " + fmt(zoom->hi.x()) + "] x [" +
                      fmt(zoom->lo.y()) + ", " + fmt(zoom->hi.y()) + "]");
-    draw_panel(out, s, *zoomed, 1, quality, edges, std::nullopt);
+    draw_panel(out, s, *zoomed, 1, quality, edges, hidden, std::nullopt);
   }
   out << "</svg>\n";
 }
