@@ -8,45 +8,39 @@ namespace {
 
 double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
 
-// The weighted Jacobian S = A W^-1 of triangle m with the free node at x,
-// A = [a - x, b - x], and the quantities the objective needs.
+// With W the equilateral Jacobian and M = L^T L:
+//   |S|^2 = 4/3 (e1.M e1 + e2.M e2 - e1.M e2),  det S = 2/sqrt(3) det L det[e1 e2],
+// e1 = a - x, e2 = b - x (for M = I the plane formulas of section 3).
+const double kSigmaFactor = 2.0 / std::sqrt(3.0);
+const double kNormFactor = 4.0 / 3.0;
+
 struct Triangle2 {
-  Mat2 S;
   double sigma;  // det S
   double F;      // |S|^2
 };
 
-// det of L W^-1: sigma = det(A) * this.
 double sigma_factor(const LocalMesh& local, int m) {
-  const double w = equilateral_winv().determinant();
-  return local.metric.empty() ? w : w * local.metric[m].determinant();
+  return local.gram.empty() ? kSigmaFactor : kSigmaFactor * local.det_l[m];
 }
 
 Triangle2 weighted_jacobian(const LocalMesh& local, int m, const Vec2& x) {
-  Mat2 A;
-  A.col(0) = local.a[m] - x;
-  A.col(1) = local.b[m] - x;
+  const Vec2 e1 = local.a[m] - x, e2 = local.b[m] - x;
   Triangle2 t;
-  t.S = local.metric.empty() ? Mat2(A * equilateral_winv())
-                             : Mat2(local.metric[m] * A * equilateral_winv());
-  t.sigma = cross(A.col(0), A.col(1)) * sigma_factor(local, m);
-  t.F = t.S.squaredNorm();
+  t.sigma = cross(e1, e2) * sigma_factor(local, m);
+  if (local.gram.empty()) {
+    t.F = kNormFactor * (e1.squaredNorm() + e2.squaredNorm() - e1.dot(e2));
+  } else {
+    const Mat2& M = local.gram[m];
+    const Vec2 m1 = M * e1;
+    t.F = kNormFactor * (e1.dot(m1) + e2.dot(M * e2) - e2.dot(m1));
+  }
   return t;
 }
 
 }  // namespace
 
-const Mat2& equilateral_winv() {
-  static const Mat2 w = [] {
-    Mat2 W;
-    W << 1.0, 0.5, 0.0, std::sqrt(3.0) / 2.0;
-    return Mat2(W.inverse());
-  }();
-  return w;
-}
-
 double sigma(const Vec2& x, const Vec2& a, const Vec2& b) {
-  return cross(a - x, b - x) * equilateral_winv().determinant();
+  return cross(a - x, b - x) * kSigmaFactor;
 }
 
 double min_sigma(const LocalMesh& local, const Vec2& x) {
@@ -100,12 +94,12 @@ ObjectiveValue objective(const LocalMesh& local, const Vec2& x, int n, double de
     const Vec2& a = local.a[m];
     const Vec2& b = local.b[m];
     const Triangle2 t = weighted_jacobian(local, m, x);
-    // S = S0 - (L x) w^T with w^T = (1, 1) W^-1, so grad |S|^2 = -2 L^T S w
-    // and its Hessian is 2 |w|^2 L^T L; sigma is linear in x.
-    const Vec2 w = equilateral_winv().transpose() * Vec2(1.0, 1.0);
-    const Mat2 L = local.metric.empty() ? Mat2(Mat2::Identity()) : local.metric[m];
-    const Vec2 grad_F = -2.0 * L.transpose() * (t.S * w);
-    const Mat2 hess_F = 2.0 * w.squaredNorm() * L.transpose() * L;
+    // |S|^2 is quadratic in x: gradient -4/3 M (e1 + e2), Hessian 8/3 M;
+    // sigma is linear in x.
+    const Vec2 sum = (a - x) + (b - x);
+    const bool plain = local.gram.empty();
+    const Vec2 grad_F = -kNormFactor * (plain ? sum : Vec2(local.gram[m] * sum));
+    const Mat2 hess_F = 2.0 * kNormFactor * (plain ? Mat2(Mat2::Identity()) : local.gram[m]);
     const Vec2 grad_s = sigma_factor(local, m) * Vec2(a.y() - b.y(), b.x() - a.x());
     const double s = t.sigma, F = t.F;
     // h and its derivatives in sigma.

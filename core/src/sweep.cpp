@@ -103,7 +103,29 @@ class Sweeper {
     const double hi = key_of(ws_, nb_[v].next, c, S + 1.0);
     CurveCandidate best;
     const bool valid = min_sigma(local_, ws_.pos[v]) > 0.0;
-    if (best_slide(ws_, v, local_, lo, hi, best, scratch_)) {
+    const double eps = admissible_epsilon(ws_, v, local_);
+    const bool settled = valid && admissible(local_, ws_.pos[v], eps);
+    bool found;
+    if (settled) {
+      // A node already well placed searches near where it is, half an
+      // element either way; the whole stretch between its neighbours is
+      // searched only when its place is no longer admissible.
+      const Curve& curve = ws_.curves[c];
+      const double k = curve_key(ws_.place[v]);
+      const int sg = ws_.place[v].segment;
+      const double w = std::clamp(
+          0.5 * ws_.size[v] / std::max(curve.arc_start[sg + 1] - curve.arc_start[sg], 1e-300), 0.02,
+          1.0);
+      auto gap = [&](double from, double to) {
+        return curve.closed ? std::fmod(to - from + 2 * S, S) : to - from;
+      };
+      const double below = nb_[v].prev < 0 ? w : std::min(w, gap(lo, k));
+      const double above = nb_[v].next < 0 ? w : std::min(w, gap(k, hi));
+      found = best_in_interval(ws_, v, local_, c, k - below, k + above, eps, best);
+    } else {
+      found = best_slide(ws_, v, local_, lo, hi, best, scratch_);
+    }
+    if (found) {
       const double delta = 1e-2 * sigma_scale(local_, ws_.pos[v]);
       const double here = objective_value(local_, ws_.pos[v], ws_.options.n, delta);
       if ((best.value < here || !valid) && move_node(ws_, v, best.x))
@@ -111,7 +133,7 @@ class Sweeper {
       return;
     }
     // Section 4.3: extract nodes whose position is no longer admissible.
-    if (!valid || !admissible(local_, ws_.pos[v], admissible_epsilon(ws_, v, local_))) {
+    if (!settled) {
       ws_.role[v] = NodeRole::Free;
       ws_.place[v] = {};
       ws_.hold[v] = 2;

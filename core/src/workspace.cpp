@@ -88,7 +88,7 @@ void gather_local_in(const Workspace& ws, int v, const PlaneFrame& frame, LocalM
     out.a.push_back(frame.to_plane(ws.pos3[a]));
     out.b.push_back(frame.to_plane(ws.pos3[b]));
     const Vec3 n = oriented_normal(ws.pos3[v], ws.pos3[a], ws.pos3[b], ws.ref_surface->normal(*f));
-    out.metric.push_back(triangle_metric(frame, n));
+    out.add_metric(triangle_metric(frame, n));
   }
 }
 

@@ -79,7 +79,7 @@ TEST(Surface, MetricMakesTheSurfaceTriangleTheIdeal) {
   LocalMesh lifted = plain;
   Mat2 M;  // triangle plane (t1 = (c, 0, c), t2 = (0, 1, 0)) -> z = 0
   M << c, 0, 0, 1;
-  lifted.metric = {M.inverse()};
+  lifted.add_metric(M.inverse());
   EXPECT_NEAR(min_quality(lifted, Vec2::Zero()), 1.0, 1e-12);
   // The derivatives still match finite differences with a metric.
   const Vec2 x(0.1, 0.05);

@@ -11,24 +11,28 @@ namespace ralign {
 
 // The local mesh N(q): for each triangle around the free node x, its other
 // two vertices (a, b) with (x, a, b) counter-clockwise, and optionally a
-// metric L per triangle. On a surface N(q) is the local mesh M(p) seen in a
-// plane; L maps that plane back onto the triangle's own plane, so that
-// S = L A W^-1 is the weighted Jacobian of the triangle on the surface and
-// its ideal is equilateral there, not in the plane (section 4.4). Without
+// metric per triangle. On a surface N(q) is the local mesh M(p) seen in a
+// plane; a linear map L takes that plane back onto the triangle's own
+// plane, so that S = L A W^-1 is the weighted Jacobian of the triangle on
+// the surface and its ideal is equilateral there, not in the plane
+// (section 4.4). The objective needs only M = L^T L and det L. Without a
 // metric, L = I.
 struct LocalMesh {
   std::vector<Vec2> a, b;
-  std::vector<Mat2> metric;  // empty, or one per triangle
+  std::vector<Mat2> gram;     // M = L^T L: empty, or one per triangle
+  std::vector<double> det_l;  // det L, with gram
   int size() const { return static_cast<int>(a.size()); }
   void clear() {
     a.clear();
     b.clear();
-    metric.clear();
+    gram.clear();
+    det_l.clear();
+  }
+  void add_metric(const Mat2& L) {
+    gram.push_back(L.transpose() * L);
+    det_l.push_back(L.determinant());
   }
 };
-
-// W^-1 of the equilateral triangle (0,0), (1,0), (1/2, sqrt(3)/2).
-const Mat2& equilateral_winv();
 
 // sigma = det S of the triangle (x, a, b), S = A W^-1 towards the equilateral triangle.
 double sigma(const Vec2& x, const Vec2& a, const Vec2& b);
