@@ -25,3 +25,9 @@ ralign_test_binary(ralign_e2e_tests e2e ralign::io ralign::core nlohmann_json::n
 if(RALIGN_BUILD_SERVICE)
   add_subdirectory(service)
 endif()
+
+# The installed package works for a downstream project (find_package(ralign)).
+add_test(NAME install.find_package
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
+set_tests_properties(install.find_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
