@@ -71,7 +71,14 @@ std::vector<MeshIssue> check_mesh(const Mesh& mesh, int max_issues) {
     }
   }
   if (!out.empty()) return out;
-  std::map<std::array<int, 3>, int> seen;
+  struct TriangleHash {
+    size_t operator()(const std::array<int, 3>& k) const {
+      return (static_cast<size_t>(k[0]) * 73856093u) ^ (static_cast<size_t>(k[1]) * 19349663u) ^
+             (static_cast<size_t>(k[2]) * 83492791u);
+    }
+  };
+  std::unordered_map<std::array<int, 3>, int, TriangleHash> seen;
+  seen.reserve(mesh.triangles.size());
   std::unordered_map<EdgeKey, int> edge_uses;
   edge_uses.reserve(mesh.triangles.size() * 2);
   for (int f = 0; f < mesh.num_triangles() && static_cast<int>(out.size()) < max_issues; ++f) {
