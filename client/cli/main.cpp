@@ -1,0 +1,226 @@
+// ralign-client: drives ralign-server from the command line.
+//
+//   ralign-client track --server 127.0.0.1:50051 --mesh grid.msh
+//                       --frames pitching.jsonl --out-dir out [--report report.json]
+//   ralign-client health --server 127.0.0.1:50051
+//
+// track streams one curve document a line (explicit coupling: frame k is
+// window k), applies each step's displacements to its own copy of the mesh
+// and writes it as out/step_NNNN.vtu, in the input's node order.
+//
+// Exit codes: 0 every step aligned (health: SERVING), 1 some step not
+// aligned (health: not serving) or the server failed, 2 bad input or usage,
+// 3 server unreachable.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "ralign/client.hpp"
+#include "ralign/io/curve_json.hpp"
+#include "ralign/io/mesh_io.hpp"
+
+namespace {
+
+enum Exit { kAligned = 0, kNotAligned = 1, kBadInput = 2, kUnreachable = 3 };
+
+struct TrackArgs {
+  std::string server = "127.0.0.1:50051";
+  std::string mesh, frames, out_dir, report;
+  long deadline_ms = 120000;
+};
+
+struct HealthArgs {
+  std::string server = "127.0.0.1:50051";
+  std::string service;
+  long deadline_ms = 5000;
+};
+
+int exit_for(const ralign::ClientError& e) {
+  std::cerr << "ralign-client: " << e.what() << "\n";
+  if (e.unreachable()) return kUnreachable;
+  if (e.bad_input()) return kBadInput;
+  return kNotAligned;
+}
+
+const char* status_name(ralign::AlignStatus s) {
+  switch (s) {
+    case ralign::AlignStatus::Aligned:
+      return "aligned";
+    case ralign::AlignStatus::Incomplete:
+      return "incomplete";
+    default:
+      return "rejected";
+  }
+}
+
+nlohmann::json quality_json(const ralign::QualitySummary& q) {
+  return {{"count", q.count},
+          {"inverted", q.inverted},
+          {"min", q.min},
+          {"mean", q.mean},
+          {"max", q.max}};
+}
+
+nlohmann::json step_json(std::size_t index, const ralign::CurveDocument& frame,
+                         const ralign::Step& s) {
+  const ralign::AlignReport& r = s.report;
+  nlohmann::json curves = nlohmann::json::array();
+  for (const ralign::CurveReport& c : r.curves) {
+    nlohmann::json gaps = nlohmann::json::array();
+    for (const ralign::CurveGap& g : c.gaps) {
+      gaps.push_back({{"from_node", g.from_node},
+                      {"to_node", g.to_node},
+                      {"arc_from", g.arc_from},
+                      {"arc_to", g.arc_to}});
+    }
+    curves.push_back({{"id", c.id},
+                      {"length", c.length},
+                      {"coverage", c.coverage},
+                      {"nodes_on_curve", c.nodes_on_curve},
+                      {"pinned_met", c.pinned_met},
+                      {"pinned_total", c.pinned_total},
+                      {"gaps", gaps}});
+  }
+  return {{"index", index},
+          {"step", frame.step},
+          {"time", frame.time},
+          {"window", s.window},
+          {"status", status_name(s.status)},
+          {"message", s.message},
+          {"nodes_moved", s.moved.size()},
+          {"iterations", r.iterations},
+          {"forced_projections", r.forced_projections},
+          {"warm_start", r.warm_start},
+          {"fell_back_to_cold", r.fell_back_to_cold},
+          {"compute_seconds", r.seconds},
+          {"quality_before", quality_json(r.quality_before)},
+          {"quality_after", quality_json(r.quality_after)},
+          {"curves", curves}};
+}
+
+void write_report(const TrackArgs& a, const nlohmann::json& steps) {
+  if (a.report.empty()) return;
+  int counts[3] = {0, 0, 0};
+  for (const auto& s : steps) {
+    const std::string st = s["status"];
+    ++counts[st == "aligned" ? 0 : st == "incomplete" ? 1 : 2];
+  }
+  const nlohmann::json doc = {{"server", a.server},      {"mesh", a.mesh},
+                              {"frames", a.frames},      {"aligned", counts[0]},
+                              {"incomplete", counts[1]}, {"rejected", counts[2]},
+                              {"steps", steps}};
+  std::ofstream out(a.report);
+  out << doc.dump(2) << "\n";
+  if (!out) std::cerr << "ralign-client: cannot write " << a.report << "\n";
+}
+
+int track(const TrackArgs& a) {
+  ralign::io::ReadResult read;
+  std::vector<ralign::CurveDocument> frames;
+  try {
+    read = ralign::io::read_mesh(a.mesh);
+    frames = ralign::io::read_curve_stream(a.frames);
+    std::filesystem::create_directories(a.out_dir);
+  } catch (const std::exception& e) {
+    std::cerr << "ralign-client: " << e.what() << "\n";
+    return kBadInput;
+  }
+  if (frames.empty()) {
+    std::cerr << "ralign-client: " << a.frames << " holds no frame\n";
+    return kBadInput;
+  }
+
+  ralign::ClientOptions options;
+  options.server = a.server;
+  options.deadline = std::chrono::milliseconds(a.deadline_ms);
+  ralign::Client client(options);
+  try {
+    client.open(read.mesh);
+  } catch (const ralign::ClientError& e) {
+    return exit_for(e);
+  }
+
+  ralign::Mesh own = read.mesh;  // our copy, moved by the server's displacements
+  std::vector<ralign::Vec3> base = own.nodes;
+  nlohmann::json steps = nlohmann::json::array();
+  bool all_aligned = true;
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    ralign::Step s;
+    try {
+      s = client.advance(frames[k].curves, static_cast<long>(k), 0);
+    } catch (const ralign::ClientError& e) {
+      write_report(a, steps);
+      return exit_for(e);
+    }
+    for (std::size_t i = 0; i < own.nodes.size(); ++i) {
+      const double* d = &s.displacement[3 * i];
+      own.nodes[i] = base[i] + ralign::Vec3(d[0], d[1], d[2]);
+    }
+    char name[32];
+    std::snprintf(name, sizeof name, "step_%04zu.vtu", k);
+    try {
+      ralign::io::write_mesh((std::filesystem::path(a.out_dir) / name).string(), own);
+    } catch (const std::exception& e) {
+      std::cerr << "ralign-client: " << e.what() << "\n";
+      return kBadInput;
+    }
+    if (s.aligned()) base = own.nodes;  // the next window starts here
+    all_aligned = all_aligned && s.aligned();
+    steps.push_back(step_json(k, frames[k], s));
+    std::cout << name << ": " << status_name(s.status) << ", " << s.moved.size()
+              << " nodes moved, min quality " << s.report.quality_after.min
+              << (s.message.empty() ? "" : " (" + s.message + ")") << std::endl;
+  }
+  write_report(a, steps);
+  return all_aligned ? kAligned : kNotAligned;
+}
+
+int health(const HealthArgs& a) {
+  try {
+    const ralign::Health h =
+        ralign::check_health(a.server, std::chrono::milliseconds(a.deadline_ms), a.service);
+    const char* names[] = {"SERVING", "NOT_SERVING", "UNKNOWN"};
+    std::cout << names[static_cast<int>(h)] << std::endl;
+    return h == ralign::Health::Serving ? kAligned : kNotAligned;
+  } catch (const ralign::ClientError& e) {
+    return exit_for(e);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ralign-client: drive ralign-server (moving-mesh alignment)"};
+  app.require_subcommand(1);
+
+  TrackArgs t;
+  CLI::App* track_cmd = app.add_subcommand("track", "stream a .jsonl of curve documents");
+  track_cmd->add_option("--server", t.server, "server address")->capture_default_str();
+  track_cmd->add_option("--mesh", t.mesh, "reference mesh (.msh .vtk .vtu .obj .off)")->required();
+  track_cmd->add_option("--frames", t.frames, "curve documents, one a line")->required();
+  track_cmd->add_option("--out-dir", t.out_dir, "where step_NNNN.vtu go")->required();
+  track_cmd->add_option("--report", t.report, "per-step reports as JSON");
+  track_cmd->add_option("--deadline-ms", t.deadline_ms, "deadline of every call")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+
+  HealthArgs h;
+  CLI::App* health_cmd = app.add_subcommand("health", "grpc.health.v1 check; 0 when SERVING");
+  health_cmd->add_option("--server", h.server, "server address")->capture_default_str();
+  health_cmd->add_option("--service", h.service, "service name (default: the whole server)");
+  health_cmd->add_option("--deadline-ms", h.deadline_ms, "deadline of the check")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : kBadInput;
+  }
+  if (*track_cmd) return track(t);
+  return health(h);
+}

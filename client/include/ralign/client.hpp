@@ -1,0 +1,161 @@
+// ralign::Client — a solver's side of ralign-server.
+//
+// A solver opens a session on its mesh, then calls advance() once a time
+// step (explicit coupling) or once an iteration of a time window (implicit
+// coupling, advance(curves, window, iteration)). Each call returns where
+// every node goes, in the solver's own node numbering, as dense #V x 3
+// arrays: positions and displacement from base(), the mesh at the start of
+// the step's window (see proto/ralign/v1/ralign.proto for the window rules).
+// A step for a new window first commits the previous window, so base()
+// changes during that call: with explicit coupling, base() after the call is
+// the previous step's aligned result and the displacement is the increment
+// from it.
+//
+// Transport: every step is one unary Align call, so each call has its own
+// deadline and can be retried on its own. A retried step is idempotent (the
+// server solves it again from the same base). When the connection is lost
+// (UNAVAILABLE) the client recreates its channel and retries; when the server
+// no longer knows the session (it restarted, or reaped it) the client creates
+// it again from its copy of the reference mesh and replays the curves of
+// every committed window, and of the open window's pending iteration, so
+// the new session reaches the same state.
+//
+// Not thread-safe: one Client a thread (Clients are cheap; sessions are
+// independent).
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ralign/curve_spec.hpp"
+#include "ralign/errors.hpp"
+#include "ralign/mesh.hpp"
+#include "ralign/options.hpp"
+#include "ralign/report.hpp"
+
+namespace ralign {
+
+struct ClientOptions {
+  std::string server = "127.0.0.1:50051";
+  // Deadline of every call: the solve of a step and any reconnects included.
+  std::chrono::milliseconds deadline{std::chrono::seconds(120)};
+  // How long a reconnect waits for the channel to come up.
+  std::chrono::milliseconds connect_timeout{std::chrono::seconds(5)};
+  // Reconnect attempts a call after UNAVAILABLE; the wait between attempts
+  // starts at retry_backoff and doubles.
+  int retries = 3;
+  std::chrono::milliseconds retry_backoff{200};
+  // Recreate a session the server has lost and replay its history.
+  bool replay = true;
+  // Largest message sent or received (a million-triangle mesh needs ~60 MiB).
+  int max_message_mb = 256;
+  // Solver options sent with CreateSession.
+  AlignOptions align;
+};
+
+// A call failed for good. code is the grpc::StatusCode value.
+struct ClientError : std::runtime_error {
+  ClientError(int code, const std::string& message);
+  int code;
+  // The server could not be reached (UNAVAILABLE or DEADLINE_EXCEEDED).
+  bool unreachable() const;
+  // The server refused the input (INVALID_ARGUMENT, or RESOURCE_EXHAUSTED
+  // for a mesh or message over its limits).
+  bool bad_input() const;
+};
+
+struct SessionInfo {
+  std::string id;
+  int nodes = 0, triangles = 0;
+  int inverted = 0;  // in the reference mesh
+  int flipped = 0;   // triangles re-oriented by the server (arrays) or reader (files)
+  double min_quality = 0, mean_quality = 0;
+  std::vector<std::string> warnings;
+};
+
+// One step's answer. Arrays hold 3 numbers a node, in the solver's numbering.
+struct Step {
+  long window = 0;
+  int iteration = 0;
+  AlignStatus status = AlignStatus::Rejected;
+  std::string message;            // why, when not Aligned
+  std::vector<double> positions;  // where the nodes are (base() when Rejected)
+  std::vector<double>
+      displacement;        // positions - base() as of after the call (zeros when Rejected)
+  std::vector<int> moved;  // nodes with a nonzero displacement, ascending
+  AlignReport report;      // the server's report (empty if refused before solving)
+
+  bool aligned() const { return status == AlignStatus::Aligned; }
+};
+
+// GetMesh: the server's view of the session.
+struct SessionMesh {
+  std::vector<double> current;    // pending iteration of the open window, else committed
+  std::vector<double> committed;  // start of the open window
+  std::vector<double> reference;
+  std::vector<int> triangles;
+  std::optional<long> window;
+  bool has_pending = false;
+};
+
+enum class Health { Serving, NotServing, Unknown };
+
+// grpc.health.v1 Check of `service` ("" = the whole server). Throws
+// ClientError when the server cannot be reached.
+Health check_health(const std::string& server, std::chrono::milliseconds deadline,
+                    const std::string& service = "");
+
+class Client {
+ public:
+  explicit Client(ClientOptions options = {});
+  ~Client();
+  Client(Client&&) noexcept;
+  Client& operator=(Client&&) noexcept;
+
+  // Opens a session on the solver's arrays: xyz 3 per node, triangles 3 node
+  // indices per triangle (0-based). Throws ClientError (INVALID_ARGUMENT for
+  // a mesh the server refuses, RESOURCE_EXHAUSTED for server limits).
+  SessionInfo open(std::vector<double> xyz, std::vector<int> triangles);
+  SessionInfo open(const Mesh& mesh);
+  // Reads the mesh with ralign::io (InputError for a bad file) and opens it.
+  SessionInfo open_file(const std::string& path);
+
+  // Explicit coupling: each call is a new window (the previous one + 1,
+  // starting at 0), iteration 0.
+  Step advance(const std::vector<CurveSpec>& curves);
+  // Implicit coupling: every iteration of a window starts from base(); a
+  // greater window first commits the last aligned iteration of the previous
+  // one. Curves the server refuses (malformed, leaving the mesh, a lower
+  // window) give a Rejected step, the session unchanged. Throws ClientError
+  // for anything else.
+  Step advance(const std::vector<CurveSpec>& curves, long window, int iteration);
+
+  // The server's view (GetMesh).
+  SessionMesh current_mesh();
+  // Back to the reference mesh (ResetSession); forgets the history.
+  void reset();
+  // Closes the session (CloseSession). The destructor does it too, quietly.
+  void close();
+
+  const std::string& session_id() const;
+  // The mesh at the start of the open window (3 per node).
+  const std::vector<double>& base() const;
+  const std::vector<double>& reference() const;
+  const std::vector<int>& triangles() const;
+  std::optional<long> window() const;
+
+  void set_deadline(std::chrono::milliseconds deadline);
+  // How often the channel was recreated and a lost session replayed.
+  int reconnects() const;
+  int replays() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ralign

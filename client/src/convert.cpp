@@ -1,0 +1,95 @@
+#include "convert.hpp"
+
+namespace ralign::client {
+
+namespace {
+
+QualitySummary to_quality(const v1::QualitySummary& q) {
+  QualitySummary s;
+  s.count = q.count();
+  s.inverted = q.inverted();
+  s.min = q.min();
+  s.mean = q.mean();
+  s.max = q.max();
+  for (int i = 0; i < q.histogram_size() && i < static_cast<int>(s.histogram.size()); ++i) {
+    s.histogram[i] = q.histogram(i);
+  }
+  return s;
+}
+
+}  // namespace
+
+void to_proto(const std::vector<CurveSpec>& curves, v1::CurveSet* out) {
+  for (const CurveSpec& c : curves) {
+    v1::Curve* pc = out->add_curves();
+    pc->set_id(c.id);
+    pc->set_closed(c.closed);
+    pc->mutable_xy()->Reserve(static_cast<int>(2 * c.points.size()));
+    for (const Vec2& p : c.points) {
+      pc->add_xy(p.x());
+      pc->add_xy(p.y());
+    }
+    pc->mutable_corners()->Add(c.corners.begin(), c.corners.end());
+    pc->mutable_prescribed()->Add(c.prescribed.begin(), c.prescribed.end());
+  }
+}
+
+void to_proto(const AlignOptions& o, v1::Options* out) {
+  out->set_n(o.n);
+  out->set_epsilon(o.epsilon);
+  out->set_max_iterations(o.max_iterations);
+  out->set_slide_boundary(o.slide_boundary);
+  out->set_tolerance(o.tolerance);
+  out->set_feature_angle(o.feature_angle);
+  out->set_surface_tolerance(o.surface_tolerance);
+}
+
+AlignStatus to_status(v1::StepResult::Status status) {
+  switch (status) {
+    case v1::StepResult::ALIGNED:
+      return AlignStatus::Aligned;
+    case v1::StepResult::INCOMPLETE:
+      return AlignStatus::Incomplete;
+    default:
+      return AlignStatus::Rejected;
+  }
+}
+
+AlignReport to_report(const v1::StepReport& r, v1::StepResult::Status status,
+                      const std::string& message) {
+  AlignReport a;
+  a.status = to_status(status);
+  a.message = message;
+  for (const v1::CurveReport& pc : r.curves()) {
+    CurveReport c;
+    c.id = pc.id();
+    c.length = pc.length();
+    c.coverage = pc.coverage();
+    c.nodes_on_curve = pc.nodes_on_curve();
+    c.pinned_total = pc.pinned_total();
+    c.pinned_met = pc.pinned_met();
+    for (const v1::CurveGap& pg : pc.gaps()) {
+      CurveGap g;
+      g.from_node = pg.from_node();
+      g.to_node = pg.to_node();
+      g.arc_from = pg.arc_from();
+      g.arc_to = pg.arc_to();
+      g.from_point = Vec2(pg.from_x(), pg.from_y());
+      g.to_point = Vec2(pg.to_x(), pg.to_y());
+      c.gaps.push_back(g);
+    }
+    c.nodes = to_vector(pc.nodes());
+    a.curves.push_back(std::move(c));
+  }
+  a.quality_before = to_quality(r.quality_before());
+  a.quality_after = to_quality(r.quality_after());
+  a.iterations = r.iterations();
+  a.nodes_moved = r.nodes_moved();
+  a.forced_projections = r.forced_projections();
+  a.warm_start = r.warm_start();
+  a.fell_back_to_cold = r.fell_back_to_cold();
+  a.seconds = r.compute_seconds();
+  return a;
+}
+
+}  // namespace ralign::client

@@ -1,0 +1,234 @@
+#include "service.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <exception>
+#include <new>
+#include <optional>
+#include <thread>
+
+#include "convert.hpp"
+#include "ralign/errors.hpp"
+
+namespace ralign::server {
+
+namespace {
+
+// Thrown when a step is asked for while the server drains.
+struct ShuttingDown {};
+
+// Runs a handler body and maps what it throws to a status.
+template <class Body>
+grpc::Status guarded(const char* rpc, Body&& body) {
+  try {
+    return body();
+  } catch (const ShuttingDown&) {
+    return grpc::Status(grpc::StatusCode::UNAVAILABLE, "the server is shutting down");
+  } catch (const SessionNotFound& e) {
+    return grpc::Status(grpc::StatusCode::NOT_FOUND, e.what());
+  } catch (const LimitError& e) {
+    spdlog::warn("{}: {}", rpc, e.what());
+    return grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED, e.what());
+  } catch (const InputError& e) {
+    spdlog::debug("{}: {}", rpc, e.what());
+    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, e.what());
+  } catch (const std::bad_alloc&) {
+    spdlog::error("{}: out of memory", rpc);
+    return grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED, "out of memory");
+  } catch (const std::exception& e) {
+    spdlog::error("{}: internal error: {}", rpc, e.what());
+    return grpc::Status(grpc::StatusCode::INTERNAL, std::string("internal error: ") + e.what());
+  } catch (...) {
+    spdlog::error("{}: internal error of unknown type", rpc);
+    return grpc::Status(grpc::StatusCode::INTERNAL, "internal error");
+  }
+}
+
+// Holds the one Track stream a session may have.
+class StreamLease {
+ public:
+  explicit StreamLease(Session& s) : session_(s), held_(s.begin_stream()) {}
+  ~StreamLease() {
+    if (held_) session_.end_stream();
+  }
+  bool held() const { return held_; }
+
+ private:
+  Session& session_;
+  bool held_;
+};
+
+}  // namespace
+
+// Counts a step while it runs; refuses to start one once draining.
+class StepInFlight {
+ public:
+  explicit StepInFlight(Service& s) : service_(s) {
+    ++service_.steps_in_flight_;
+    if (service_.draining_) {
+      --service_.steps_in_flight_;
+      throw ShuttingDown{};
+    }
+  }
+  ~StepInFlight() { --service_.steps_in_flight_; }
+  StepInFlight(const StepInFlight&) = delete;
+  StepInFlight& operator=(const StepInFlight&) = delete;
+
+ private:
+  Service& service_;
+};
+
+namespace {
+
+StepRequest to_step(long window, int iteration, const v1::CurveSet& curves) {
+  return StepRequest{window, iteration, to_curves(curves)};
+}
+
+void log_step(const Session& s, const StepOutcome& o, long window, int iteration) {
+  spdlog::debug("session {} window {} iteration {}: {} in {:.3f} s ({} sweeps)", s.id(), window,
+                iteration, to_string(o.report.status), o.report.seconds, o.report.iterations);
+}
+
+}  // namespace
+
+grpc::Status Service::CreateSession(grpc::ServerContext*, const v1::CreateSessionRequest* request,
+                                    v1::CreateSessionResponse* response) {
+  return guarded("CreateSession", [&] {
+    StepInFlight in_flight(*this);
+    const AlignOptions options = to_options(request->options());
+    io::ReadResult read;
+    switch (request->source_case()) {
+      case v1::CreateSessionRequest::kMesh:
+        store_.check_room(request->mesh().node_xyz_size() / 3);
+        read = to_mesh(request->mesh());
+        break;
+      case v1::CreateSessionRequest::kFile:
+        store_.check_room(0);
+        read = to_mesh(request->file());
+        break;
+      default:
+        throw InputError("CreateSession needs a mesh or a mesh file");
+    }
+    fill_summary(read, response->mutable_summary());
+    auto session = store_.create(std::move(read.mesh), options);
+    response->set_session_id(session->id());
+    spdlog::info("session {} created: {} nodes, {} triangles ({} sessions)", session->id(),
+                 response->summary().nodes(), response->summary().triangles(), store_.size());
+    return grpc::Status::OK;
+  });
+}
+
+grpc::Status Service::Align(grpc::ServerContext*, const v1::AlignRequest* request,
+                            v1::StepResult* response) {
+  return guarded("Align", [&] {
+    StepInFlight in_flight(*this);
+    auto session = store_.get(request->session_id());
+    const StepOutcome outcome =
+        session->step(to_step(request->window(), request->iteration(), request->curves()));
+    log_step(*session, outcome, request->window(), request->iteration());
+    response->set_window(request->window());
+    response->set_iteration(request->iteration());
+    response->set_time(request->time());
+    fill_step_result(outcome, session->reference_positions(),
+                     {request->include_positions(), request->include_total()}, response);
+    return grpc::Status::OK;
+  });
+}
+
+grpc::Status Service::Track(grpc::ServerContext* context,
+                            grpc::ServerReaderWriter<v1::StepResult, v1::Frame>* stream) {
+  return guarded("Track", [&] {
+    v1::Frame frame;
+    if (!stream->Read(&frame)) return grpc::Status::OK;  // an empty stream
+    if (frame.session_id().empty()) throw InputError("the first frame must name a session");
+    auto session = store_.get(frame.session_id());
+    StreamLease lease(*session);
+    if (!lease.held()) {
+      return grpc::Status(grpc::StatusCode::FAILED_PRECONDITION,
+                          "session " + session->id() + " already has a Track stream");
+    }
+    spdlog::debug("session {}: Track stream from {}", session->id(), context->peer());
+    do {
+      if (session->closed()) {
+        return grpc::Status(grpc::StatusCode::NOT_FOUND,
+                            "session " + session->id() + " was closed");
+      }
+      std::optional<StepInFlight> in_flight;  // this frame's step
+      try {
+        in_flight.emplace(*this);
+      } catch (const ShuttingDown&) {
+        break;
+      }
+      if (!stream->Write(track_step(*session, frame))) break;  // the client is gone
+    } while (stream->Read(&frame));
+    if (draining_) throw ShuttingDown{};
+    return grpc::Status::OK;
+  });
+}
+
+v1::StepResult Service::track_step(Session& session, const v1::Frame& frame) {
+  v1::StepResult result;
+  result.set_window(frame.window());
+  result.set_iteration(frame.iteration());
+  result.set_time(frame.time());
+  result.set_base(v1::StepResult::COMMITTED);
+  const auto reject = [&](const std::string& why) {
+    result.set_status(v1::StepResult::REJECTED);
+    result.set_message(why);
+    result.set_session_window(session.window().value_or(-1));
+  };
+  if (!frame.session_id().empty() && frame.session_id() != session.id()) {
+    reject("frame names session " + frame.session_id() + ", this stream is for " + session.id());
+    return result;
+  }
+  try {
+    const StepOutcome outcome =
+        session.step(to_step(frame.window(), frame.iteration(), frame.curves()));
+    log_step(session, outcome, frame.window(), frame.iteration());
+    fill_step_result(outcome, session.reference_positions(),
+                     {frame.include_positions(), frame.include_total()}, &result);
+  } catch (const InputError& e) {
+    reject(e.what());
+  } catch (const std::exception& e) {
+    spdlog::error("Track: session {}: internal error: {}", session.id(), e.what());
+    reject(std::string("internal error: ") + e.what());
+  }
+  return result;
+}
+
+bool Service::drain(std::chrono::milliseconds grace) {
+  draining_ = true;
+  const auto until = std::chrono::steady_clock::now() + grace;
+  while (steps_in_flight_ > 0) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+grpc::Status Service::GetMesh(grpc::ServerContext*, const v1::GetMeshRequest* request,
+                              v1::GetMeshResponse* response) {
+  return guarded("GetMesh", [&] {
+    fill_mesh(store_.get(request->session_id())->snapshot(), response);
+    return grpc::Status::OK;
+  });
+}
+
+grpc::Status Service::ResetSession(grpc::ServerContext*, const v1::ResetSessionRequest* request,
+                                   v1::ResetSessionResponse*) {
+  return guarded("ResetSession", [&] {
+    store_.get(request->session_id())->reset();
+    return grpc::Status::OK;
+  });
+}
+
+grpc::Status Service::CloseSession(grpc::ServerContext*, const v1::CloseSessionRequest* request,
+                                   v1::CloseSessionResponse*) {
+  return guarded("CloseSession", [&] {
+    store_.close(request->session_id());
+    spdlog::info("session {} closed ({} sessions)", request->session_id(), store_.size());
+    return grpc::Status::OK;
+  });
+}
+
+}  // namespace ralign::server

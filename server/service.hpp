@@ -1,0 +1,50 @@
+// The ralign.v1.AlignmentService handlers. Each handler reads its request,
+// makes the core calls through a Session, and writes the answer; errors are
+// turned into gRPC statuses at the handler boundary (guarded()), so no input
+// can bring the server down.
+#pragma once
+
+#include <grpcpp/grpcpp.h>
+
+#include <atomic>
+#include <chrono>
+
+#include "ralign/v1/ralign.grpc.pb.h"
+#include "session_store.hpp"
+
+namespace ralign::server {
+
+class Service final : public v1::AlignmentService::Service {
+ public:
+  explicit Service(SessionStore& store) : store_(store) {}
+
+  grpc::Status CreateSession(grpc::ServerContext* context, const v1::CreateSessionRequest* request,
+                             v1::CreateSessionResponse* response) override;
+  grpc::Status Align(grpc::ServerContext* context, const v1::AlignRequest* request,
+                     v1::StepResult* response) override;
+  grpc::Status Track(grpc::ServerContext* context,
+                     grpc::ServerReaderWriter<v1::StepResult, v1::Frame>* stream) override;
+  grpc::Status GetMesh(grpc::ServerContext* context, const v1::GetMeshRequest* request,
+                       v1::GetMeshResponse* response) override;
+  grpc::Status ResetSession(grpc::ServerContext* context, const v1::ResetSessionRequest* request,
+                            v1::ResetSessionResponse* response) override;
+  grpc::Status CloseSession(grpc::ServerContext* context, const v1::CloseSessionRequest* request,
+                            v1::CloseSessionResponse* response) override;
+
+  // Graceful shutdown, first half: new steps are refused (UNAVAILABLE) and
+  // Track streams end after the step they are in. Returns once no step is
+  // running, or false after `grace`. The caller then shuts the gRPC server
+  // down, which cancels streams idle between frames.
+  bool drain(std::chrono::milliseconds grace);
+
+ private:
+  friend class StepInFlight;
+  // One frame of a Track stream; never throws: a bad frame is a REJECTED result.
+  v1::StepResult track_step(Session& session, const v1::Frame& frame);
+
+  SessionStore& store_;
+  std::atomic<bool> draining_{false};
+  std::atomic<int> steps_in_flight_{0};
+};
+
+}  // namespace ralign::server

@@ -1,0 +1,255 @@
+#include "support.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+#include <thread>
+
+#include "convert.hpp"
+
+namespace ralign::test {
+
+namespace {
+
+using namespace std::chrono_literals;
+
+// fork + exec with stdout on a pipe; returns the child's pid and the read end.
+pid_t spawn(const std::vector<std::string>& argv, int* stdout_fd) {
+  int fds[2];
+  if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("pipe failed");
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    dup2(fds[1], STDOUT_FILENO);
+    std::vector<char*> args;
+    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  close(fds[1]);
+  *stdout_fd = fds[0];
+  return pid;
+}
+
+int exit_code_of(int status) {
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return -1;
+}
+
+}  // namespace
+
+ServerProcess::ServerProcess(std::vector<std::string> args, const std::string& listen) {
+  std::vector<std::string> argv = {RALIGN_SERVER_BINARY, "--listen", listen, "--log-level", "warn"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  pid_ = spawn(argv, &stdout_fd_);
+
+  // Read stdout until "listening on HOST:PORT".
+  const std::string marker = "listening on ";
+  std::string out;
+  const auto complete = [&] {
+    const auto at = out.find(marker);
+    return at != std::string::npos && out.find('\n', at) != std::string::npos;
+  };
+  const auto until = std::chrono::steady_clock::now() + 30s;
+  while (!complete()) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        until - std::chrono::steady_clock::now());
+    pollfd p{stdout_fd_, POLLIN, 0};
+    if (left.count() <= 0 || poll(&p, 1, static_cast<int>(left.count())) <= 0) break;
+    char buf[256];
+    const ssize_t n = read(stdout_fd_, buf, sizeof buf);
+    if (n <= 0) break;
+    out.append(buf, static_cast<std::size_t>(n));
+  }
+  const auto at = out.find(marker);
+  const auto eol = at == std::string::npos ? std::string::npos : out.find('\n', at);
+  if (eol == std::string::npos) {
+    kill_hard();
+    throw std::runtime_error("ralign-server did not print its address; stdout: " + out);
+  }
+  address_ = out.substr(at + marker.size(), eol - at - marker.size());
+  port_ = std::stoi(address_.substr(address_.rfind(':') + 1));
+}
+
+ServerProcess::~ServerProcess() {
+  if (running()) terminate();
+  if (stdout_fd_ >= 0) close(stdout_fd_);
+}
+
+int ServerProcess::wait_for_exit(std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (true) {
+    int status = 0;
+    const pid_t r = waitpid(pid_, &status, WNOHANG);
+    if (r == pid_) {
+      pid_ = -1;
+      return exit_code_of(status);
+    }
+    if (r < 0 || std::chrono::steady_clock::now() > until) return -2;
+    std::this_thread::sleep_for(10ms);
+  }
+}
+
+int ServerProcess::terminate(std::chrono::seconds timeout) {
+  if (!running()) return -1;
+  ::kill(pid_, SIGTERM);
+  const int code = wait_for_exit(timeout);
+  if (code != -2) return code;
+  kill_hard();
+  return -1;
+}
+
+void ServerProcess::kill_hard() {
+  if (!running()) return;
+  ::kill(pid_, SIGKILL);
+  int status = 0;
+  waitpid(pid_, &status, 0);
+  pid_ = -1;
+}
+
+ProcessResult run_process(const std::vector<std::string>& argv) {
+  int fd = -1;
+  const pid_t pid = spawn(argv, &fd);
+  ProcessResult r;
+  char buf[4096];
+  ssize_t n;
+  while ((n = read(fd, buf, sizeof buf)) > 0) r.out.append(buf, static_cast<std::size_t>(n));
+  close(fd);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  r.exit_code = exit_code_of(status);
+  return r;
+}
+
+Mesh grid_mesh(int n) {
+  Mesh m;
+  for (int j = 0; j <= n; ++j) {
+    for (int i = 0; i <= n; ++i) m.nodes.emplace_back(double(i) / n, double(j) / n, 0.0);
+  }
+  const auto at = [n](int i, int j) { return j * (n + 1) + i; };
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      m.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      m.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  }
+  return m;
+}
+
+std::vector<CurveSpec> circle(double cx, double cy, double radius, int points,
+                              const std::string& id) {
+  CurveSpec c;
+  c.id = id;
+  c.closed = true;
+  for (int k = 0; k < points; ++k) {
+    const double a = 2 * M_PI * k / points;
+    c.points.emplace_back(cx + radius * std::cos(a), cy + radius * std::sin(a));
+  }
+  return {c};
+}
+
+v1::Mesh to_proto(const Mesh& mesh) {
+  v1::Mesh m;
+  for (const Vec3& p : mesh.nodes) {
+    m.add_node_xyz(p.x());
+    m.add_node_xyz(p.y());
+    m.add_node_xyz(p.z());
+  }
+  for (const Triangle& t : mesh.triangles) m.mutable_triangles()->Add(t.begin(), t.end());
+  return m;
+}
+
+v1::CurveSet to_proto(const std::vector<CurveSpec>& curves) {
+  v1::CurveSet set;
+  client::to_proto(curves, &set);
+  return set;
+}
+
+std::unique_ptr<v1::AlignmentService::Stub> make_stub(const std::string& address,
+                                                      int max_message_mb) {
+  grpc::ChannelArguments args;
+  args.SetMaxReceiveMessageSize(max_message_mb * 1024 * 1024);
+  args.SetMaxSendMessageSize(max_message_mb * 1024 * 1024);
+  return v1::AlignmentService::NewStub(
+      grpc::CreateCustomChannel(address, grpc::InsecureChannelCredentials(), args));
+}
+
+void set_deadline(grpc::ClientContext& ctx, std::chrono::seconds s) {
+  ctx.set_deadline(std::chrono::system_clock::now() + s);
+}
+
+std::string create_session(v1::AlignmentService::Stub& stub, const Mesh& mesh) {
+  grpc::ClientContext ctx;
+  set_deadline(ctx);
+  v1::CreateSessionRequest request;
+  *request.mutable_mesh() = to_proto(mesh);
+  v1::CreateSessionResponse response;
+  const grpc::Status s = stub.CreateSession(&ctx, request, &response);
+  EXPECT_TRUE(s.ok()) << s.error_message();
+  return response.session_id();
+}
+
+grpc::Status align(v1::AlignmentService::Stub& stub, const std::string& session,
+                   const std::vector<CurveSpec>& curves, long window, int iteration,
+                   v1::StepResult* result, bool include_positions, bool include_total) {
+  grpc::ClientContext ctx;
+  set_deadline(ctx);
+  v1::AlignRequest request;
+  request.set_session_id(session);
+  *request.mutable_curves() = to_proto(curves);
+  request.set_window(window);
+  request.set_iteration(iteration);
+  request.set_include_positions(include_positions);
+  request.set_include_total(include_total);
+  return stub.Align(&ctx, request, result);
+}
+
+v1::GetMeshResponse get_mesh(v1::AlignmentService::Stub& stub, const std::string& session) {
+  grpc::ClientContext ctx;
+  set_deadline(ctx);
+  v1::GetMeshRequest request;
+  request.set_session_id(session);
+  v1::GetMeshResponse response;
+  const grpc::Status s = stub.GetMesh(&ctx, request, &response);
+  EXPECT_TRUE(s.ok()) << s.error_message();
+  return response;
+}
+
+std::vector<double> xyz_of(const Mesh& mesh) {
+  std::vector<double> xyz;
+  for (const Vec3& p : mesh.nodes) xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
+  return xyz;
+}
+
+std::vector<double> to_vector(const google::protobuf::RepeatedField<double>& f) {
+  return std::vector<double>(f.begin(), f.end());
+}
+
+std::vector<double> apply_step(const std::vector<double>& base, const v1::StepResult& result) {
+  std::vector<double> p = base;
+  for (int k = 0; k < result.moved_nodes_size(); ++k) {
+    for (int c = 0; c < 3; ++c) p[3 * result.moved_nodes(k) + c] += result.displacement(3 * k + c);
+  }
+  return p;
+}
+
+double relative_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return std::numeric_limits<double>::infinity();
+  double scale = 1, diff = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    scale = std::max(scale, std::abs(b[i]));
+    diff = std::max(diff, std::abs(a[i] - b[i]));
+  }
+  return diff / scale;
+}
+
+}  // namespace ralign::test

@@ -1,0 +1,106 @@
+// Shared pieces of the service tests: the real ralign-server as a child
+// process, a test mesh and test curves, and small RPC helpers.
+#pragma once
+
+#include <grpcpp/grpcpp.h>
+#include <gtest/gtest.h>
+#include <sys/types.h>
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ralign/curve_spec.hpp"
+#include "ralign/mesh.hpp"
+#include "ralign/v1/ralign.grpc.pb.h"
+
+namespace ralign::test {
+
+// ralign-server started with `--listen 127.0.0.1:0 args...`; the constructor
+// returns once the server printed its port.
+class ServerProcess {
+ public:
+  explicit ServerProcess(std::vector<std::string> args = {},
+                         const std::string& listen = "127.0.0.1:0");
+  ~ServerProcess();  // terminate() if still running
+  ServerProcess(const ServerProcess&) = delete;
+  ServerProcess& operator=(const ServerProcess&) = delete;
+
+  const std::string& address() const { return address_; }
+  int port() const { return port_; }
+  pid_t pid() const { return pid_; }
+  bool running() const { return pid_ > 0; }
+  // SIGTERM, then wait (SIGKILL after the timeout). Returns the exit code,
+  // 128 + signal for a signal, -1 when it had to be killed.
+  int terminate(std::chrono::seconds timeout = std::chrono::seconds(20));
+  // SIGKILL and reap.
+  void kill_hard();
+
+ private:
+  int wait_for_exit(std::chrono::milliseconds timeout);
+
+  pid_t pid_ = -1;
+  int stdout_fd_ = -1;
+  std::string address_;
+  int port_ = 0;
+};
+
+// Runs a program to its end; returns its exit code and its stdout.
+struct ProcessResult {
+  int exit_code = -1;
+  std::string out;
+};
+ProcessResult run_process(const std::vector<std::string>& argv);
+
+// n x n squares over [0,1]^2, each split along its lower-left to upper-right
+// diagonal: (n+1)^2 nodes, 2 n^2 right triangles, node (i, j) at index
+// j (n+1) + i.
+Mesh grid_mesh(int n);
+// A closed curve of `points` points on a circle.
+std::vector<CurveSpec> circle(double cx, double cy, double radius = 0.25, int points = 24,
+                              const std::string& id = "circle");
+
+v1::Mesh to_proto(const Mesh& mesh);
+v1::CurveSet to_proto(const std::vector<CurveSpec>& curves);
+
+std::unique_ptr<v1::AlignmentService::Stub> make_stub(const std::string& address,
+                                                      int max_message_mb = 256);
+// Deadline for test calls: generous, so a slow machine does not fail a test.
+void set_deadline(grpc::ClientContext& ctx, std::chrono::seconds s = std::chrono::seconds(120));
+
+// CreateSession on a mesh; fails the test on error.
+std::string create_session(v1::AlignmentService::Stub& stub, const Mesh& mesh);
+// One Align call.
+grpc::Status align(v1::AlignmentService::Stub& stub, const std::string& session,
+                   const std::vector<CurveSpec>& curves, long window, int iteration,
+                   v1::StepResult* result, bool include_positions = false,
+                   bool include_total = false);
+v1::GetMeshResponse get_mesh(v1::AlignmentService::Stub& stub, const std::string& session);
+
+std::vector<double> xyz_of(const Mesh& mesh);
+std::vector<double> to_vector(const google::protobuf::RepeatedField<double>& f);
+// base + the result's sparse displacements.
+std::vector<double> apply_step(const std::vector<double>& base, const v1::StepResult& result);
+// max |a - b| / max(1, max |b|); infinity when the sizes differ.
+double relative_difference(const std::vector<double>& a, const std::vector<double>& b);
+
+// A fresh server per test, with the arguments the test asks for.
+class ServiceTest : public ::testing::Test {
+ protected:
+  virtual std::vector<std::string> server_args() const { return {}; }
+  void SetUp() override {
+    server_ = std::make_unique<ServerProcess>(server_args());
+    stub_ = make_stub(server_->address());
+  }
+  void TearDown() override {
+    if (server_ && server_->running()) {
+      EXPECT_EQ(server_->terminate(), 0);
+    }
+  }
+
+  std::unique_ptr<ServerProcess> server_;
+  std::unique_ptr<v1::AlignmentService::Stub> stub_;
+};
+
+}  // namespace ralign::test

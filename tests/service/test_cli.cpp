@@ -1,0 +1,153 @@
+// The ralign-client program: track and health, their outputs and exit codes;
+// and the paper's NACA0012 pitching case when the shared data is there.
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "ralign/client.hpp"
+#include "ralign/io/curve_json.hpp"
+#include "ralign/io/mesh_io.hpp"
+#include "support.hpp"
+
+namespace ralign::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh directory under the system's temp dir, removed afterwards.
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& name)
+      : path(fs::temp_directory_path() / (name + "_" + std::to_string(getpid()))) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+std::vector<CurveDocument> moving_circle(int frames) {
+  std::vector<CurveDocument> docs;
+  for (int k = 0; k < frames; ++k) {
+    CurveDocument d;
+    d.curves = circle(0.45 + 0.01 * k, 0.5);
+    d.step = k;
+    d.time = 0.1 * k;
+    docs.push_back(d);
+  }
+  return docs;
+}
+
+void write_frames(const fs::path& path, const std::vector<CurveDocument>& docs) {
+  std::ofstream out(path);
+  for (const auto& d : docs) {
+    std::string line = io::to_json(d);
+    line.erase(std::remove(line.begin(), line.end(), '\n'), line.end());
+    out << line << "\n";
+  }
+}
+
+std::vector<double> xyz_of_file(const fs::path& p) {
+  return xyz_of(io::read_mesh(p.string()).mesh);
+}
+
+using CliTest = ServiceTest;
+
+TEST_F(CliTest, TrackWritesEveryStepAndItsReport) {
+  TempDir dir("ralign_cli_track");
+  const Mesh mesh = grid_mesh(20);
+  io::write_mesh((dir.path / "grid.vtu").string(), mesh);
+  const auto docs = moving_circle(5);
+  write_frames(dir.path / "frames.jsonl", docs);
+
+  const ProcessResult r =
+      run_process({RALIGN_CLIENT_BINARY, "track", "--server", server_->address(), "--mesh",
+                   (dir.path / "grid.vtu").string(), "--frames",
+                   (dir.path / "frames.jsonl").string(), "--out-dir", (dir.path / "out").string(),
+                   "--report", (dir.path / "report.json").string(), "--deadline-ms", "60000"});
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+
+  std::ifstream in(dir.path / "report.json");
+  const nlohmann::json report = nlohmann::json::parse(in);
+  ASSERT_EQ(report["steps"].size(), 5u);
+  EXPECT_EQ(report["aligned"], 5);
+  for (const auto& s : report["steps"]) {
+    EXPECT_EQ(s["status"], "aligned");
+    EXPECT_EQ(s["quality_after"]["inverted"], 0);
+    EXPECT_EQ(s["curves"][0]["coverage"], 1.0);
+  }
+
+  // The files hold what a client of our own computes for the same frames,
+  // in the input's node order.
+  Client client([&] {
+    ClientOptions o;
+    o.server = server_->address();
+    return o;
+  }());
+  client.open(mesh);
+  for (int k = 0; k < 5; ++k) {
+    const Step s = client.advance(docs[k].curves);
+    char name[32];
+    std::snprintf(name, sizeof name, "step_%04d.vtu", k);
+    ASSERT_TRUE(fs::exists(dir.path / "out" / name)) << name;
+    EXPECT_LE(relative_difference(xyz_of_file(dir.path / "out" / name), s.positions), 1e-15)
+        << name;
+  }
+}
+
+TEST_F(CliTest, ExitCodes) {
+  TempDir dir("ralign_cli_exit");
+  io::write_mesh((dir.path / "grid.vtu").string(), grid_mesh(10));
+  write_frames(dir.path / "frames.jsonl", moving_circle(2));
+  std::ofstream(dir.path / "bad.jsonl") << "{\"curves\": [{\"id\": \"c\", \"points\": [[0,0]]}]}\n";
+  std::ofstream(dir.path / "bad.msh") << "$MeshFormat\nnonsense\n";
+  std::vector<CurveDocument> outside = moving_circle(1);
+  outside[0].curves = circle(1.3, 0.5);
+  write_frames(dir.path / "outside.jsonl", outside);
+
+  const auto track = [&](const std::string& server, const std::string& mesh,
+                         const std::string& frames) {
+    return run_process({RALIGN_CLIENT_BINARY, "track", "--server", server, "--mesh",
+                        (dir.path / mesh).string(), "--frames", (dir.path / frames).string(),
+                        "--out-dir", (dir.path / "out").string(), "--deadline-ms", "3000"})
+        .exit_code;
+  };
+  const std::string nowhere = "127.0.0.1:1";
+  EXPECT_EQ(track(server_->address(), "grid.vtu", "frames.jsonl"), 0);
+  EXPECT_EQ(track(server_->address(), "grid.vtu", "outside.jsonl"), 1);  // rejected step
+  EXPECT_EQ(track(server_->address(), "bad.msh", "frames.jsonl"), 2);
+  EXPECT_EQ(track(server_->address(), "missing.vtu", "frames.jsonl"), 2);
+  EXPECT_EQ(track(server_->address(), "grid.vtu", "bad.jsonl"), 2);
+  EXPECT_EQ(track(nowhere, "grid.vtu", "frames.jsonl"), 3);
+  EXPECT_EQ(run_process({RALIGN_CLIENT_BINARY, "track", "--server", server_->address()}).exit_code,
+            2);  // usage
+  EXPECT_EQ(run_process({RALIGN_CLIENT_BINARY}).exit_code, 2);
+  EXPECT_EQ(run_process({RALIGN_CLIENT_BINARY, "health", "--server", nowhere}).exit_code, 3);
+  EXPECT_EQ(run_process({RALIGN_CLIENT_BINARY, "health", "--server", server_->address(),
+                         "--service", "no.such.Service"})
+                .exit_code,
+            1);
+}
+
+TEST_F(CliTest, Naca0012Pitching) {
+  const fs::path shared = fs::path(RALIGN_SHARED_DIR) / "bench" / "naca0012";
+  if (!fs::exists(shared / "grid.msh") || !fs::exists(shared / "pitching.jsonl")) {
+    GTEST_SKIP() << "no shared NACA0012 data at " << shared;
+  }
+  TempDir dir("ralign_cli_naca");
+  const ProcessResult r = run_process(
+      {RALIGN_CLIENT_BINARY, "track", "--server", server_->address(), "--mesh",
+       (shared / "grid.msh").string(), "--frames", (shared / "pitching.jsonl").string(),
+       "--out-dir", (dir.path / "out").string(), "--report", (dir.path / "report.json").string()});
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  std::ifstream in(dir.path / "report.json");
+  const nlohmann::json report = nlohmann::json::parse(in);
+  ASSERT_EQ(report["steps"].size(), 61u);
+  for (const auto& s : report["steps"]) {
+    EXPECT_EQ(s["status"], "aligned") << "step " << s["index"];
+    EXPECT_EQ(s["quality_after"]["inverted"], 0) << "step " << s["index"];
+  }
+  EXPECT_TRUE(fs::exists(dir.path / "out" / "step_0060.vtu"));
+}
+
+}  // namespace
+}  // namespace ralign::test

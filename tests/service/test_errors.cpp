@@ -1,0 +1,349 @@
+// Bad input of every kind, and the server's limits: each gives the right
+// status with a message, and the server goes on.
+#include <cmath>
+#include <limits>
+#include <thread>
+
+#include "ralign/io/mesh_io.hpp"
+#include "support.hpp"
+
+namespace ralign::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+grpc::Status create(v1::AlignmentService::Stub& stub, const v1::CreateSessionRequest& request,
+                    v1::CreateSessionResponse* response = nullptr) {
+  grpc::ClientContext ctx;
+  set_deadline(ctx);
+  v1::CreateSessionResponse ignored;
+  return stub.CreateSession(&ctx, request, response ? response : &ignored);
+}
+
+v1::CreateSessionRequest file_request(const std::string& content, const std::string& format) {
+  v1::CreateSessionRequest r;
+  r.mutable_file()->set_content(content);
+  r.mutable_file()->set_format(format);
+  return r;
+}
+
+using ErrorTest = ServiceTest;
+
+TEST_F(ErrorTest, MalformedMeshes) {
+  std::vector<std::pair<std::string, v1::CreateSessionRequest>> bad;
+  bad.emplace_back("no mesh", v1::CreateSessionRequest{});
+  bad.emplace_back("garbage gmsh", file_request("$MeshFormat\nnot a mesh\n", "msh"));
+  bad.emplace_back("garbage vtk", file_request(std::string("\x00\x01\xff binary", 11), "vtk"));
+  bad.emplace_back("empty obj", file_request("", "obj"));
+  bad.emplace_back("truncated off", file_request("OFF\n4 2 0\n0 0 0\n1 0 0\n", "off"));
+  bad.emplace_back("unknown format", file_request("OFF\n", "stl"));
+  {
+    v1::CreateSessionRequest r;
+    *r.mutable_mesh() = to_proto(grid_mesh(2));
+    r.mutable_mesh()->add_node_xyz(1.0);  // not 3 a node
+    bad.emplace_back("xyz not 3 a node", r);
+  }
+  {
+    v1::CreateSessionRequest r;
+    *r.mutable_mesh() = to_proto(grid_mesh(2));
+    r.mutable_mesh()->set_triangles(4, 1000);  // index out of range
+    bad.emplace_back("index out of range", r);
+  }
+  {
+    v1::CreateSessionRequest r;
+    *r.mutable_mesh() = to_proto(grid_mesh(2));
+    r.mutable_mesh()->set_node_xyz(0, std::numeric_limits<double>::quiet_NaN());
+    bad.emplace_back("NaN coordinate", r);
+  }
+  {
+    v1::CreateSessionRequest r;
+    r.mutable_mesh()->add_node_xyz(0);
+    r.mutable_mesh()->add_node_xyz(0);
+    r.mutable_mesh()->add_node_xyz(0);
+    bad.emplace_back("no triangles", r);
+  }
+  {
+    v1::CreateSessionRequest r;
+    *r.mutable_mesh() = to_proto(grid_mesh(2));
+    r.mutable_options()->set_n(3);
+    bad.emplace_back("bad option", r);
+  }
+  for (const auto& [what, request] : bad) {
+    const grpc::Status s = create(*stub_, request);
+    EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT)
+        << what << ": " << s.error_message();
+    EXPECT_FALSE(s.error_message().empty()) << what;
+  }
+  // Still serving.
+  EXPECT_FALSE(create_session(*stub_, grid_mesh(4)).empty());
+}
+
+std::vector<std::pair<std::string, std::vector<CurveSpec>>> bad_curve_sets() {
+  std::vector<std::pair<std::string, std::vector<CurveSpec>>> bad;
+  auto c = circle(0.5, 0.5);
+  c[0].points.resize(1);
+  bad.emplace_back("one point", c);
+  c = circle(0.5, 0.5);
+  c[0].points[3] = Vec2(std::nan(""), 0.5);
+  bad.emplace_back("NaN point", c);
+  c = circle(0.5, 0.5);
+  c[0].corners = {99};
+  bad.emplace_back("corner out of range", c);
+  c = circle(0.5, 0.5);
+  c[0].prescribed = {-1};
+  bad.emplace_back("prescribed out of range", c);
+  c = circle(0.5, 0.5);
+  c[0].points[4] = c[0].points[3];
+  bad.emplace_back("repeated point", c);
+  c = circle(0.3, 0.5, 0.1);
+  auto d = circle(0.7, 0.5, 0.1);
+  c.push_back(d[0]);
+  bad.emplace_back("duplicate ids", c);
+  c = circle(0.5, 0.5);
+  c[0].id = "";
+  bad.emplace_back("empty id", c);
+  return bad;
+}
+
+TEST_F(ErrorTest, BadCurvesInAlign) {
+  const std::string id = create_session(*stub_, grid_mesh(20));
+  for (const auto& [what, curves] : bad_curve_sets()) {
+    v1::StepResult r;
+    const grpc::Status s = align(*stub_, id, curves, 0, 0, &r);
+    EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << what;
+    EXPECT_FALSE(s.error_message().empty()) << what;
+  }
+  // xy with an odd count cannot be built from CurveSpec: write it by hand.
+  grpc::ClientContext ctx;
+  set_deadline(ctx);
+  v1::AlignRequest request;
+  request.set_session_id(id);
+  *request.mutable_curves() = to_proto(circle(0.5, 0.5));
+  request.mutable_curves()->mutable_curves(0)->add_xy(0.5);
+  v1::StepResult r;
+  EXPECT_EQ(stub_->Align(&ctx, request, &r).error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  // The session is untouched and works.
+  EXPECT_FALSE(get_mesh(*stub_, id).has_window());
+  ASSERT_TRUE(align(*stub_, id, circle(0.5, 0.5), 0, 0, &r).ok());
+  EXPECT_EQ(r.status(), v1::StepResult::ALIGNED);
+}
+
+TEST_F(ErrorTest, BadCurvesInTrackAreRejectedFramesAndTheStreamGoesOn) {
+  const std::string id = create_session(*stub_, grid_mesh(20));
+  grpc::ClientContext ctx;
+  set_deadline(ctx);
+  auto stream = stub_->Track(&ctx);
+  long window = 0;
+  for (const auto& [what, curves] : bad_curve_sets()) {
+    v1::Frame f;
+    f.set_session_id(id);
+    f.set_window(window++);
+    *f.mutable_curves() = to_proto(curves);
+    ASSERT_TRUE(stream->Write(f));
+    v1::StepResult r;
+    ASSERT_TRUE(stream->Read(&r)) << what;
+    EXPECT_EQ(r.status(), v1::StepResult::REJECTED) << what;
+    EXPECT_FALSE(r.message().empty()) << what;
+    EXPECT_EQ(r.moved_nodes_size(), 0) << what;
+  }
+  v1::Frame other;  // a frame naming another session
+  other.set_session_id("0123456789abcdef0123456789abcdef");
+  other.set_window(window);
+  *other.mutable_curves() = to_proto(circle(0.5, 0.5));
+  ASSERT_TRUE(stream->Write(other));
+  v1::StepResult r;
+  ASSERT_TRUE(stream->Read(&r));
+  EXPECT_EQ(r.status(), v1::StepResult::REJECTED);
+
+  v1::Frame good;
+  good.set_window(window);
+  *good.mutable_curves() = to_proto(circle(0.5, 0.5));
+  ASSERT_TRUE(stream->Write(good));
+  ASSERT_TRUE(stream->Read(&r));
+  EXPECT_EQ(r.status(), v1::StepResult::ALIGNED) << r.message();
+  stream->WritesDone();
+  EXPECT_TRUE(stream->Finish().ok());
+}
+
+TEST_F(ErrorTest, UnknownSession) {
+  const std::string nobody = "00000000000000000000000000000000";
+  v1::StepResult r;
+  EXPECT_EQ(align(*stub_, nobody, circle(0.5, 0.5), 0, 0, &r).error_code(),
+            grpc::StatusCode::NOT_FOUND);
+  {
+    grpc::ClientContext ctx;
+    set_deadline(ctx);
+    v1::GetMeshRequest q;
+    q.set_session_id(nobody);
+    v1::GetMeshResponse a;
+    EXPECT_EQ(stub_->GetMesh(&ctx, q, &a).error_code(), grpc::StatusCode::NOT_FOUND);
+  }
+  {
+    grpc::ClientContext ctx;
+    set_deadline(ctx);
+    v1::ResetSessionRequest q;
+    q.set_session_id(nobody);
+    v1::ResetSessionResponse a;
+    EXPECT_EQ(stub_->ResetSession(&ctx, q, &a).error_code(), grpc::StatusCode::NOT_FOUND);
+  }
+  {
+    grpc::ClientContext ctx;
+    set_deadline(ctx);
+    v1::CloseSessionRequest q;
+    q.set_session_id(nobody);
+    v1::CloseSessionResponse a;
+    EXPECT_EQ(stub_->CloseSession(&ctx, q, &a).error_code(), grpc::StatusCode::NOT_FOUND);
+  }
+  for (const std::string& first : {nobody, std::string()}) {
+    grpc::ClientContext ctx;
+    set_deadline(ctx);
+    auto stream = stub_->Track(&ctx);
+    v1::Frame f;
+    f.set_session_id(first);
+    *f.mutable_curves() = to_proto(circle(0.5, 0.5));
+    stream->Write(f);
+    stream->WritesDone();
+    v1::StepResult ignored;
+    EXPECT_FALSE(stream->Read(&ignored));
+    EXPECT_EQ(stream->Finish().error_code(),
+              first.empty() ? grpc::StatusCode::INVALID_ARGUMENT : grpc::StatusCode::NOT_FOUND);
+  }
+}
+
+TEST_F(ErrorTest, LowerWindowIsRefused) {
+  const std::string id = create_session(*stub_, grid_mesh(20));
+  v1::StepResult r;
+  ASSERT_TRUE(align(*stub_, id, circle(0.5, 0.5), 4, 0, &r).ok());
+  const v1::GetMeshResponse before = get_mesh(*stub_, id);
+  const grpc::Status s = align(*stub_, id, circle(0.52, 0.5), 3, 0, &r);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(s.error_message().find("window"), std::string::npos) << s.error_message();
+
+  grpc::ClientContext ctx;
+  set_deadline(ctx);
+  auto stream = stub_->Track(&ctx);
+  v1::Frame f;
+  f.set_session_id(id);
+  f.set_window(2);
+  *f.mutable_curves() = to_proto(circle(0.52, 0.5));
+  ASSERT_TRUE(stream->Write(f));
+  ASSERT_TRUE(stream->Read(&r));
+  EXPECT_EQ(r.status(), v1::StepResult::REJECTED);
+  EXPECT_EQ(r.session_window(), 4);
+  stream->WritesDone();
+  EXPECT_TRUE(stream->Finish().ok());
+
+  const v1::GetMeshResponse after = get_mesh(*stub_, id);
+  EXPECT_EQ(after.SerializeAsString(), before.SerializeAsString());
+}
+
+TEST_F(ErrorTest, SecondConcurrentStreamOnASession) {
+  const std::string id = create_session(*stub_, grid_mesh(20));
+  grpc::ClientContext ctx1;
+  set_deadline(ctx1);
+  auto first = stub_->Track(&ctx1);
+  v1::Frame f;
+  f.set_session_id(id);
+  *f.mutable_curves() = to_proto(circle(0.5, 0.5));
+  ASSERT_TRUE(first->Write(f));
+  v1::StepResult r;
+  ASSERT_TRUE(first->Read(&r));  // the first stream holds the session now
+
+  {
+    grpc::ClientContext ctx2;
+    set_deadline(ctx2);
+    auto second = stub_->Track(&ctx2);
+    f.set_window(1);
+    second->Write(f);
+    second->WritesDone();
+    EXPECT_FALSE(second->Read(&r));
+    const grpc::Status s = second->Finish();
+    EXPECT_EQ(s.error_code(), grpc::StatusCode::FAILED_PRECONDITION) << s.error_message();
+  }
+  // The first stream is unaffected.
+  f.set_window(1);
+  ASSERT_TRUE(first->Write(f));
+  ASSERT_TRUE(first->Read(&r));
+  EXPECT_EQ(r.status(), v1::StepResult::ALIGNED);
+  first->WritesDone();
+  EXPECT_TRUE(first->Finish().ok());
+
+  // Once it ended, a new stream may attach.
+  grpc::ClientContext ctx3;
+  set_deadline(ctx3);
+  auto third = stub_->Track(&ctx3);
+  f.set_window(2);
+  ASSERT_TRUE(third->Write(f));
+  ASSERT_TRUE(third->Read(&r));
+  EXPECT_EQ(r.status(), v1::StepResult::ALIGNED);
+  third->WritesDone();
+  EXPECT_TRUE(third->Finish().ok());
+}
+
+class SmallMessageTest : public ServiceTest {
+  std::vector<std::string> server_args() const override { return {"--max-message-mb", "1"}; }
+};
+
+TEST_F(SmallMessageTest, OversizedMessageIsResourceExhausted) {
+  v1::CreateSessionRequest request;
+  *request.mutable_mesh() = to_proto(grid_mesh(250));  // ~3 MB
+  ASSERT_GT(request.ByteSizeLong(), 1u << 20);
+  const grpc::Status s = create(*stub_, request);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED) << s.error_message();
+  EXPECT_FALSE(create_session(*stub_, grid_mesh(20)).empty());  // small ones still go
+}
+
+class FewSessionsTest : public ServiceTest {
+  std::vector<std::string> server_args() const override {
+    return {"--max-sessions", "2", "--max-nodes", "500"};
+  }
+};
+
+TEST_F(FewSessionsTest, TooManySessions) {
+  const std::string a = create_session(*stub_, grid_mesh(4));
+  create_session(*stub_, grid_mesh(4));
+  v1::CreateSessionRequest request;
+  *request.mutable_mesh() = to_proto(grid_mesh(4));
+  EXPECT_EQ(create(*stub_, request).error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
+  grpc::ClientContext ctx;
+  set_deadline(ctx);
+  v1::CloseSessionRequest close;
+  close.set_session_id(a);
+  v1::CloseSessionResponse closed;
+  ASSERT_TRUE(stub_->CloseSession(&ctx, close, &closed).ok());
+  EXPECT_TRUE(create(*stub_, request).ok());  // room again
+}
+
+TEST_F(FewSessionsTest, TooManyNodes) {
+  v1::CreateSessionRequest request;
+  *request.mutable_mesh() = to_proto(grid_mesh(30));  // 961 nodes > 500
+  const grpc::Status s = create(*stub_, request);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
+  EXPECT_NE(s.error_message().find("nodes"), std::string::npos) << s.error_message();
+  request = file_request(io::format_mesh(grid_mesh(30), io::MeshFormat::Obj), "obj");
+  EXPECT_EQ(create(*stub_, request).error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
+}
+
+class IdleTimeoutTest : public ServiceTest {
+  std::vector<std::string> server_args() const override { return {"--idle-timeout", "1"}; }
+};
+
+TEST_F(IdleTimeoutTest, IdleSessionsAreClosed) {
+  const std::string idle = create_session(*stub_, grid_mesh(4));
+  const std::string busy = create_session(*stub_, grid_mesh(4));
+  for (int i = 0; i < 8; ++i) {  // keep one in use for 2 s
+    std::this_thread::sleep_for(250ms);
+    get_mesh(*stub_, busy);
+  }
+  std::this_thread::sleep_for(500ms);
+  grpc::ClientContext ctx;
+  set_deadline(ctx);
+  v1::GetMeshRequest q;
+  q.set_session_id(idle);
+  v1::GetMeshResponse a;
+  EXPECT_EQ(stub_->GetMesh(&ctx, q, &a).error_code(), grpc::StatusCode::NOT_FOUND);
+  get_mesh(*stub_, busy);  // still there
+}
+
+}  // namespace
+}  // namespace ralign::test

@@ -1,0 +1,126 @@
+// Track streams under concurrency, cancellation and server shutdown.
+#include <thread>
+
+#include "support.hpp"
+
+namespace ralign::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+v1::Frame frame(const std::string& session, long window, double cx) {
+  v1::Frame f;
+  f.set_session_id(session);
+  f.set_window(window);
+  f.set_include_positions(true);
+  *f.mutable_curves() = to_proto(circle(cx, 0.5));
+  return f;
+}
+
+using StreamTest = ServiceTest;
+
+TEST_F(StreamTest, TwoClientsStreamToTwoSessionsAtOnce) {
+  const Mesh mesh = grid_mesh(20);
+  constexpr int kFrames = 8;
+  std::vector<std::vector<double>> last(2);
+  std::vector<int> aligned(2, 0);
+  std::vector<std::thread> threads;
+  for (int c = 0; c < 2; ++c) {
+    threads.emplace_back([&, c] {
+      auto stub = make_stub(server_->address());  // a channel of its own
+      const std::string id = create_session(*stub, mesh);
+      grpc::ClientContext ctx;
+      set_deadline(ctx);
+      auto stream = stub->Track(&ctx);
+      for (int k = 0; k < kFrames; ++k) {
+        // The two clients move their circles in opposite directions.
+        if (!stream->Write(frame(id, k, 0.5 + (c == 0 ? 1 : -1) * 0.01 * k))) break;
+        v1::StepResult r;
+        if (!stream->Read(&r)) break;
+        aligned[c] += r.status() == v1::StepResult::ALIGNED;
+        last[c] = to_vector(r.positions());
+      }
+      stream->WritesDone();
+      EXPECT_TRUE(stream->Finish().ok());
+      EXPECT_EQ(to_vector(get_mesh(*stub, id).current_xyz()), last[c]);
+    });
+  }
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(aligned[0], kFrames);
+  EXPECT_EQ(aligned[1], kFrames);
+  EXPECT_NE(last[0], last[1]);
+}
+
+TEST_F(StreamTest, ClientCancelsMidStreamAndTheSessionStaysUsable) {
+  const std::string id = create_session(*stub_, grid_mesh(20));
+  {
+    grpc::ClientContext ctx;
+    set_deadline(ctx);
+    auto stream = stub_->Track(&ctx);
+    ASSERT_TRUE(stream->Write(frame(id, 0, 0.5)));
+    v1::StepResult r;
+    ASSERT_TRUE(stream->Read(&r));
+    stream->Write(frame(id, 1, 0.51));  // in flight when we cancel
+    ctx.TryCancel();
+    EXPECT_EQ(stream->Finish().error_code(), grpc::StatusCode::CANCELLED);
+  }
+  // A unary step works at once; a new stream once the server noticed the
+  // cancellation and let go of the session.
+  v1::StepResult r;
+  ASSERT_TRUE(align(*stub_, id, circle(0.52, 0.5), 2, 0, &r).ok());
+  EXPECT_EQ(r.status(), v1::StepResult::ALIGNED);
+  grpc::Status last;
+  for (int attempt = 0; attempt < 50; ++attempt) {
+    grpc::ClientContext ctx;
+    set_deadline(ctx);
+    auto stream = stub_->Track(&ctx);
+    stream->Write(frame(id, 3, 0.53));
+    stream->WritesDone();
+    v1::StepResult got;
+    const bool read = stream->Read(&got);
+    last = stream->Finish();
+    if (last.error_code() == grpc::StatusCode::FAILED_PRECONDITION) {
+      std::this_thread::sleep_for(100ms);
+      continue;
+    }
+    EXPECT_TRUE(read);
+    EXPECT_EQ(got.status(), v1::StepResult::ALIGNED);
+    break;
+  }
+  EXPECT_TRUE(last.ok()) << last.error_message();
+}
+
+class ShutdownTest : public ServiceTest {
+  std::vector<std::string> server_args() const override { return {"--shutdown-grace", "1"}; }
+};
+
+TEST_F(ShutdownTest, SigtermDuringAStreamEndsItCleanlyAndExitsZero) {
+  const std::string id = create_session(*stub_, grid_mesh(20));
+  grpc::ClientContext ctx;
+  set_deadline(ctx);
+  auto stream = stub_->Track(&ctx);
+  ASSERT_TRUE(stream->Write(frame(id, 0, 0.5)));
+  v1::StepResult r;
+  ASSERT_TRUE(stream->Read(&r));
+
+  const auto t0 = std::chrono::steady_clock::now();
+  std::thread stop([&] { EXPECT_EQ(server_->terminate(), 0); });
+  // The stream ends without a reply; the status says the server went away.
+  while (stream->Read(&r)) {
+  }
+  const grpc::Status s = stream->Finish();
+  stop.join();
+  EXPECT_TRUE(s.error_code() == grpc::StatusCode::UNAVAILABLE ||
+              s.error_code() == grpc::StatusCode::CANCELLED)
+      << s.error_code() << ": " << s.error_message();
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, 15s);
+  EXPECT_FALSE(server_->running());
+}
+
+TEST_F(ShutdownTest, SigtermWithNothingInFlightExitsZero) {
+  create_session(*stub_, grid_mesh(4));
+  EXPECT_EQ(server_->terminate(), 0);
+}
+
+}  // namespace
+}  // namespace ralign::test
