@@ -116,7 +116,25 @@ AlignOptions to_options(const v1::Options& o) {
   return a;
 }
 
+static CurvePlane to_plane(const v1::Plane& p, const CurvePlane& fallback,
+                           const std::string& where) {
+  if (p.origin_size() == 0 && p.normal_size() == 0) return fallback;
+  CurvePlane out;
+  if (p.origin_size() != 0 && p.origin_size() != 3)
+    throw CurveError(where + ": plane origin has " + std::to_string(p.origin_size()) +
+                     " numbers, not 3");
+  if (p.normal_size() != 0 && p.normal_size() != 3)
+    throw CurveError(where + ": plane normal has " + std::to_string(p.normal_size()) +
+                     " numbers, not 3");
+  if (p.origin_size() == 3) out.origin = Vec3(p.origin(0), p.origin(1), p.origin(2));
+  if (p.normal_size() == 3) out.normal = Vec3(p.normal(0), p.normal(1), p.normal(2));
+  if (!out.origin.allFinite() || !out.normal.allFinite() || out.normal.norm() == 0)
+    throw CurveError(where + ": plane normal is zero or not finite");
+  return out;
+}
+
 std::vector<CurveSpec> to_curves(const v1::CurveSet& set) {
+  const CurvePlane set_plane = to_plane(set.plane(), CurvePlane{}, "curve set");
   std::vector<CurveSpec> curves;
   curves.reserve(set.curves_size());
   for (int c = 0; c < set.curves_size(); ++c) {
@@ -133,6 +151,7 @@ std::vector<CurveSpec> to_curves(const v1::CurveSet& set) {
     for (int k = 0; k + 1 < in.xy_size(); k += 2) s.points.emplace_back(in.xy(k), in.xy(k + 1));
     s.corners.assign(in.corners().begin(), in.corners().end());
     s.prescribed.assign(in.prescribed().begin(), in.prescribed().end());
+    s.plane = to_plane(in.plane(), set_plane, where);
     curves.push_back(std::move(s));
   }
   return curves;

@@ -31,6 +31,13 @@ void to_proto(const std::vector<CurveSpec>& curves, v1::CurveSet* out) {
     }
     pc->mutable_corners()->Add(c.corners.begin(), c.corners.end());
     pc->mutable_prescribed()->Add(c.prescribed.begin(), c.prescribed.end());
+    if (!(c.plane == CurvePlane{})) {
+      const Vec3 &o = c.plane.origin, &n = c.plane.normal;
+      for (int k = 0; k < 3; ++k) {
+        pc->mutable_plane()->add_origin(o[k]);
+        pc->mutable_plane()->add_normal(n[k]);
+      }
+    }
   }
 }
 
