@@ -8,3 +8,9 @@ target_link_libraries(ralign_bench_warm PRIVATE ralign::core benchmark::benchmar
 
 add_executable(ralign_bench_surface surface_vs_plane.cpp)
 target_link_libraries(ralign_bench_surface PRIVATE ralign::core benchmark::benchmark)
+
+if(RALIGN_BUILD_SERVICE)
+  add_executable(ralign_bench_service service_roundtrip.cpp)
+  target_link_libraries(ralign_bench_service PRIVATE ralign::client ralign::core benchmark::benchmark)
+  target_compile_definitions(ralign_bench_service PRIVATE RALIGN_SERVER="$<TARGET_FILE:ralign-server>")
+endif()

@@ -52,9 +52,10 @@ std::string paper_column(const DemoCase& c) {
 }
 
 void print_row(const DemoCase& c, const AlignReport& r) {
-  std::printf("%-22s %-10s %8.4f %7.3f %7.3f %4d %6d %8.1f   %s\n", case_name(c).c_str(),
+  std::printf("%-22s %-10s %8.4f %7.3f %7.3f %3d/%-3d %6d %8.1f   %s\n", case_name(c).c_str(),
               to_string(r.status), min_coverage(r), r.quality_after.min, r.quality_after.mean,
-              r.iterations, r.quality_after.inverted, r.seconds * 1e3, paper_column(c).c_str());
+              r.iterations_to_cover, r.iterations, r.quality_after.inverted, r.seconds * 1e3,
+              paper_column(c).c_str());
 }
 
 struct SurfaceCase {
@@ -103,8 +104,8 @@ int run_demo(const DemoArgs& args) {
   const Mesh grid = naca0012_grid();
   std::printf("NACA0012 in the uniform grid: %d nodes, %d triangles, quality 0.866 everywhere\n\n",
               grid.num_nodes(), grid.num_triangles());
-  std::printf("%-22s %-10s %8s %7s %7s %4s %6s %8s   %s\n", "case", "status", "coverage", "min q",
-              "mean q", "iter", "invert", "ms", "paper: min  mean  iter");
+  std::printf("%-22s %-10s %8s %7s %7s %7s %6s %8s   %s\n", "case", "status", "coverage", "min q",
+              "mean q", "cover/iter", "invert", "ms", "paper: min  mean  iter");
   bool all_aligned = true;
   for (const DemoCase& c : kCases) {
     const Aligner aligner(grid);

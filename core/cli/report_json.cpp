@@ -45,6 +45,7 @@ nlohmann::json report_json(const AlignReport& r) {
           {"quality_before", quality_json(r.quality_before)},
           {"quality_after", quality_json(r.quality_after)},
           {"iterations", r.iterations},
+          {"iterations_to_cover", r.iterations_to_cover},
           {"forced_projections", r.forced_projections},
           {"nodes_moved", r.nodes_moved},
           {"warm_start", r.warm_start},

@@ -45,8 +45,9 @@ std::string align_summary(const AlignReport& r) {
   s << "quality: min " << fixed(r.quality_before.min, 3) << " -> " << fixed(r.quality_after.min, 3)
     << ", mean " << fixed(r.quality_before.mean, 3) << " -> " << fixed(r.quality_after.mean, 3)
     << ", inverted " << r.quality_before.inverted << " -> " << r.quality_after.inverted << '\n';
-  s << "iterations: " << r.iterations << ", forced projections " << r.forced_projections
-    << ", nodes moved " << r.nodes_moved << '\n';
+  s << "iterations: " << r.iterations << " (curves covered after " << r.iterations_to_cover
+    << "), forced projections " << r.forced_projections << ", nodes moved " << r.nodes_moved
+    << '\n';
   s << "time: " << fixed(r.seconds * 1e3, 1) << " ms\n";
   return s.str();
 }

@@ -207,6 +207,7 @@ Alignment Aligner::solve_from(const AlignmentState& start, std::vector<Curve> cu
   }
   const RunStats st = run_projecting_smoothing(ws);
   r.iterations = st.iterations;
+  r.iterations_to_cover = st.iterations_to_cover;
   r.forced_projections = st.forced;
   r.curves = curve_reports(ws);
   r.quality_after = quality_of(ws);

@@ -40,8 +40,9 @@ struct AlignReport {
   std::string message;  // why, when not Aligned
   std::vector<CurveReport> curves;
   QualitySummary quality_before, quality_after;
-  int iterations = 0;   // projecting/smoothing sweeps
-  int nodes_moved = 0;  // nodes whose position changed in this call
+  int iterations = 0;            // projecting/smoothing sweeps, until nothing moves
+  int iterations_to_cover = -1;  // sweeps until every curve was first covered (-1: never)
+  int nodes_moved = 0;           // nodes whose position changed in this call
   int forced_projections = 0;
   bool warm_start = false;
   bool fell_back_to_cold = false;
