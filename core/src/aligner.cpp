@@ -87,12 +87,22 @@ Aligner::Aligner(Mesh reference, AlignOptions options)
       locator_(reference_) {
   planar_ = is_planar(reference_);
   reference_inverted_ = planar_ ? count_inverted(reference_) : 0;
+  if (planar_) {
+    reference_quality_ = summarize_quality(reference_);
+  } else {  // a surface: each triangle in its own plane
+    std::vector<double> q;
+    for (const Triangle& t : reference_.triangles)
+      q.push_back(mean_ratio(reference_.nodes[t[0]], reference_.nodes[t[1]], reference_.nodes[t[2]]));
+    reference_quality_ = summarize_quality(q);
+  }
   state_ = reference_state();
 }
 
 AlignmentState Aligner::reference_state() const {
   AlignmentState s;
   s.positions = reference_.nodes;
+  s.quality = reference_quality_;
+  s.has_quality = true;
   const int nv = reference_.num_nodes();
   s.role.assign(nv, NodeRole::Free);
   s.place.assign(nv, {});
@@ -198,7 +208,7 @@ Alignment Aligner::solve_from(const AlignmentState& start, std::vector<Curve> cu
       straight_boundary(reference_, topology_, v, ws.slide_dir[v]);
   Alignment out;
   AlignReport& r = out.report;
-  r.quality_before = quality_of(ws);
+  r.quality_before = start.has_quality ? start.quality : quality_of(ws);
   r.warm_start = warm;
   if (warm) {
     carry_to_moved_curves(ws, start.curves);
@@ -212,6 +222,8 @@ Alignment Aligner::solve_from(const AlignmentState& start, std::vector<Curve> cu
   r.curves = curve_reports(ws);
   r.quality_after = quality_of(ws);
   out.state = to_state(ws);
+  out.state.quality = r.quality_after;
+  out.state.has_quality = true;
   for (int v = 0; v < ws.num_nodes(); ++v)
     r.nodes_moved += out.state.positions[v] != start.positions[v];
   if (r.quality_after.inverted > 0) {

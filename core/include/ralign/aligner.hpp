@@ -70,6 +70,7 @@ class Aligner {
   AlignmentState state_;
   TriangleLocator locator_;
   int reference_inverted_ = 0;
+  QualitySummary reference_quality_;
   bool planar_ = true;
 };
 

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "ralign/quality.hpp"
 #include "ralign/spline.hpp"
 
 namespace ralign {
@@ -36,6 +37,8 @@ struct AlignmentState {
   std::vector<std::pair<int, CurvePlace>> extra_places;
   std::vector<Curve> curves;  // the curves this state is aligned to
   bool aligned = false;       // positions come from an alignment (else: the reference)
+  QualitySummary quality;     // of the positions, when has_quality
+  bool has_quality = false;
 };
 
 }  // namespace ralign

@@ -1,8 +1,8 @@
 // The projecting/smoothing iteration (sections 2-4): pin the points that
 // must be nodes, sweep until every curve is interpolated by mesh edges and
 // nothing moves, repair gaps on the way. The workspace never ends tangled:
-// if the last sweep leaves inverted triangles, the best valid state seen is
-// restored.
+// if the last sweep leaves inverted triangles (or loses a coverage it had),
+// the first covered valid state, or else the starting one, is restored.
 #pragma once
 
 #include "ralign/workspace.hpp"
