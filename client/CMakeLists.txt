@@ -5,6 +5,7 @@ find_package(gRPC CONFIG REQUIRED)
 add_library(ralign_client
   src/client.cpp
   src/convert.cpp
+  src/credentials.cpp
 )
 add_library(ralign::client ALIAS ralign_client)
 set_target_properties(ralign_client PROPERTIES EXPORT_NAME client OUTPUT_NAME ralign_client)

@@ -9,6 +9,7 @@ add_executable(ralign-server
   session.cpp
   session_store.cpp
   convert.cpp
+  security.cpp
 )
 target_link_libraries(ralign-server PRIVATE
   ralign::proto ralign::io ralign::core

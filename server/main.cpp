@@ -7,6 +7,12 @@
 // steps in flight finish and send their results (waiting up to
 // --shutdown-grace seconds, then cancelling the calls, though a solve already
 // running still completes), ends the streams and exits 0.
+//
+// Security (security.hpp): --tls-cert/--tls-key serve TLS, --tls-client-ca
+// requires client certificates signed by that CA; --token-file (or
+// $RALIGN_TOKEN) requires "authorization: Bearer <token>" on every
+// AlignmentService call; --health-listen adds a plaintext port for probes,
+// on which TLS servers answer health checks only.
 #include <grpcpp/ext/proto_server_reflection_plugin.h>
 #include <grpcpp/grpcpp.h>
 #include <grpcpp/health_check_service_interface.h>
@@ -20,6 +26,7 @@
 #include <memory>
 #include <string>
 
+#include "security.hpp"
 #include "service.hpp"
 #include "session_store.hpp"
 
@@ -33,6 +40,9 @@ struct Config {
   int max_message_mb = 256;
   double idle_timeout = 3600;
   double shutdown_grace = 10;
+  ralign::server::TlsFiles tls;
+  std::string token_file;
+  std::string health_listen;
 };
 
 // "host:port" with the port gRPC actually bound.
@@ -49,24 +59,40 @@ int serve(const Config& config, const sigset_t& signals) {
   limits.max_nodes = config.max_nodes;
   limits.idle_timeout = std::chrono::seconds(static_cast<long>(config.idle_timeout));
   SessionStore store(limits);
-  Service service(store);
+  const auto credentials = server_credentials(config.tls);
+  Authenticator auth = Authenticator::from_config(config.token_file, config.tls.enabled());
+  const bool tokens = auth.tokens_on();
+  const std::size_t token_count = auth.token_count();
+  Service service(store, std::move(auth));
 
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
   int port = 0;
-  builder.AddListeningPort(config.listen, grpc::InsecureServerCredentials(), &port);
+  builder.AddListeningPort(config.listen, credentials, &port);
+  int health_port = 0;
+  if (!config.health_listen.empty()) {
+    builder.AddListeningPort(config.health_listen, grpc::InsecureServerCredentials(), &health_port);
+  }
   builder.RegisterService(&service);
   const int max_bytes = config.max_message_mb * 1024 * 1024;
   builder.SetMaxReceiveMessageSize(max_bytes);
   builder.SetMaxSendMessageSize(max_bytes);
   std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
-  if (!server || port == 0) {
-    spdlog::error("cannot listen on {}", config.listen);
+  if (!server || port == 0 || (!config.health_listen.empty() && health_port == 0)) {
+    spdlog::error("cannot listen on {}{}", config.listen,
+                  config.health_listen.empty() ? "" : " and " + config.health_listen);
     return 1;
   }
   const std::string address = bound_address(config.listen, port);
   std::cout << "listening on " << address << std::endl;  // tests read this line
+  if (health_port != 0) {
+    std::cout << "health on " << bound_address(config.health_listen, health_port) << std::endl;
+  }
+  spdlog::info("{}{}; bearer tokens {}", config.tls.enabled() ? "TLS" : "plaintext",
+               config.tls.client_ca.empty() ? "" : ", client certificates required",
+               tokens ? "required (" + std::to_string(token_count) + " accepted)" : "off");
+  if (tokens && !config.tls.enabled()) spdlog::warn("bearer tokens travel in plaintext: use TLS");
   spdlog::info("listening on {} (max {} sessions, {} nodes, {} MB messages, idle timeout {} s)",
                address, config.max_sessions, config.max_nodes, config.max_message_mb,
                config.idle_timeout);
@@ -115,6 +141,18 @@ int main(int argc, char** argv) {
                  "seconds calls in flight get to finish on SIGTERM/SIGINT")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  app.add_option("--tls-cert", config.tls.cert, "PEM certificate chain: serve TLS")
+      ->check(CLI::ExistingFile);
+  app.add_option("--tls-key", config.tls.key, "PEM private key of --tls-cert")
+      ->check(CLI::ExistingFile);
+  app.add_option("--tls-client-ca", config.tls.client_ca,
+                 "PEM CA bundle: require client certificates it signed")
+      ->check(CLI::ExistingFile);
+  app.add_option("--token-file", config.token_file,
+                 "bearer tokens, one a line: require one on every call (default: $RALIGN_TOKEN)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--health-listen", config.health_listen,
+                 "extra plaintext address for health probes (with TLS: health checks only)");
   CLI11_PARSE(app, argc, argv);
 
   // Block the signals in every thread (gRPC's included) before any starts;

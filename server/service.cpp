@@ -24,6 +24,8 @@ grpc::Status guarded(const char* rpc, Body&& body) {
     return body();
   } catch (const ShuttingDown&) {
     return grpc::Status(grpc::StatusCode::UNAVAILABLE, "the server is shutting down");
+  } catch (const Unauthenticated& e) {
+    return grpc::Status(grpc::StatusCode::UNAUTHENTICATED, e.what());
   } catch (const SessionNotFound& e) {
     return grpc::Status(grpc::StatusCode::NOT_FOUND, e.what());
   } catch (const LimitError& e) {
@@ -91,9 +93,20 @@ void log_step(const Session& s, const StepOutcome& o, long window, int iteration
 
 }  // namespace
 
-grpc::Status Service::CreateSession(grpc::ServerContext*, const v1::CreateSessionRequest* request,
+std::shared_ptr<Session> Service::session_of(const std::string& caller, const std::string& id) {
+  auto session = store_.get(id);
+  // Another token's session looks exactly like one that does not exist.
+  if (auth_.tokens_on() && !owners_.owns(id, caller)) {
+    throw SessionNotFound("no session '" + id + "'");
+  }
+  return session;
+}
+
+grpc::Status Service::CreateSession(grpc::ServerContext* context,
+                                    const v1::CreateSessionRequest* request,
                                     v1::CreateSessionResponse* response) {
   return guarded("CreateSession", [&] {
+    const std::string caller = auth_.caller(*context);
     StepInFlight in_flight(*this);
     const AlignOptions options = to_options(request->options());
     io::ReadResult read;
@@ -112,17 +125,20 @@ grpc::Status Service::CreateSession(grpc::ServerContext*, const v1::CreateSessio
     fill_summary(read, response->mutable_summary());
     auto session = store_.create(std::move(read.mesh), options);
     response->set_session_id(session->id());
-    spdlog::info("session {} created: {} nodes, {} triangles ({} sessions)", session->id(),
-                 response->summary().nodes(), response->summary().triangles(), store_.size());
+    if (auth_.tokens_on()) owners_.claim(session, caller);
+    spdlog::info("session {} created{}: {} nodes, {} triangles ({} sessions)", session->id(),
+                 caller.empty() ? "" : " by " + caller, response->summary().nodes(),
+                 response->summary().triangles(), store_.size());
     return grpc::Status::OK;
   });
 }
 
-grpc::Status Service::Align(grpc::ServerContext*, const v1::AlignRequest* request,
+grpc::Status Service::Align(grpc::ServerContext* context, const v1::AlignRequest* request,
                             v1::StepResult* response) {
   return guarded("Align", [&] {
+    const std::string caller = auth_.caller(*context);
     StepInFlight in_flight(*this);
-    auto session = store_.get(request->session_id());
+    auto session = session_of(caller, request->session_id());
     const StepOutcome outcome =
         session->step(to_step(request->window(), request->iteration(), request->curves()));
     log_step(*session, outcome, request->window(), request->iteration());
@@ -138,10 +154,11 @@ grpc::Status Service::Align(grpc::ServerContext*, const v1::AlignRequest* reques
 grpc::Status Service::Track(grpc::ServerContext* context,
                             grpc::ServerReaderWriter<v1::StepResult, v1::Frame>* stream) {
   return guarded("Track", [&] {
+    const std::string caller = auth_.caller(*context);
     v1::Frame frame;
     if (!stream->Read(&frame)) return grpc::Status::OK;  // an empty stream
     if (frame.session_id().empty()) throw InputError("the first frame must name a session");
-    auto session = store_.get(frame.session_id());
+    auto session = session_of(caller, frame.session_id());
     StreamLease lease(*session);
     if (!lease.held()) {
       return grpc::Status(grpc::StatusCode::FAILED_PRECONDITION,
@@ -206,26 +223,30 @@ bool Service::drain(std::chrono::milliseconds grace) {
   return true;
 }
 
-grpc::Status Service::GetMesh(grpc::ServerContext*, const v1::GetMeshRequest* request,
+grpc::Status Service::GetMesh(grpc::ServerContext* context, const v1::GetMeshRequest* request,
                               v1::GetMeshResponse* response) {
   return guarded("GetMesh", [&] {
-    fill_mesh(store_.get(request->session_id())->snapshot(), response);
+    fill_mesh(session_of(auth_.caller(*context), request->session_id())->snapshot(), response);
     return grpc::Status::OK;
   });
 }
 
-grpc::Status Service::ResetSession(grpc::ServerContext*, const v1::ResetSessionRequest* request,
+grpc::Status Service::ResetSession(grpc::ServerContext* context,
+                                   const v1::ResetSessionRequest* request,
                                    v1::ResetSessionResponse*) {
   return guarded("ResetSession", [&] {
-    store_.get(request->session_id())->reset();
+    session_of(auth_.caller(*context), request->session_id())->reset();
     return grpc::Status::OK;
   });
 }
 
-grpc::Status Service::CloseSession(grpc::ServerContext*, const v1::CloseSessionRequest* request,
+grpc::Status Service::CloseSession(grpc::ServerContext* context,
+                                   const v1::CloseSessionRequest* request,
                                    v1::CloseSessionResponse*) {
   return guarded("CloseSession", [&] {
+    session_of(auth_.caller(*context), request->session_id());
     store_.close(request->session_id());
+    owners_.release(request->session_id());
     spdlog::info("session {} closed ({} sessions)", request->session_id(), store_.size());
     return grpc::Status::OK;
   });

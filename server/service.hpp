@@ -10,13 +10,16 @@
 #include <chrono>
 
 #include "ralign/v1/ralign.grpc.pb.h"
+#include "security.hpp"
 #include "session_store.hpp"
 
 namespace ralign::server {
 
 class Service final : public v1::AlignmentService::Service {
  public:
-  explicit Service(SessionStore& store) : store_(store) {}
+  // `auth` checks every call (security.hpp); the default lets every call in.
+  explicit Service(SessionStore& store, Authenticator auth = {})
+      : store_(store), auth_(std::move(auth)) {}
 
   grpc::Status CreateSession(grpc::ServerContext* context, const v1::CreateSessionRequest* request,
                              v1::CreateSessionResponse* response) override;
@@ -41,8 +44,12 @@ class Service final : public v1::AlignmentService::Service {
   friend class StepInFlight;
   // One frame of a Track stream; never throws: a bad frame is a REJECTED result.
   v1::StepResult track_step(Session& session, const v1::Frame& frame);
+  // The session `id` if `caller` may use it; SessionNotFound otherwise.
+  std::shared_ptr<Session> session_of(const std::string& caller, const std::string& id);
 
   SessionStore& store_;
+  const Authenticator auth_;
+  SessionOwners owners_;  // with tokens on
   std::atomic<bool> draining_{false};
   std::atomic<int> steps_in_flight_{0};
 };

@@ -4,6 +4,10 @@
 //                       --frames pitching.jsonl --out-dir out [--report report.json]
 //   ralign-client health --server 127.0.0.1:50051
 //
+// Both take --tls-ca CA.pem (TLS; --tls alone trusts the system's roots),
+// --tls-cert/--tls-key for servers that require a client certificate, and
+// --token-file (default: $RALIGN_TOKEN) for servers that require a bearer token.
+//
 // track streams one curve document a line (explicit coupling: frame k is
 // window k), applies each step's displacements to its own copy of the mesh
 // and writes it as out/step_NNNN.vtu, in the input's node order.
@@ -27,13 +31,41 @@ namespace {
 
 enum Exit { kAligned = 0, kNotAligned = 1, kBadInput = 2, kUnreachable = 3 };
 
+// TLS and token options, the same for every subcommand.
+struct Transport {
+  bool tls = false;
+  std::string ca, cert, key, token_file;
+
+  void add_to(CLI::App* cmd) {
+    cmd->add_flag("--tls", tls, "TLS, trusting the system's roots unless --tls-ca");
+    cmd->add_option("--tls-ca", ca, "PEM CA bundle the server's certificate chains to (TLS)")
+        ->check(CLI::ExistingFile);
+    cmd->add_option("--tls-cert", cert, "PEM client certificate, for servers that require one")
+        ->check(CLI::ExistingFile);
+    cmd->add_option("--tls-key", key, "PEM private key of --tls-cert")->check(CLI::ExistingFile);
+    cmd->add_option(
+           "--token-file", token_file,
+           "bearer token (first line), for servers that require one; default $RALIGN_TOKEN")
+        ->check(CLI::ExistingFile);
+  }
+  // Throws ClientError for unreadable files or a certificate without its key.
+  void apply(ralign::ClientOptions& o) const {
+    if (tls || !ca.empty() || !cert.empty() || !key.empty()) {
+      o.tls = ralign::tls_from_files(ca, cert, key);
+    }
+    o.token = ralign::bearer_token(token_file);
+  }
+};
+
 struct TrackArgs {
+  Transport transport;
   std::string server = "127.0.0.1:50051";
   std::string mesh, frames, out_dir, report;
   long deadline_ms = 120000;
 };
 
 struct HealthArgs {
+  Transport transport;
   std::string server = "127.0.0.1:50051";
   std::string service;
   long deadline_ms = 5000;
@@ -137,6 +169,11 @@ int track(const TrackArgs& a) {
   ralign::ClientOptions options;
   options.server = a.server;
   options.deadline = std::chrono::milliseconds(a.deadline_ms);
+  try {
+    a.transport.apply(options);
+  } catch (const ralign::ClientError& e) {
+    return exit_for(e);
+  }
   ralign::Client client(options);
   try {
     client.open(read.mesh);
@@ -181,8 +218,11 @@ int track(const TrackArgs& a) {
 
 int health(const HealthArgs& a) {
   try {
-    const ralign::Health h =
-        ralign::check_health(a.server, std::chrono::milliseconds(a.deadline_ms), a.service);
+    ralign::ClientOptions options;
+    options.server = a.server;
+    options.deadline = std::chrono::milliseconds(a.deadline_ms);
+    a.transport.apply(options);
+    const ralign::Health h = ralign::check_health(options, a.service);
     const char* names[] = {"SERVING", "NOT_SERVING", "UNKNOWN"};
     std::cout << names[static_cast<int>(h)] << std::endl;
     return h == ralign::Health::Serving ? kAligned : kNotAligned;
@@ -207,6 +247,7 @@ int main(int argc, char** argv) {
   track_cmd->add_option("--deadline-ms", t.deadline_ms, "deadline of every call")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  t.transport.add_to(track_cmd);
 
   HealthArgs h;
   CLI::App* health_cmd = app.add_subcommand("health", "grpc.health.v1 check; 0 when SERVING");
@@ -215,6 +256,7 @@ int main(int argc, char** argv) {
   health_cmd->add_option("--deadline-ms", h.deadline_ms, "deadline of the check")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  h.transport.add_to(health_cmd);
 
   try {
     app.parse(argc, argv);

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "convert.hpp"
+#include "credentials.hpp"
 #include "grpc/health/v1/health.grpc.pb.h"
 #include "ralign/io/mesh_io.hpp"
 #include "ralign/v1/ralign.grpc.pb.h"
@@ -18,14 +19,15 @@ namespace {
 
 using Clock = std::chrono::system_clock;
 
-std::shared_ptr<grpc::Channel> make_channel(const std::string& server, int max_message_mb) {
+std::shared_ptr<grpc::Channel> make_channel(const std::string& server, int max_message_mb,
+                                            const TlsOptions& tls) {
   grpc::ChannelArguments args;
   const int bytes = max_message_mb * 1024 * 1024;
   args.SetMaxReceiveMessageSize(bytes);
   args.SetMaxSendMessageSize(bytes);
   // A recreated channel must not reuse the old one's (broken) connection.
   args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
-  return grpc::CreateCustomChannel(server, grpc::InsecureChannelCredentials(), args);
+  return grpc::CreateCustomChannel(server, client::channel_credentials(tls), args);
 }
 
 [[noreturn]] void fail(const grpc::Status& s, const std::string& what) {
@@ -78,9 +80,18 @@ bool ClientError::bad_input() const {
 
 Health check_health(const std::string& server, std::chrono::milliseconds deadline,
                     const std::string& service) {
-  auto stub = grpc::health::v1::Health::NewStub(make_channel(server, 4));
+  ClientOptions options;
+  options.server = server;
+  options.deadline = deadline;
+  return check_health(options, service);
+}
+
+Health check_health(const ClientOptions& options, const std::string& service) {
+  const std::string& server = options.server;
+  auto stub = grpc::health::v1::Health::NewStub(make_channel(server, 4, options.tls));
   grpc::ClientContext ctx;
-  ctx.set_deadline(Clock::now() + deadline);
+  ctx.set_deadline(Clock::now() + options.deadline);
+  client::add_token(ctx, options.token);
   grpc::health::v1::HealthCheckRequest request;
   request.set_service(service);
   grpc::health::v1::HealthCheckResponse response;
@@ -119,7 +130,7 @@ struct Client::Impl {
   explicit Impl(ClientOptions o) : options(std::move(o)) { connect(); }
 
   void connect() {
-    channel = make_channel(options.server, options.max_message_mb);
+    channel = make_channel(options.server, options.max_message_mb, options.tls);
     stub = v1::AlignmentService::NewStub(channel);
   }
 
@@ -132,6 +143,7 @@ struct Client::Impl {
     for (int attempt = 0;; ++attempt) {
       grpc::ClientContext ctx;
       ctx.set_deadline(give_up);
+      client::add_token(ctx, options.token);
       const grpc::Status s = rpc(ctx);
       if (s.error_code() != grpc::StatusCode::UNAVAILABLE || attempt >= options.retries ||
           Clock::now() + backoff >= give_up) {
@@ -226,6 +238,7 @@ Client::~Client() {
   if (!impl_ || impl_->session_id.empty()) return;
   grpc::ClientContext ctx;  // best effort, no retry
   ctx.set_deadline(Clock::now() + std::chrono::seconds(2));
+  client::add_token(ctx, impl_->options.token);
   v1::CloseSessionRequest request;
   request.set_session_id(impl_->session_id);
   v1::CloseSessionResponse response;

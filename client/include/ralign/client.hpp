@@ -39,8 +39,19 @@
 
 namespace ralign {
 
+// TLS to the server, as PEM text (read_credential_file reads a file).
+struct TlsOptions {
+  bool enabled = false;  // false: plaintext
+  std::string ca_pem;    // roots the server's certificate must chain to; empty: the system's
+  std::string cert_pem;  // the client's certificate chain, for servers that require one
+  std::string key_pem;   // and its private key
+};
+
 struct ClientOptions {
   std::string server = "127.0.0.1:50051";
+  TlsOptions tls;
+  // Sent as "authorization: Bearer <token>" on every call when not empty.
+  std::string token;
   // Deadline of every call: the solve of a step and any reconnects included.
   std::chrono::milliseconds deadline{std::chrono::seconds(120)};
   // How long a reconnect waits for the channel to come up.
@@ -108,6 +119,20 @@ enum class Health { Serving, NotServing, Unknown };
 // ClientError when the server cannot be reached.
 Health check_health(const std::string& server, std::chrono::milliseconds deadline,
                     const std::string& service = "");
+// The same over options.server, options.tls and options.token, within options.deadline.
+Health check_health(const ClientOptions& options, const std::string& service = "");
+
+// The whole file (a PEM certificate or key, a token file). Throws ClientError
+// (INVALID_ARGUMENT) naming the file when it cannot be read.
+std::string read_credential_file(const std::string& path);
+// TLS options from PEM files: ca may be empty (the system's roots); cert and
+// key go together. Throws ClientError as read_credential_file does, and when
+// only one of cert and key is given.
+TlsOptions tls_from_files(const std::string& ca, const std::string& cert, const std::string& key);
+// The bearer token: the first non-blank line of token_file when it is given
+// (ClientError when it cannot be read or holds none), else $RALIGN_TOKEN,
+// else "" (no token).
+std::string bearer_token(const std::string& token_file = "");
 
 class Client {
  public:
