@@ -92,7 +92,8 @@ Aligner::Aligner(Mesh reference, AlignOptions options)
   } else {  // a surface: each triangle in its own plane
     std::vector<double> q;
     for (const Triangle& t : reference_.triangles)
-      q.push_back(mean_ratio(reference_.nodes[t[0]], reference_.nodes[t[1]], reference_.nodes[t[2]]));
+      q.push_back(
+          mean_ratio(reference_.nodes[t[0]], reference_.nodes[t[1]], reference_.nodes[t[2]]));
     reference_quality_ = summarize_quality(q);
   }
   state_ = reference_state();

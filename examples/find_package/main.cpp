@@ -12,7 +12,8 @@ int main(int argc, char** argv) {
   circle.id = "circle";
   circle.closed = true;
   for (int k = 0; k < 16; ++k)
-    circle.points.emplace_back(0.5 + 0.3 * std::cos(k * M_PI / 8), 0.5 + 0.3 * std::sin(k * M_PI / 8));
+    circle.points.emplace_back(0.5 + 0.3 * std::cos(k * M_PI / 8),
+                               0.5 + 0.3 * std::sin(k * M_PI / 8));
   ralign::Aligner aligner(ralign::triangulated_grid(20, 20, 0, 1, 0, 1));
   const ralign::AlignReport r = aligner.align({circle});
   if (argc > 1) ralign::io::write_mesh(argv[1], aligner.current_mesh());
