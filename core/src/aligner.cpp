@@ -83,6 +83,7 @@ std::string describe_gaps(const std::vector<CurveReport>& reports) {
 Aligner::Aligner(Mesh reference, AlignOptions options)
     : reference_(checked(std::move(reference))),
       topology_(build_topology(reference_)),
+      node_size_(node_sizes(reference_, topology_)),
       options_(options),
       locator_(reference_) {
   planar_ = is_planar(reference_);
@@ -192,7 +193,7 @@ Alignment Aligner::solve_from(const AlignmentState& start, std::vector<Curve> cu
                               const ReferenceSurface* surface) const {
   const auto t0 = std::chrono::steady_clock::now();
   Workspace ws;
-  init_workspace(ws, reference_, topology_, options_, start, std::move(curves));
+  init_workspace(ws, reference_, topology_, node_size_, options_, start, std::move(curves));
   if (surface) {
     ws.surface = true;
     ws.options.tolerance = options_.surface_tolerance;

@@ -68,27 +68,25 @@ CurveReport curve_report(const Workspace& ws, int c, const std::vector<CurveEntr
     r.gaps.push_back(make_gap(curve, -1, -1, 0.0, S));
     return r;
   }
-  double covered = 0;
-  for (size_t i = 0; i + 1 < e.size(); ++i) {
-    const double len = key_arc(curve, e[i + 1].key) - key_arc(curve, e[i].key);
-    if (ws.topo->has_edge(e[i].node, e[i + 1].node))
-      covered += len;
-    else
-      r.gaps.push_back(make_gap(curve, e[i].node, e[i + 1].node, e[i].key, e[i + 1].key));
-  }
+  // Coverage is the length outside the gaps: arc lengths (a quadrature
+  // each) are needed at the gaps' ends only.
+  double uncovered = 0;
+  auto gap = [&](int from, int to, double k0, double k1, bool wraps) {
+    r.gaps.push_back(make_gap(curve, from, to, k0, k1));
+    const CurveGap& g = r.gaps.back();
+    uncovered += wraps ? r.length - g.arc_from + g.arc_to : g.arc_to - g.arc_from;
+  };
+  for (size_t i = 0; i + 1 < e.size(); ++i)
+    if (!ws.topo->has_edge(e[i].node, e[i + 1].node))
+      gap(e[i].node, e[i + 1].node, e[i].key, e[i + 1].key, false);
   if (curve.closed) {
-    const double len =
-        curve.length() - key_arc(curve, e.back().key) + key_arc(curve, e.front().key);
-    if (e.size() > 1 && ws.topo->has_edge(e.back().node, e.front().node))
-      covered += len;
-    else
-      r.gaps.push_back(make_gap(curve, e.back().node, e.front().node, e.back().key, e.front().key));
+    if (e.size() < 2 || !ws.topo->has_edge(e.back().node, e.front().node))
+      gap(e.back().node, e.front().node, e.back().key, e.front().key, true);
   } else {
-    if (e.front().key > 1e-12)
-      r.gaps.push_back(make_gap(curve, -1, e.front().node, 0.0, e.front().key));
-    if (e.back().key < S - 1e-12)
-      r.gaps.push_back(make_gap(curve, e.back().node, -1, e.back().key, S));
+    if (e.front().key > 1e-12) gap(-1, e.front().node, 0.0, e.front().key, false);
+    if (e.back().key < S - 1e-12) gap(e.back().node, -1, e.back().key, S, false);
   }
+  const double covered = r.length - uncovered;
   r.coverage = r.length > 0 ? std::min(1.0, covered / r.length) : 0.0;
   if (r.gaps.empty()) r.coverage = 1.0;
   return r;

@@ -46,7 +46,8 @@ Sample refine(const LocalMesh& local, const CubicSegment& seg, Sample s, double 
     if (!(value < s.value)) break;
     const double moved = std::abs(t - s.t);
     s = {t, value};
-    if (moved < 1e-9) break;
+    if (moved < 1e-3 * (b - a))
+      break;  // a thousandth of the bracket: far below the sweep's tolerance
   }
   return s;
 }

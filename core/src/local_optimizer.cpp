@@ -28,8 +28,8 @@ bool line_search(const LocalMesh& local, const Vec2& x, const Vec2& d, double f0
   double alpha = 1.0;
   for (int k = 0; k < 30; ++k, alpha *= 0.5) {
     const Vec2 y = x + alpha * d;
-    if (keep_valid && min_sigma(local, y) <= 0.0) continue;
-    const double f = objective_value(local, y, n, delta);
+    const double f = keep_valid ? objective_value_if_valid(local, y, n, delta)
+                                : objective_value(local, y, n, delta);
     if (std::isfinite(f) && f <= f0 + 1e-4 * alpha * slope) {
       x_out = y;
       f_out = f;
@@ -39,25 +39,26 @@ bool line_search(const LocalMesh& local, const Vec2& x, const Vec2& d, double f0
   return false;
 }
 
-double local_size(const LocalMesh& local, const Vec2& x) {
-  return std::sqrt(std::max(sigma_scale(local, x), 1e-300));
-}
+double local_size(double scale) { return std::sqrt(std::max(scale, 1e-300)); }
 
 }  // namespace
 
 MoveResult minimize_free(const LocalMesh& local, const Vec2& x0, const MoveSettings& s) {
+  if (s.max_iterations <= 0) return {x0, objective_value(local, x0, s.n, 0.0), 0, false};
   const double smin0 = min_sigma(local, x0);
   const double scale = sigma_scale(local, x0);
   const bool was_valid = smin0 > 0.0;
   const double delta = choose_delta(smin0, scale);
-  const double tol = s.step_tolerance * local_size(local, x0);
+  const double tol = s.step_tolerance * local_size(scale);
   Vec2 x = x0;
-  double f = objective_value(local, x, s.n, delta);
+  double f = 0;
   int it = 0;
   for (; it < s.max_iterations; ++it) {
     const ObjectiveValue v = objective(local, x, s.n, delta);
+    if (it == 0) f = v.value;
     if (!std::isfinite(v.value) || !v.gradient.allFinite()) break;
     Vec2 d = descent_direction(v);
+    if (d.norm() < tol) break;  // at the minimum already (most nodes far from the curves)
     Vec2 y;
     double fy;
     if (!line_search(local, x, d, f, v.gradient.dot(d), was_valid, s.n, delta, y, fy)) {
@@ -76,8 +77,9 @@ MoveResult minimize_on_line(const LocalMesh& local, const Vec2& x0, const Vec2& 
                             double s_lo, double s_hi, const MoveSettings& s) {
   const double smin0 = min_sigma(local, x0);
   const bool was_valid = smin0 > 0.0;
-  const double delta = choose_delta(smin0, sigma_scale(local, x0));
-  const double tol = s.step_tolerance * local_size(local, x0);
+  const double scale = sigma_scale(local, x0);
+  const double delta = choose_delta(smin0, scale);
+  const double tol = s.step_tolerance * local_size(scale);
   double t = 0, f = objective_value(local, x0, s.n, delta);
   int it = 0;
   for (; it < s.max_iterations; ++it) {

@@ -37,7 +37,13 @@ Triangle2 weighted_jacobian(const LocalMesh& local, int m, const Vec2& x) {
   return t;
 }
 
+inline double h_of(double s, double delta) {
+  return delta == 0.0 ? s : 0.5 * (s + std::sqrt(s * s + 4.0 * delta * delta));
+}
+
 }  // namespace
+
+double h_sigma(double s, double delta) { return h_of(s, delta); }
 
 double sigma(const Vec2& x, const Vec2& a, const Vec2& b) {
   return cross(a - x, b - x) * kSigmaFactor;
@@ -66,26 +72,35 @@ double min_quality(const LocalMesh& local, const Vec2& x) {
   return q;
 }
 
-double h_sigma(double s, double delta) {
-  if (delta == 0.0) return s;
-  return 0.5 * (s + std::sqrt(s * s + 4.0 * delta * delta));
-}
-
 double choose_delta(double sigma_min, double scale) {
   const double eps = 1e-3 * scale;
   return sigma_min < eps ? std::sqrt(eps * (eps - sigma_min)) : 0.0;
 }
 
-double objective_value(const LocalMesh& local, const Vec2& x, int n, double delta) {
+namespace {
+
+template <bool kRequireValid>
+double value_of(const LocalMesh& local, const Vec2& x, int n, double delta) {
   double phi = 0;
   for (int m = 0; m < local.size(); ++m) {
     const Triangle2 t = weighted_jacobian(local, m, x);
-    const double h = h_sigma(t.sigma, delta);
+    if (kRequireValid && !(t.sigma > 0.0)) return std::numeric_limits<double>::infinity();
+    const double h = h_of(t.sigma, delta);
     if (h <= 0.0) return std::numeric_limits<double>::infinity();
     const double f = t.F / (2.0 * h);
     phi += n == 1 ? f : std::pow(f, n);
   }
   return phi;
+}
+
+}  // namespace
+
+double objective_value(const LocalMesh& local, const Vec2& x, int n, double delta) {
+  return value_of<false>(local, x, n, delta);
+}
+
+double objective_value_if_valid(const LocalMesh& local, const Vec2& x, int n, double delta) {
+  return value_of<true>(local, x, n, delta);
 }
 
 ObjectiveValue objective(const LocalMesh& local, const Vec2& x, int n, double delta) {

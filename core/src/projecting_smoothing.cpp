@@ -58,17 +58,20 @@ RunStats run_projecting_smoothing(Workspace& ws) {
     const SweepStats ss = sweep(ws);
     st.iterations = it;
     const bool covered = fully_covered(ws);
-    // Validity matters once the curves are covered: it decides the end and
-    // the state kept in case later sweeps lose it.
-    const int inverted = covered ? count_inverted(ws) : -1;
-    if (inverted == 0 && !best.covered) take(ws, true, best);
-    if (inverted == 0 && st.iterations_to_cover < 0) st.iterations_to_cover = it;
+    const bool settled = !any_forced(ws) && !any_active(ws);
+    // Validity matters once the curves are covered, and only for the first
+    // covered state (kept in case later sweeps lose it) and at the end.
+    const int inverted = covered && (!best.covered || settled) ? count_inverted(ws) : -1;
+    if (inverted == 0 && !best.covered) {
+      take(ws, true, best);
+      st.iterations_to_cover = it;
+    }
     if (std::getenv("RALIGN_TRACE"))
       std::fprintf(
           stderr,
           "sweep %d: visited %d moved %d projected %d extracted %d covered %d inverted %d\n", it,
           ss.visited, ss.moved, ss.projected, ss.extracted, covered, inverted);
-    if (inverted == 0 && !any_forced(ws) && !any_active(ws)) break;
+    if (inverted == 0 && settled) break;
     if (!covered) {
       pin_points(ws);
       repair_gaps(ws, curve_reports(ws), repair);

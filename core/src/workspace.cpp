@@ -4,20 +4,20 @@
 #include <limits>
 
 namespace ralign {
-namespace {
-
-double mean_edge_length(const Mesh& mesh, const Topology& topo, int v) {
-  double sum = 0;
-  for (const int* w = topo.neighbours_begin(v); w != topo.neighbours_end(v); ++w)
-    sum += (mesh.nodes[*w] - mesh.nodes[v]).norm();
-  return topo.degree(v) ? sum / topo.degree(v) : 1.0;
+std::vector<double> node_sizes(const Mesh& mesh, const Topology& topo) {
+  std::vector<double> size(mesh.num_nodes(), 1.0);
+  for (int v = 0; v < mesh.num_nodes(); ++v) {
+    double sum = 0;
+    for (const int* w = topo.neighbours_begin(v); w != topo.neighbours_end(v); ++w)
+      sum += (mesh.nodes[*w] - mesh.nodes[v]).norm();
+    if (topo.degree(v)) size[v] = sum / topo.degree(v);
+  }
+  return size;
 }
 
-}  // namespace
-
 void init_workspace(Workspace& ws, const Mesh& mesh, const Topology& topo,
-                    const AlignOptions& options, const AlignmentState& state,
-                    std::vector<Curve> curves) {
+                    const std::vector<double>& node_size, const AlignOptions& options,
+                    const AlignmentState& state, std::vector<Curve> curves) {
   const int nv = mesh.num_nodes();
   ws.mesh = &mesh;
   ws.topo = &topo;
@@ -37,8 +37,7 @@ void init_workspace(Workspace& ws, const Mesh& mesh, const Topology& topo,
   ws.hold.assign(nv, 0);
   ws.active.assign(nv, 0);
   ws.slide_dir.assign(nv, Vec2::Zero());
-  ws.size.resize(nv);
-  for (int v = 0; v < nv; ++v) ws.size[v] = mean_edge_length(mesh, topo, v);
+  ws.size = node_size;
 }
 
 AlignmentState to_state(const Workspace& ws) {

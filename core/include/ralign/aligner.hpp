@@ -66,6 +66,7 @@ class Aligner {
 
   Mesh reference_;
   Topology topology_;
+  std::vector<double> node_size_;  // mean edge length at each node
   AlignOptions options_;
   AlignmentState state_;
   TriangleLocator locator_;

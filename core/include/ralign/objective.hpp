@@ -64,6 +64,9 @@ struct ObjectiveValue {
 // |K'_eta|_n of eq. (3), which has the same minimiser. With delta = 0 it is
 // +infinity where some sigma_m <= 0 (the barrier of eq. 1).
 double objective_value(const LocalMesh& local, const Vec2& x, int n, double delta);
+// The same, but +infinity as soon as some sigma_m <= 0 even when delta > 0:
+// one pass for "keep the local mesh valid" and the value.
+double objective_value_if_valid(const LocalMesh& local, const Vec2& x, int n, double delta);
 // Value, analytic gradient and Hessian.
 ObjectiveValue objective(const LocalMesh& local, const Vec2& x, int n, double delta);
 

@@ -51,10 +51,13 @@ struct Workspace {
   }
 };
 
-// Fills ws from a state (positions, roles, places) and builds the index.
+// Mean length of the edges at each node of the reference mesh.
+std::vector<double> node_sizes(const Mesh& mesh, const Topology& topo);
+// Fills ws from a state (positions, roles, places) and builds the index;
+// node_size is node_sizes(mesh, topo), computed once per mesh.
 void init_workspace(Workspace& ws, const Mesh& mesh, const Topology& topo,
-                    const AlignOptions& options, const AlignmentState& state,
-                    std::vector<Curve> curves);
+                    const std::vector<double>& node_size, const AlignOptions& options,
+                    const AlignmentState& state, std::vector<Curve> curves);
 // Writes ws back into a state.
 AlignmentState to_state(const Workspace& ws);
 
