@@ -15,6 +15,7 @@ option(RALIGN_BUILD_BENCH "Build the benchmarks" ON)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+include(cmake/ralign_add_library.cmake)
 
 add_compile_options(-Wall -Wextra)
 

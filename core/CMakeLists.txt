@@ -1,6 +1,6 @@
 # ralign::core — the mathematics of projecting/smoothing; knows nothing of
 # files or gRPC.
-add_library(ralign_core
+ralign_add_library(core
   src/mesh.cpp
   src/topology.cpp
   src/quality.cpp
@@ -25,17 +25,7 @@ add_library(ralign_core
   src/report.cpp
   src/demo_cases.cpp
 )
-add_library(ralign::core ALIAS ralign_core)
-set_target_properties(ralign_core PROPERTIES EXPORT_NAME core OUTPUT_NAME ralign_core)
-target_include_directories(ralign_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ralign_core PUBLIC Eigen3::Eigen)
-
-install(TARGETS ralign_core EXPORT ralignTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 add_subdirectory(io)
 add_subdirectory(cli)

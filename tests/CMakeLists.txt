@@ -1,8 +1,23 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Data shipped with the shared benchmark folder, when it exists beside the repo.
-get_filename_component(RALIGN_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
+# The shared benchmark folder (NACA0012 files, pitching stream): beside the
+# repository unless -DRALIGN_SHARED_DIR or $RALIGN_SHARED_DIR says where.
+# Tests that need it skip, saying so, when it is not there.
+if(NOT RALIGN_SHARED_DIR)
+  if(DEFINED ENV{RALIGN_SHARED_DIR})
+    set(RALIGN_SHARED_DIR $ENV{RALIGN_SHARED_DIR})
+  else()
+    set(RALIGN_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared)
+  endif()
+endif()
+get_filename_component(RALIGN_SHARED_DIR ${RALIGN_SHARED_DIR} ABSOLUTE)
+if(EXISTS ${RALIGN_SHARED_DIR}/bench)
+  message(STATUS "ralign tests: shared benchmark data in ${RALIGN_SHARED_DIR}")
+else()
+  message(STATUS "ralign tests: no shared benchmark data at ${RALIGN_SHARED_DIR}: "
+                 "the tests on its files will skip (set RALIGN_SHARED_DIR)")
+endif()
 
 # One test binary a folder; every .cpp in it is a test file.
 function(ralign_test_binary name dir)
