@@ -14,6 +14,10 @@
 namespace ralign {
 namespace {
 
+// Fraction of its starting minimum quality below which a warm step is
+// compared with a cold alignment.
+constexpr double kQualityGuard = 0.85;
+
 Mesh checked(Mesh mesh) {
   const auto issues = check_mesh(mesh, 1);
   if (!issues.empty()) throw MeshError(issues.front().message);
@@ -176,9 +180,21 @@ Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start) const
   }
   const bool warm = start == Start::Warm && state_.aligned;
   Alignment a = solve_from(warm ? state_ : reference_state(), curves, warm, surface.get());
-  if (warm && a.report.status != AlignStatus::Aligned) {
+  if (!warm) return a;
+  const bool failed = a.report.status != AlignStatus::Aligned;
+  // A warm step that aligns but loses much of the quality it started with
+  // (a chain caught in a poor place by the motion) is checked against a cold
+  // alignment, and the better of the two is kept.
+  const bool dipped =
+      !failed && a.report.quality_after.min < kQualityGuard * a.report.quality_before.min;
+  if (failed || dipped) {
     const double warm_seconds = a.report.seconds;
     Alignment cold = solve_from(reference_state(), std::move(curves), false, surface.get());
+    if (dipped && !(cold.report.status == AlignStatus::Aligned &&
+                    cold.report.quality_after.min > a.report.quality_after.min)) {
+      a.report.seconds += cold.report.seconds;
+      return a;
+    }
     cold.report.warm_start = true;
     cold.report.fell_back_to_cold = true;
     cold.report.seconds += warm_seconds;

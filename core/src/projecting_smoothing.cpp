@@ -53,6 +53,8 @@ RunStats run_projecting_smoothing(Workspace& ws) {
   Snapshot best;
   if (count_inverted(ws) == 0) take(ws, false, best);
   pin_points(ws);
+  static const bool trace = std::getenv("RALIGN_TRACE") != nullptr;
+  bool at_rest = false;  // covered, valid, nothing left to move
   for (int it = 1; it <= ws.options.max_iterations; ++it) {
     release_forced(ws);
     const SweepStats ss = sweep(ws);
@@ -66,20 +68,21 @@ RunStats run_projecting_smoothing(Workspace& ws) {
       take(ws, true, best);
       st.iterations_to_cover = it;
     }
-    if (std::getenv("RALIGN_TRACE"))
+    if (trace)
       std::fprintf(
           stderr,
           "sweep %d: visited %d moved %d projected %d extracted %d covered %d inverted %d\n", it,
           ss.visited, ss.moved, ss.projected, ss.extracted, covered, inverted);
-    if (inverted == 0 && settled) break;
+    at_rest = inverted == 0 && settled;
+    if (at_rest) break;
     if (!covered) {
       pin_points(ws);
       repair_gaps(ws, curve_reports(ws), repair);
     }
   }
   st.forced = repair.forced;
-  st.inverted = count_inverted(ws);
-  st.covered = fully_covered(ws);
+  st.inverted = at_rest ? 0 : count_inverted(ws);
+  st.covered = at_rest || fully_covered(ws);
   if ((st.inverted > 0 || !st.covered || any_forced(ws)) && best.valid &&
       (best.covered || st.inverted > 0)) {
     restore(ws, best);

@@ -101,3 +101,24 @@ TEST(Aligner, NacaPaperCase) {
     EXPECT_GE(r.quality_after.min, aoa == 0 ? 0.357 : 0.44);
   }
 }
+
+// The pitching NACA0012 of the service demo, warm step after warm step: a
+// step keeps at least 0.85 of the minimum quality it started from unless a
+// cold alignment of the same curves does no better, so no step is much
+// worse than cold (before that guard the worst step reached 0.301, cold
+// 0.393).
+TEST(Aligner, WarmPitchingStaysNearColdQuality) {
+  Aligner al(naca0012_grid());
+  expect_aligned(al, al.align({naca0012_curve(0, true)}));
+  double worst = 1;
+  for (int step = 1; step <= 60; ++step) {
+    const std::vector<CurveSpec> curves = {naca0012_curve(step <= 30 ? step : 60 - step, true)};
+    const double cold_min = al.solve(curves, Start::Cold).report.quality_after.min;
+    const AlignReport r = al.advance(curves);
+    expect_aligned(al, r);
+    EXPECT_GE(r.quality_after.min, std::min(0.85 * r.quality_before.min, cold_min) - 1e-12)
+        << "step " << step;
+    worst = std::min(worst, r.quality_after.min);
+  }
+  EXPECT_GE(worst, 0.35);
+}

@@ -34,7 +34,8 @@ class Aligner {
   explicit Aligner(Mesh reference, AlignOptions options = {});
 
   // Cold: from the reference mesh. Warm: from the committed state, falling
-  // back to cold when the warm start cannot reach a full alignment.
+  // back to cold when the warm start cannot reach a full alignment, or when
+  // it ends below 0.85 of its starting minimum quality and cold does better.
   // Throws CurveError for a malformed document or a curve leaving the mesh.
   Alignment solve(const std::vector<CurveSpec>& curves, Start start) const;
 
