@@ -38,22 +38,28 @@ bool straight_boundary(const Mesh& mesh, const Topology& topo, int v, Vec2& dir)
   return true;
 }
 
-// Mean ratio per triangle; on a surface measured in 3-D, each triangle in
-// its own plane, negative when flipped against the reference normal.
-QualitySummary quality_of(const Workspace& ws) {
-  std::vector<double> q(ws.mesh->triangles.size());
-  for (size_t f = 0; f < q.size(); ++f) {
-    const Triangle& t = ws.mesh->triangles[f];
-    if (!ws.surface) {
-      q[f] = mean_ratio(ws.pos[t[0]], ws.pos[t[1]], ws.pos[t[2]]);
-      continue;
-    }
-    const Vec3 &a = ws.pos3[t[0]], &b = ws.pos3[t[1]], &c = ws.pos3[t[2]];
-    const double sign =
-        (b - a).cross(c - a).dot(ws.ref_surface->normal(static_cast<int>(f))) > 0 ? 1 : -1;
-    q[f] = sign * mean_ratio(a, b, c);
+// Mean ratio of triangle f; on a surface measured in 3-D, in its own
+// plane, negative when flipped against the reference normal.
+double quality_at(const Workspace& ws, int f) {
+  const Triangle& t = ws.mesh->triangles[f];
+  if (!ws.surface) return mean_ratio(ws.pos[t[0]], ws.pos[t[1]], ws.pos[t[2]]);
+  const Vec3 &a = ws.pos3[t[0]], &b = ws.pos3[t[1]], &c = ws.pos3[t[2]];
+  const double sign = (b - a).cross(c - a).dot(ws.ref_surface->normal(f)) > 0 ? 1 : -1;
+  return sign * mean_ratio(a, b, c);
+}
+
+// Quality of every triangle: from the starting state's where the run left
+// a triangle's nodes in place, when that saves work.
+std::vector<double> qualities_of(const Workspace& ws, const std::vector<double>& start) {
+  const int nt = ws.mesh->num_triangles();
+  if (static_cast<int>(start.size()) == nt && 4 * ws.touched_nodes.size() < ws.touched.size()) {
+    std::vector<double> q = start;
+    for (int f : touched_triangles(ws)) q[f] = quality_at(ws, f);
+    return q;
   }
-  return summarize_quality(q);
+  std::vector<double> q(nt);
+  for (int f = 0; f < nt; ++f) q[f] = quality_at(ws, f);
+  return q;
 }
 
 // All curves of a document share one plane.
@@ -93,14 +99,13 @@ Aligner::Aligner(Mesh reference, AlignOptions options)
   planar_ = is_planar(reference_);
   reference_inverted_ = planar_ ? count_inverted(reference_) : 0;
   if (planar_) {
-    reference_quality_ = summarize_quality(reference_);
+    reference_triangle_quality_ = triangle_qualities(reference_);
   } else {  // a surface: each triangle in its own plane
-    std::vector<double> q;
     for (const Triangle& t : reference_.triangles)
-      q.push_back(
+      reference_triangle_quality_.push_back(
           mean_ratio(reference_.nodes[t[0]], reference_.nodes[t[1]], reference_.nodes[t[2]]));
-    reference_quality_ = summarize_quality(q);
   }
+  reference_quality_ = summarize_quality(reference_triangle_quality_);
   state_ = reference_state();
 }
 
@@ -108,6 +113,7 @@ AlignmentState Aligner::reference_state() const {
   AlignmentState s;
   s.positions = reference_.nodes;
   s.quality = reference_quality_;
+  s.triangle_quality = reference_triangle_quality_;
   s.has_quality = true;
   const int nv = reference_.num_nodes();
   s.role.assign(nv, NodeRole::Free);
@@ -179,7 +185,8 @@ Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start) const
     check_inside(curves);
   }
   const bool warm = start == Start::Warm && state_.aligned;
-  Alignment a = solve_from(warm ? state_ : reference_state(), curves, warm, surface.get());
+  const AlignmentState cold_start = warm ? AlignmentState{} : reference_state();
+  Alignment a = solve_from(warm ? state_ : cold_start, curves, warm, surface.get());
   if (!warm) return a;
   const bool failed = a.report.status != AlignStatus::Aligned;
   // A warm step that aligns but loses much of the quality it started with
@@ -226,24 +233,25 @@ Alignment Aligner::solve_from(const AlignmentState& start, std::vector<Curve> cu
       straight_boundary(reference_, topology_, v, ws.slide_dir[v]);
   Alignment out;
   AlignReport& r = out.report;
-  r.quality_before = start.has_quality ? start.quality : quality_of(ws);
+  r.quality_before = start.has_quality ? start.quality : summarize_quality(qualities_of(ws, {}));
   r.warm_start = warm;
   if (warm) {
     carry_to_moved_curves(ws, start.curves);
   } else {
-    std::fill(ws.active.begin(), ws.active.end(), 1);
+    activate_all(ws);
   }
   const RunStats st = run_projecting_smoothing(ws);
   r.iterations = st.iterations;
   r.iterations_to_cover = st.iterations_to_cover;
   r.forced_projections = st.forced;
   r.curves = curve_reports(ws);
-  r.quality_after = quality_of(ws);
+  std::vector<double> q = qualities_of(ws, start.triangle_quality);
+  r.quality_after = summarize_quality(q);
   out.state = to_state(ws);
   out.state.quality = r.quality_after;
   out.state.has_quality = true;
-  for (int v = 0; v < ws.num_nodes(); ++v)
-    r.nodes_moved += out.state.positions[v] != start.positions[v];
+  out.state.triangle_quality = std::move(q);
+  for (int v : ws.touched_nodes) r.nodes_moved += out.state.positions[v] != start.positions[v];
   if (r.quality_after.inverted > 0) {
     r.status = AlignStatus::Rejected;
     r.message = "no untangled mesh could be reached (" + std::to_string(r.quality_after.inverted) +

@@ -44,13 +44,20 @@ int pinned_met(const Workspace& ws, int c, const std::vector<CurveEntry>& e) {
 
 std::vector<std::vector<CurveEntry>> curve_orders(const Workspace& ws) {
   std::vector<std::vector<CurveEntry>> orders(ws.curves.size());
-  for (int v = 0; v < ws.num_nodes(); ++v)
+  auto add = [&](int v) {
     if (ws.on_curve(v)) orders[ws.place[v].curve].push_back({v, curve_key(ws.place[v])});
+  };
+  if (2 * ws.touched_nodes.size() < ws.touched.size()) {
+    for (int v : curve_node_candidates(ws)) add(v);
+  } else {
+    for (int v = 0; v < ws.num_nodes(); ++v) add(v);
+  }
   for (const auto& [v, place] : ws.extra_places)
     orders[place.curve].push_back({v, curve_key(place)});
-  for (auto& o : orders)
-    std::sort(o.begin(), o.end(),
-              [](const CurveEntry& a, const CurveEntry& b) { return a.key < b.key; });
+  for (auto& o : orders)  // by key, ties by node: the same order however found
+    std::sort(o.begin(), o.end(), [](const CurveEntry& a, const CurveEntry& b) {
+      return a.key < b.key || (a.key == b.key && a.node < b.node);
+    });
   return orders;
 }
 

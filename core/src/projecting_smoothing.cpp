@@ -37,13 +37,12 @@ void restore(Workspace& ws, const Snapshot& s) {
   ws.extra_places = s.extra;
 }
 
-bool any_forced(const Workspace& ws) {
-  return std::find(ws.role.begin(), ws.role.end(), NodeRole::Forced) != ws.role.end();
+bool any_forced(const Workspace& ws) {  // a forced node has been moved
+  return std::any_of(ws.touched_nodes.begin(), ws.touched_nodes.end(),
+                     [&](int v) { return ws.role[v] == NodeRole::Forced; });
 }
 
-bool any_active(const Workspace& ws) {
-  return std::find(ws.active.begin(), ws.active.end(), 1) != ws.active.end();
-}
+bool any_active(const Workspace& ws) { return !ws.active_nodes.empty(); }
 
 }  // namespace
 

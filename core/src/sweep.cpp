@@ -152,6 +152,7 @@ class Sweeper {
     gather_local_in(ws_, v, frame, local_);
     const Vec2 q = minimize_free(local_, Vec2::Zero(), settings_).x;
     const SurfacePoint p = ws_.ref_surface->closest(frame.to_space(q), ws_.face[v]);
+    mark_touched(ws_, v);
     ws_.pos3[v] = p.x;
     ws_.face[v] = p.face;
     ws_.pos[v] = ws_.ref_surface->plane().to_plane(p.x);
@@ -191,12 +192,12 @@ double distance_to_curves(const Workspace& ws, int v, std::vector<SegmentRef>& s
 // Visiting order: on-curve nodes first, then free nodes near a curve from
 // the closest outwards (the nearest node gets the curve, its neighbours then
 // find their place relative to it), then everything else.
-std::vector<int> visit_order(const Workspace& ws) {
+std::vector<int> visit_order(const Workspace& ws, const std::vector<int>& active) {
   std::vector<int> on, rest;
   std::vector<std::pair<double, int>> near;
   std::vector<SegmentRef> scratch;
-  for (int v = 0; v < ws.num_nodes(); ++v) {
-    if (!ws.active[v] || !ws.movable(v)) continue;
+  for (int v : active) {
+    if (!ws.movable(v)) continue;
     if (ws.role[v] == NodeRole::OnCurve) {
       on.push_back(v);
     } else if (ws.role[v] == NodeRole::Free && ws.hold[v] == 0 && over_plane(ws, v)) {
@@ -218,8 +219,11 @@ std::vector<int> visit_order(const Workspace& ws) {
 }  // namespace
 
 SweepStats sweep(Workspace& ws) {
-  const std::vector<int> order = visit_order(ws);
-  std::fill(ws.active.begin(), ws.active.end(), 0);
+  std::vector<int> active = std::move(ws.active_nodes);
+  ws.active_nodes.clear();
+  for (int v : active) ws.active[v] = 0;
+  std::sort(active.begin(), active.end());  // node order, as a scan of the mesh gives
+  const std::vector<int> order = visit_order(ws, active);
   Sweeper s(ws);
   for (int v : order) s.visit(v);
   return s.stats();
@@ -228,7 +232,7 @@ SweepStats sweep(Workspace& ws) {
 int release_forced(Workspace& ws) {
   int released = 0;
   LocalMesh local;
-  for (int v = 0; v < ws.num_nodes(); ++v) {
+  for (int v : ws.touched_nodes) {  // a forced node has been moved
     if (ws.role[v] != NodeRole::Forced) continue;
     gather_local(ws, v, local);
     if (min_sigma(local, ws.pos[v]) > 0.0) {
@@ -240,20 +244,44 @@ int release_forced(Workspace& ws) {
   return released;
 }
 
+namespace {
+
+bool inverted(const Workspace& ws, int f) {
+  const Triangle& t = ws.mesh->triangles[f];
+  if (ws.surface) {  // judged against the reference normals
+    const Vec3 c = (ws.pos3[t[1]] - ws.pos3[t[0]]).cross(ws.pos3[t[2]] - ws.pos3[t[0]]);
+    return c.dot(ws.ref_surface->normal(f)) <= 0.0;
+  }
+  const Vec2 e1 = ws.pos[t[1]] - ws.pos[t[0]], e2 = ws.pos[t[2]] - ws.pos[t[0]];
+  return e1.x() * e2.y() - e1.y() * e2.x() <= 0.0;
+}
+
+}  // namespace
+
+bool few_touched(const Workspace& ws) {
+  return ws.start_inverted == 0 && 4 * ws.touched_nodes.size() < ws.touched.size();
+}
+
+std::vector<int> touched_triangles(const Workspace& ws) {
+  std::vector<int> faces;
+  for (int v : ws.touched_nodes)
+    for (const int* f = ws.topo->triangles_begin(v); f != ws.topo->triangles_end(v); ++f) {
+      // Each triangle once: from its lowest touched node.
+      const Triangle& t = ws.mesh->triangles[*f];
+      bool lowest = true;
+      for (int w : t) lowest = lowest && (w >= v || !ws.touched[w]);
+      if (lowest) faces.push_back(*f);
+    }
+  return faces;
+}
+
 int count_inverted(const Workspace& ws) {
   int n = 0;
-  if (ws.surface) {  // judged against the reference normals
-    for (int f = 0; f < ws.mesh->num_triangles(); ++f) {
-      const Triangle& t = ws.mesh->triangles[f];
-      const Vec3 c = (ws.pos3[t[1]] - ws.pos3[t[0]]).cross(ws.pos3[t[2]] - ws.pos3[t[0]]);
-      n += c.dot(ws.ref_surface->normal(f)) <= 0.0;
-    }
+  if (few_touched(ws)) {  // only triangles at moved nodes can have turned over
+    for (int f : touched_triangles(ws)) n += inverted(ws, f);
     return n;
   }
-  for (const Triangle& t : ws.mesh->triangles) {
-    const Vec2 e1 = ws.pos[t[1]] - ws.pos[t[0]], e2 = ws.pos[t[2]] - ws.pos[t[0]];
-    n += e1.x() * e2.y() - e1.y() * e2.x() <= 0.0;
-  }
+  for (int f = 0; f < ws.mesh->num_triangles(); ++f) n += inverted(ws, f);
   return n;
 }
 

@@ -124,8 +124,7 @@ int carry_to_moved_curves(Workspace& ws, const std::vector<Curve>& old_curves) {
   std::vector<Vec2> disp(ws.num_nodes(), Vec2::Zero());
   std::vector<int> carried, released;
   double max_move = 0;
-  for (int v = 0; v < ws.num_nodes(); ++v) {
-    if (!ws.on_curve(v)) continue;
+  for (int v : ws.start_curve_nodes) {
     const auto it = by_id.find(old_curves[ws.place[v].curve].id);
     if (it != by_id.end()) {
       const Curve& nc = ws.curves[it->second];

@@ -1,5 +1,6 @@
 #include "ralign/workspace.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -36,6 +37,17 @@ void init_workspace(Workspace& ws, const Mesh& mesh, const Topology& topo,
   ws.eps_scale.assign(nv, 1.0);
   ws.hold.assign(nv, 0);
   ws.active.assign(nv, 0);
+  ws.active_nodes.clear();
+  ws.touched.assign(nv, 0);
+  ws.touched_nodes.clear();
+  ws.started_on_curve.assign(nv, 0);
+  ws.start_curve_nodes.clear();
+  for (int v = 0; v < nv; ++v)
+    if (ws.on_curve(v)) {
+      ws.started_on_curve[v] = 1;
+      ws.start_curve_nodes.push_back(v);
+    }
+  ws.start_inverted = state.has_quality ? state.quality.inverted : -1;
   ws.slide_dir.assign(nv, Vec2::Zero());
   ws.size = node_size;
 }
@@ -112,13 +124,28 @@ bool over_plane(const Workspace& ws, int v) {
   return true;
 }
 
+void mark_touched(Workspace& ws, int v) {
+  if (ws.touched[v]) return;
+  ws.touched[v] = 1;
+  ws.touched_nodes.push_back(v);
+}
+
+std::vector<int> curve_node_candidates(const Workspace& ws) {
+  std::vector<int> out = ws.start_curve_nodes;
+  for (int v : ws.touched_nodes)
+    if (!ws.started_on_curve[v]) out.push_back(v);
+  return out;
+}
+
 bool move_node(Workspace& ws, int v, const Vec2& x) {
   if (!ws.surface) {
+    mark_touched(ws, v);
     ws.pos[v] = x;
     return true;
   }
   SurfacePoint p;
   if (ws.ref_surface->lift(x, p) != 1) return false;
+  mark_touched(ws, v);
   ws.pos[v] = x;
   ws.pos3[v] = p.x;
   ws.face[v] = p.face;
@@ -126,6 +153,7 @@ bool move_node(Workspace& ws, int v, const Vec2& x) {
 }
 
 void reset_node(Workspace& ws, int v) {
+  mark_touched(ws, v);
   if (ws.surface) {
     ws.pos3[v] = ws.mesh->nodes[v];
     ws.face[v] = ws.ref_surface->face_of_node(v);
@@ -165,10 +193,24 @@ double curve_key_of(const Workspace& ws, int v, int c) {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
-void activate_around(Workspace& ws, int v) {
+namespace {
+
+void activate(Workspace& ws, int v) {
+  if (ws.active[v]) return;
   ws.active[v] = 1;
+  ws.active_nodes.push_back(v);
+}
+
+}  // namespace
+
+void activate_around(Workspace& ws, int v) {
+  activate(ws, v);
   for (const int* w = ws.topo->neighbours_begin(v); w != ws.topo->neighbours_end(v); ++w)
-    ws.active[*w] = 1;
+    activate(ws, *w);
+}
+
+void activate_all(Workspace& ws) {
+  for (int v = 0; v < ws.num_nodes(); ++v) activate(ws, v);
 }
 
 }  // namespace ralign

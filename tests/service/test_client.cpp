@@ -108,8 +108,10 @@ TEST_F(ClientTest, OpenFileAndReset) {
 
 TEST_F(ClientTest, DeadlinesApplyToEveryCall) {
   Client client(options_for(server_->address()));
-  client.open(grid_mesh(20));
-  client.set_deadline(0ms);
+  // A mesh whose alignment takes the server far longer than the deadline:
+  // with a tiny mesh a deadline of 0 could still lose the race to the answer.
+  client.open(grid_mesh(160));
+  client.set_deadline(1ms);
   try {
     client.advance(circle(0.5, 0.5));
     FAIL() << "no deadline error";

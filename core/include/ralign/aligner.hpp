@@ -73,6 +73,7 @@ class Aligner {
   TriangleLocator locator_;
   int reference_inverted_ = 0;
   QualitySummary reference_quality_;
+  std::vector<double> reference_triangle_quality_;
   bool planar_ = true;
 };
 

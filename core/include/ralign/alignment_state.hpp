@@ -39,6 +39,9 @@ struct AlignmentState {
   bool aligned = false;       // positions come from an alignment (else: the reference)
   QualitySummary quality;     // of the positions, when has_quality
   bool has_quality = false;
+  // Mean ratio of each triangle (#T, or empty): the next step recomputes
+  // only the triangles it moves.
+  std::vector<double> triangle_quality;
 };
 
 }  // namespace ralign

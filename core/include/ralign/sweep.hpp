@@ -20,7 +20,14 @@ SweepStats sweep(Workspace& ws);
 // Forced nodes whose local mesh has become valid go back to sliding on their curve.
 int release_forced(Workspace& ws);
 
-// Count of triangles with non-positive area at the current positions.
+// Count of triangles with non-positive area at the current positions (on a
+// surface: turned against the reference normal). When the run started with
+// none, only the triangles at touched nodes are looked at.
 int count_inverted(const Workspace& ws);
+// The triangles with a touched node, each once.
+std::vector<int> touched_triangles(const Workspace& ws);
+// True when the run started without inverted triangles and has touched few
+// nodes: checks then look at the touched part of the mesh only.
+bool few_touched(const Workspace& ws);
 
 }  // namespace ralign

@@ -30,8 +30,20 @@ struct Workspace {
   std::vector<double> eps_scale;  // #V: relaxation of epsilon near a gap (section 4.3)
   std::vector<int> hold;          // #V: sweeps a node stays off the curves after extraction
   std::vector<char> active;       // #V: to visit in the next sweep
+  std::vector<int> active_nodes;  // the nodes with active[v] set
   std::vector<Vec2> slide_dir;    // #V: unit direction of a Sliding boundary node
   std::vector<double> size;       // #V: local edge length in the reference mesh
+
+  // Nodes whose position changed in this run, in the order first moved.
+  // Inversions, forced nodes and new curve nodes can only be among them (or
+  // among the starting curve nodes), so the checks after each sweep visit
+  // them rather than the whole mesh: a warm step on a large mesh costs what
+  // its band costs.
+  std::vector<char> touched;  // #V
+  std::vector<int> touched_nodes;
+  std::vector<int> start_curve_nodes;  // on a curve when the run started
+  std::vector<char> started_on_curve;  // #V
+  int start_inverted = -1;             // inverted triangles at the start (-1: not known)
 
   // Surface mode (a mesh off the plane z = 0): nodes live on the reference
   // surface at pos3; pos holds their coordinates in the curves' plane P.
@@ -69,6 +81,11 @@ void gather_local_in(const Workspace& ws, int v, const PlaneFrame& frame, LocalM
 // On a surface: whether the star of v faces the plane P, so that it can be
 // optimised in P and meet the curves there. Always true in the plane.
 bool over_plane(const Workspace& ws, int v);
+// Records that node v's position changes (every move goes through here).
+void mark_touched(Workspace& ws, int v);
+// The nodes that are, or may be, on a curve: the starting curve nodes and
+// the touched ones, each once, in no particular order.
+std::vector<int> curve_node_candidates(const Workspace& ws);
 // Moves node v to the plane point x (lifted onto the surface in surface
 // mode). False, and nothing changed, when the lift is missing or ambiguous.
 bool move_node(Workspace& ws, int v, const Vec2& x);
@@ -80,6 +97,8 @@ Vec3 star_normal(const Workspace& ws, int v);
 Box2 local_box(const Workspace& ws, int v);
 // Marks v and its neighbours active.
 void activate_around(Workspace& ws, int v);
+// Marks every node active (a cold start).
+void activate_all(Workspace& ws);
 // Curve order key of a place: segment + t.
 inline double curve_key(const CurvePlace& p) { return p.segment + p.t; }
 // Key of node v on curve c (its own place or a shared pin); NaN when v is not on c.
