@@ -14,3 +14,6 @@ if(RALIGN_BUILD_SERVICE)
   target_link_libraries(ralign_bench_service PRIVATE ralign::client ralign::core benchmark::benchmark)
   target_compile_definitions(ralign_bench_service PRIVATE RALIGN_SERVER="$<TARGET_FILE:ralign-server>")
 endif()
+
+add_executable(ralign_bench_large large_mesh_steps.cpp)
+target_link_libraries(ralign_bench_large PRIVATE ralign::core benchmark::benchmark)
