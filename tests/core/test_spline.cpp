@@ -126,6 +126,16 @@ void expect_natural_end(const Curve& c, int segment) {
   EXPECT_LT(c.segments[segment].d2(1).norm(), 1e-10) << "Q'' at end of " << segment;
 }
 
+// c is a single natural spline of `segments` segments: it interpolates its points, is
+// natural at both ends and C2 at every inner knot.
+void expect_one_natural_piece(const Curve& c, int segments) {
+  ASSERT_EQ(c.num_segments(), segments);
+  expect_interpolates(c);
+  expect_natural_start(c, 0);
+  expect_natural_end(c, segments - 1);
+  for (int i = 1; i < segments; ++i) expect_c2_at(c, i - 1, i);
+}
+
 // Point p of the segment by de Casteljau on its control points.
 Vec2 de_casteljau(std::array<Vec2, 4> u, double t) {
   for (int level = 3; level > 0; --level) {
@@ -146,12 +156,7 @@ double polyline_length(const CubicSegment& s, double t0, double t1, int steps) {
 // ---------------------------------------------------------------------------
 
 TEST(Spline, OpenCurveIsNaturalAndC2) {
-  const Curve c = build_curve(make_spec(wavy_points(12, 1), false));
-  ASSERT_EQ(c.num_segments(), 11);
-  expect_interpolates(c);
-  expect_natural_start(c, 0);
-  expect_natural_end(c, 10);
-  for (int i = 1; i < 11; ++i) expect_c2_at(c, i - 1, i);
+  expect_one_natural_piece(build_curve(make_spec(wavy_points(12, 1), false)), 11);
 }
 
 TEST(Spline, ThreePointOpenCurveMatchesHandSolution) {
@@ -250,12 +255,7 @@ TEST(Spline, AdjacentCornersMakeStraightPieces) {
 
 TEST(Spline, ClosedCurveWithOneCornerIsOneNaturalPieceAroundIt) {
   // corners [0] on n points: the natural piece 0, 1, ..., n-1, 0.
-  const Curve c = build_curve(make_spec(circle_points(10), true, {0}));
-  ASSERT_EQ(c.num_segments(), 10);
-  expect_interpolates(c);
-  expect_natural_start(c, 0);
-  expect_natural_end(c, 9);
-  for (int i = 1; i < 10; ++i) expect_c2_at(c, i - 1, i);
+  expect_one_natural_piece(build_curve(make_spec(circle_points(10), true, {0})), 10);
 }
 
 TEST(Spline, ClosedCurveCornersWrapAround) {

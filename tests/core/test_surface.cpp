@@ -14,6 +14,18 @@ namespace {
 
 double min_over(const std::vector<double>& q) { return *std::min_element(q.begin(), q.end()); }
 
+// The message of the CurveError that aligning `curve` throws; a test failure (and "") when
+// it throws none.
+std::string curve_error(Aligner& al, const CurveSpec& curve) {
+  try {
+    al.align({curve});
+  } catch (const CurveError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no CurveError for '" << curve.id << "'";
+  return "";
+}
+
 // 3-D mean ratio, negative when flipped against the reference normal.
 std::vector<double> surface_qualities(const Mesh& current, const ReferenceSurface& ref) {
   std::vector<double> q;
@@ -164,24 +176,16 @@ TEST(Surface, RefusesCurvesThatLeaveOrFold) {
   CurveSpec out;
   out.id = "outside";
   out.points = {{0.5, 0.5}, {1.4, 0.5}};
-  try {
-    terrain.align({out});
-    FAIL();
-  } catch (const CurveError& e) {
-    EXPECT_NE(std::string(e.what()).find("'outside'"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("leaves the surface"), std::string::npos);
-  }
+  const std::string leaves = curve_error(terrain, out);
+  EXPECT_NE(leaves.find("'outside'"), std::string::npos) << leaves;
+  EXPECT_NE(leaves.find("leaves the surface"), std::string::npos) << leaves;
   Aligner sphere(sphere_mesh(2));
   CurveSpec folded = sphere_cap_curve();
   folded.id = "folded";
   folded.plane.origin = Vec3(0, 0, -2);
-  try {
-    sphere.align({folded});
-    FAIL();
-  } catch (const CurveError& e) {
-    EXPECT_NE(std::string(e.what()).find("'folded'"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("folds"), std::string::npos);
-  }
+  const std::string folds = curve_error(sphere, folded);
+  EXPECT_NE(folds.find("'folded'"), std::string::npos) << folds;
+  EXPECT_NE(folds.find("folds"), std::string::npos) << folds;
 }
 
 TEST(Surface, WarmStartOnATerrain) {

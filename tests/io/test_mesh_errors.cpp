@@ -16,20 +16,35 @@ const std::string kMsh22Head = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
 const std::string kMsh22Nodes = "$Nodes\n3\n1 0 0 0\n2 1 0 0\n3 0 1 0\n$EndNodes\n";
 const std::string kVtkHead = "# vtk DataFile Version 3.0\nt\nASCII\n";
 
+// A 2.2 MSH file of the three nodes above and a complete $Elements section: the
+// body is the element count and the element lines.
+std::string msh22_with_elements(const std::string& body) {
+  return kMsh22Head + kMsh22Nodes + "$Elements\n" + body + "$EndElements\n";
+}
+
+// A 2.2 MSH file of three nodes that stops after `line`, its second node (line 7):
+// where the node tests put the token to refuse.
+std::string msh22_upto_second_node(const std::string& line) {
+  return kMsh22Head + "$Nodes\n3\n1 0 0 0\n" + line;
+}
+
+// A legacy VTK polydata file of three points: `rest` is the point coordinates
+// (line 6 on) and what follows them.
+std::string vtk_three_points(const std::string& rest, const std::string& type = "float") {
+  return kVtkHead + "DATASET POLYDATA\nPOINTS 3 " + type + "\n" + rest;
+}
+
 // --- index out of range: the readers name the line and the missing node ---
 
 TEST(MeshErrors, GmshTriangleRefersToMissingNode) {
-  std::string text =
-      kMsh22Head + kMsh22Nodes + "$Elements\n2\n1 2 0 1 2 3\n17 2 0 1 2 9999\n$EndElements\n";
-  EXPECT_EQ(mesh_error(text, MeshFormat::Gmsh, "grid.msh"),
+  EXPECT_EQ(mesh_error(msh22_with_elements("2\n1 2 0 1 2 3\n17 2 0 1 2 9999\n"), MeshFormat::Gmsh,
+                       "grid.msh"),
             "grid.msh:13: triangle 17 refers to node 9999, which does not exist");
 }
 
 TEST(MeshErrors, VtkCellRefersToMissingPoint) {
-  std::string text = kVtkHead +
-                     "DATASET POLYDATA\nPOINTS 3 float\n0 0 0\n1 0 0\n0 1 0\n"
-                     "POLYGONS 2 8\n3 0 1 2\n3 0 1 7\n";
-  EXPECT_EQ(mesh_error(text, MeshFormat::Vtk, "t.vtk"),
+  EXPECT_EQ(mesh_error(vtk_three_points("0 0 0\n1 0 0\n0 1 0\nPOLYGONS 2 8\n3 0 1 2\n3 0 1 7\n"),
+                       MeshFormat::Vtk, "t.vtk"),
             "t.vtk:11: polygon 1 refers to point 7; the file has 3 points");
 }
 
@@ -64,10 +79,10 @@ TEST(MeshErrors, VtuCellRefersToMissingPoint) {
 // --- non-numeric tokens ---
 
 TEST(MeshErrors, NonNumericTokens) {
-  std::string msh = kMsh22Head + "$Nodes\n3\n1 0 0 0\n2 1 abc 0\n";
+  std::string msh = msh22_upto_second_node("2 1 abc 0\n");
   EXPECT_EQ(mesh_error(msh, MeshFormat::Gmsh, "t.msh"),
             "t.msh:7: expected y coordinate, got 'abc'");
-  std::string vtk = kVtkHead + "DATASET POLYDATA\nPOINTS 3 float\n0 0 0\n1 0 0\n0 1 zero\n";
+  std::string vtk = vtk_three_points("0 0 0\n1 0 0\n0 1 zero\n");
   EXPECT_EQ(mesh_error(vtk, MeshFormat::Vtk, "t.vtk"),
             "t.vtk:8: expected z coordinate, got 'zero'");
   EXPECT_EQ(mesh_error("v 0 0\nv 1,0 0\n", MeshFormat::Obj, "t.obj"),
@@ -81,13 +96,12 @@ TEST(MeshErrors, NonNumericTokens) {
 // --- truncated files ---
 
 TEST(MeshErrors, TruncatedFiles) {
-  EXPECT_EQ(mesh_error(kMsh22Head + "$Nodes\n3\n1 0 0 0\n2 1", MeshFormat::Gmsh, "t.msh"),
+  EXPECT_EQ(mesh_error(msh22_upto_second_node("2 1"), MeshFormat::Gmsh, "t.msh"),
             "t.msh:7: unexpected end of file, expected y coordinate");
   EXPECT_EQ(mesh_error(kMsh22Head + kMsh22Nodes + "$Elements\n1\n1 2 0 1 2 3\n", MeshFormat::Gmsh,
                        "t.msh"),
             "t.msh:12: unexpected end of file, expected $EndElements");
-  EXPECT_TRUE(contains(mesh_error(kVtkHead + "DATASET POLYDATA\nPOINTS 3 float\n0 0 0\n1 0\n",
-                                  MeshFormat::Vtk, "t.vtk"),
+  EXPECT_TRUE(contains(mesh_error(vtk_three_points("0 0 0\n1 0\n"), MeshFormat::Vtk, "t.vtk"),
                        "t.vtk:7: unexpected end of file, expected z coordinate"));
   EXPECT_TRUE(
       contains(mesh_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n", MeshFormat::Off, "t.off"),
@@ -102,10 +116,9 @@ TEST(MeshErrors, TruncatedFiles) {
 
 TEST(MeshErrors, CountMismatchIsNoticed) {
   // The header says 1 element, the file has 2: the second stands where $EndElements should.
-  std::string text =
-      kMsh22Head + kMsh22Nodes + "$Elements\n1\n1 2 0 1 2 3\n2 2 0 1 2 3\n$EndElements\n";
-  EXPECT_EQ(mesh_error(text, MeshFormat::Gmsh, "t.msh"),
-            "t.msh:13: expected $EndElements, got '2'");
+  EXPECT_EQ(
+      mesh_error(msh22_with_elements("1\n1 2 0 1 2 3\n2 2 0 1 2 3\n"), MeshFormat::Gmsh, "t.msh"),
+      "t.msh:13: expected $EndElements, got '2'");
 }
 
 TEST(MeshErrors, CorruptHeaders) {
@@ -137,7 +150,7 @@ TEST(MeshErrors, NonTrianglePolygonsAndFaces) {
                      "CELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n5\n";
   EXPECT_EQ(mesh_error(grid, MeshFormat::Vtk, "t.vtk"),
             "t.vtk:8: cell 0 is a triangle (type 5) with 4 points");
-  std::string msh = kMsh22Head + kMsh22Nodes + "$Elements\n1\n4 2 0 1 2\n$EndElements\n";
+  std::string msh = msh22_with_elements("1\n4 2 0 1 2\n");
   EXPECT_EQ(mesh_error(msh, MeshFormat::Gmsh, "t.msh"),
             "t.msh:12: triangle 4 has 2 nodes, expected 3");
 }
@@ -147,10 +160,10 @@ TEST(MeshErrors, NonTrianglePolygonsAndFaces) {
 TEST(MeshErrors, NonFiniteCoordinates) {
   EXPECT_EQ(mesh_error("v 0 0\nv nan 0\nv 0 1\nf 1 2 3\n", MeshFormat::Obj, "t.obj"),
             "t.obj:2: x coordinate is not a finite number: 'nan'");
-  std::string msh = kMsh22Head + "$Nodes\n3\n1 0 0 0\n2 1 0 inf\n";
+  std::string msh = msh22_upto_second_node("2 1 0 inf\n");
   EXPECT_EQ(mesh_error(msh, MeshFormat::Gmsh, "t.msh"),
             "t.msh:7: z coordinate is not a finite number: 'inf'");
-  std::string vtk = kVtkHead + "DATASET POLYDATA\nPOINTS 3 double\n0 0 0\n1 -inf 0\n";
+  std::string vtk = vtk_three_points("0 0 0\n1 -inf 0\n", "double");
   EXPECT_EQ(mesh_error(vtk, MeshFormat::Vtk, "t.vtk"),
             "t.vtk:7: y coordinate is not a finite number: '-inf'");
   EXPECT_EQ(mesh_error("OFF\n3 1 0\n0 0 0\nNaN 0 0\n", MeshFormat::Off, "t.off"),
@@ -175,7 +188,7 @@ Mesh obj_mesh(std::vector<Vec3> nodes, std::vector<Triangle> triangles) {
 }
 
 TEST(MeshErrors, NoTriangle) {
-  std::string msh = kMsh22Head + kMsh22Nodes + "$Elements\n1\n1 1 0 1 2\n$EndElements\n";
+  std::string msh = msh22_with_elements("1\n1 1 0 1 2\n");
   Mesh lines_only = obj_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {});
   EXPECT_EQ(mesh_error(msh, MeshFormat::Gmsh, "lines.msh"),
             issue_message(lines_only, "lines.msh", MeshIssue::Kind::NoTriangles));

@@ -19,6 +19,22 @@ void expect_unit_square(const ReadResult& r) {
   EXPECT_EQ(r.inverted, 0);
 }
 
+// The read gave exactly one warning, and it contains `fragment`.
+::testing::AssertionResult one_warning(const ReadResult& r, const std::string& fragment) {
+  if (r.warnings.size() != 1) {
+    return ::testing::AssertionFailure() << r.warnings.size() << " warnings, expected 1";
+  }
+  return contains(r.warnings[0], fragment);
+}
+
+// Most files here are the unit square with one part the reader skips, and says so.
+void expect_square_with_warning(const std::string& text, MeshFormat format,
+                                const std::string& source, const std::string& fragment) {
+  ReadResult r = parse_mesh(text, format, source);
+  expect_unit_square(r);
+  EXPECT_TRUE(one_warning(r, fragment));
+}
+
 TEST(GmshReader, Msh41WithArbitraryTagsEntitiesAndOtherElements) {
   const char* text =
       "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"
@@ -54,10 +70,8 @@ TEST(GmshReader, Msh22WithTagsAndLines) {
       "3 2 3 1 2 3 5 8 9\n"
       "4 1 2 7 1 6 8\n"
       "$EndElements\n";
-  ReadResult r = parse_mesh(text, MeshFormat::Gmsh, "b.msh");
-  expect_unit_square(r);
-  ASSERT_EQ(r.warnings.size(), 1u);
-  EXPECT_TRUE(contains(r.warnings[0], "b.msh: skipped 2 elements of Gmsh type 1"));
+  expect_square_with_warning(text, MeshFormat::Gmsh, "b.msh",
+                             "b.msh: skipped 2 elements of Gmsh type 1");
 }
 
 TEST(GmshReader, LineElementsOnlyWarn) {
@@ -67,8 +81,7 @@ TEST(GmshReader, LineElementsOnlyWarn) {
       "$Elements\n2\n1 1 0 1 2\n2 2 0 1 2 3\n$EndElements\n";
   ReadResult r = parse_mesh(text, MeshFormat::Gmsh, "lines.msh");
   EXPECT_EQ(r.mesh.num_triangles(), 1);
-  ASSERT_EQ(r.warnings.size(), 1u);
-  EXPECT_TRUE(contains(r.warnings[0], "skipped 1 element of Gmsh type 1 (2-node line)"));
+  EXPECT_TRUE(one_warning(r, "skipped 1 element of Gmsh type 1 (2-node line)"));
 }
 
 TEST(GmshReader, CrLfLineEndings) {
@@ -86,19 +99,14 @@ TEST(VtkReader, PolydataPolygonsSkippingLines) {
   std::string text = std::string(kVtkHead) + "DATASET POLYDATA\n" + kVtkPoints +
                      "LINES 1 3\n2 0 1\nPOLYGONS 2 8\n3 0 1 2\n3 0 2 3\n"
                      "POINT_DATA 4\nSCALARS q float 1\nLOOKUP_TABLE default\n1 2 3 4\n";
-  ReadResult r = parse_mesh(text, MeshFormat::Vtk, "p.vtk");
-  expect_unit_square(r);
-  ASSERT_EQ(r.warnings.size(), 1u);
-  EXPECT_TRUE(contains(r.warnings[0], "p.vtk: skipped 1 cell of LINES"));
+  expect_square_with_warning(text, MeshFormat::Vtk, "p.vtk", "p.vtk: skipped 1 cell of LINES");
 }
 
 TEST(VtkReader, UnstructuredGridSkipsOtherCellTypes) {
   std::string text = std::string(kVtkHead) + "DATASET UNSTRUCTURED_GRID\n" + kVtkPoints +
                      "CELLS 4 14\n3 0 1 2\n2 0 1\n3 0 2 3\n2 1 2\nCELL_TYPES 4\n5\n3\n5\n3\n";
-  ReadResult r = parse_mesh(text, MeshFormat::Vtk, "u.vtk");
-  expect_unit_square(r);
-  ASSERT_EQ(r.warnings.size(), 1u);
-  EXPECT_TRUE(contains(r.warnings[0], "u.vtk: skipped 2 cells of VTK type 3 (line)"));
+  expect_square_with_warning(text, MeshFormat::Vtk, "u.vtk",
+                             "u.vtk: skipped 2 cells of VTK type 3 (line)");
 }
 
 TEST(VtkReader, Version5OffsetsAndConnectivity) {
@@ -129,10 +137,7 @@ TEST(VtuReader, AsciiArraysWithAVertexCell) {
       "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3 4 7</DataArray>\n"
       "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">5 1 5</DataArray>\n"
       "</Cells></Piece></UnstructuredGrid></VTKFile>\n";
-  ReadResult r = parse_mesh(text, MeshFormat::Vtu, "a.vtu");
-  expect_unit_square(r);
-  ASSERT_EQ(r.warnings.size(), 1u);
-  EXPECT_TRUE(contains(r.warnings[0], "a.vtu: skipped 1 cell of VTK type 1"));
+  expect_square_with_warning(text, MeshFormat::Vtu, "a.vtu", "a.vtu: skipped 1 cell of VTK type 1");
 }
 
 TEST(ObjReader, SlashFormsNegativeIndicesAndIgnoredLines) {

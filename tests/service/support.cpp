@@ -213,15 +213,86 @@ grpc::Status align(v1::AlignmentService::Stub& stub, const std::string& session,
   return stub.Align(&ctx, request, result);
 }
 
-v1::GetMeshResponse get_mesh(v1::AlignmentService::Stub& stub, const std::string& session) {
+::testing::AssertionResult aligned(v1::AlignmentService::Stub& stub, const std::string& session,
+                                   const std::vector<CurveSpec>& curves, long window, int iteration,
+                                   v1::StepResult* result, bool include_positions) {
+  const grpc::Status s = align(stub, session, curves, window, iteration, result, include_positions);
+  if (!s.ok()) {
+    return ::testing::AssertionFailure()
+           << "Align failed (" << s.error_code() << "): " << s.error_message();
+  }
+  if (result->status() != v1::StepResult::ALIGNED) {
+    return ::testing::AssertionFailure()
+           << "step " << v1::StepResult::Status_Name(result->status()) << ": " << result->message();
+  }
+  return ::testing::AssertionSuccess();
+}
+
+namespace {
+
+using Stub = v1::AlignmentService::Stub;
+
+// One unary call on a session with the test deadline: the request names only the session.
+template <class Request, class Response>
+grpc::Status call_on_session(Stub& stub,
+                             grpc::Status (Stub::*call)(grpc::ClientContext*, const Request&,
+                                                        Response*),
+                             const std::string& session, Response* response) {
   grpc::ClientContext ctx;
   set_deadline(ctx);
-  v1::GetMeshRequest request;
+  Request request;
   request.set_session_id(session);
+  return (stub.*call)(&ctx, request, response);
+}
+
+}  // namespace
+
+grpc::Status get_mesh_status(Stub& stub, const std::string& session) {
   v1::GetMeshResponse response;
-  const grpc::Status s = stub.GetMesh(&ctx, request, &response);
+  return call_on_session(stub, &Stub::GetMesh, session, &response);
+}
+
+v1::GetMeshResponse get_mesh(Stub& stub, const std::string& session) {
+  v1::GetMeshResponse response;
+  const grpc::Status s = call_on_session(stub, &Stub::GetMesh, session, &response);
   EXPECT_TRUE(s.ok()) << s.error_message();
   return response;
+}
+
+grpc::Status reset_session(Stub& stub, const std::string& session) {
+  v1::ResetSessionResponse response;
+  return call_on_session(stub, &Stub::ResetSession, session, &response);
+}
+
+grpc::Status close_session(Stub& stub, const std::string& session) {
+  v1::CloseSessionResponse response;
+  return call_on_session(stub, &Stub::CloseSession, session, &response);
+}
+
+v1::Frame frame(const std::string& session, long window, const std::vector<CurveSpec>& curves,
+                bool include_positions) {
+  v1::Frame f;
+  f.set_session_id(session);
+  f.set_window(window);
+  f.set_include_positions(include_positions);
+  *f.mutable_curves() = to_proto(curves);
+  return f;
+}
+
+TrackStream::TrackStream(v1::AlignmentService::Stub& stub) {
+  set_deadline(ctx_);
+  stream_ = stub.Track(&ctx_);
+}
+
+::testing::AssertionResult TrackStream::step(const v1::Frame& frame, v1::StepResult* result) {
+  if (!stream_->Write(frame)) return ::testing::AssertionFailure() << "the frame was not written";
+  if (!stream_->Read(result)) return ::testing::AssertionFailure() << "no reply to the frame";
+  return ::testing::AssertionSuccess();
+}
+
+grpc::Status TrackStream::finish() {
+  stream_->WritesDone();
+  return stream_->Finish();
 }
 
 std::vector<double> xyz_of(const Mesh& mesh) {

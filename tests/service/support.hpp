@@ -76,7 +76,41 @@ grpc::Status align(v1::AlignmentService::Stub& stub, const std::string& session,
                    const std::vector<CurveSpec>& curves, long window, int iteration,
                    v1::StepResult* result, bool include_positions = false,
                    bool include_total = false);
+// align() that also wants the step ALIGNED; a failure gives the call's error or the step's
+// status and message.
+::testing::AssertionResult aligned(v1::AlignmentService::Stub& stub, const std::string& session,
+                                   const std::vector<CurveSpec>& curves, long window, int iteration,
+                                   v1::StepResult* result, bool include_positions = false);
 v1::GetMeshResponse get_mesh(v1::AlignmentService::Stub& stub, const std::string& session);
+// The bare statuses of GetMesh, ResetSession and CloseSession, for tests that expect them to
+// fail (get_mesh above fails the test unless the call succeeds).
+grpc::Status get_mesh_status(v1::AlignmentService::Stub& stub, const std::string& session);
+grpc::Status reset_session(v1::AlignmentService::Stub& stub, const std::string& session);
+grpc::Status close_session(v1::AlignmentService::Stub& stub, const std::string& session);
+
+// A Track frame. session_id and window are plain proto3 fields: "" and 0 are the same as
+// leaving them out, as frames after the first may.
+v1::Frame frame(const std::string& session, long window, const std::vector<CurveSpec>& curves,
+                bool include_positions = false);
+
+// A Track stream with the test deadline. It owns its context, which gRPC needs to outlive
+// the stream.
+class TrackStream {
+ public:
+  using Stream = grpc::ClientReaderWriterInterface<v1::Frame, v1::StepResult>;
+
+  explicit TrackStream(v1::AlignmentService::Stub& stub);
+  Stream* operator->() const { return stream_.get(); }
+  grpc::ClientContext& context() { return ctx_; }
+  // Writes one frame and reads its reply; a failure says which of the two did not happen.
+  ::testing::AssertionResult step(const v1::Frame& frame, v1::StepResult* result);
+  // WritesDone, then the final status.
+  grpc::Status finish();
+
+ private:
+  grpc::ClientContext ctx_;
+  std::unique_ptr<Stream> stream_;
+};
 
 std::vector<double> xyz_of(const Mesh& mesh);
 std::vector<double> to_vector(const google::protobuf::RepeatedField<double>& f);

@@ -13,8 +13,8 @@ TEST_F(CouplingTest, DeltasReproduceTheServersPositions) {
   std::vector<double> base = xyz_of(mesh), pending;
   for (int k = 0; k < 10; ++k) {
     v1::StepResult r;
-    ASSERT_TRUE(align(*stub_, id, circle(0.45 + 0.01 * k, 0.5 + 0.005 * k), k, 0, &r).ok());
-    ASSERT_EQ(r.status(), v1::StepResult::ALIGNED) << "step " << k << ": " << r.message();
+    ASSERT_TRUE(aligned(*stub_, id, circle(0.45 + 0.01 * k, 0.5 + 0.005 * k), k, 0, &r))
+        << "step " << k;
     if (!pending.empty()) base = pending;  // window k committed window k-1
     pending = apply_step(base, r);
     const v1::GetMeshResponse m = get_mesh(*stub_, id);
@@ -38,19 +38,11 @@ TEST_F(CouplingTest, AFailedFrameLeavesTheSessionUnchanged) {
     EXPECT_EQ(get_mesh(*stub_, id).SerializeAsString(), before.SerializeAsString()) << window;
   }
   {
-    grpc::ClientContext ctx;
-    set_deadline(ctx);
-    auto stream = stub_->Track(&ctx);
-    v1::Frame f;
-    f.set_session_id(id);
-    f.set_window(2);
-    *f.mutable_curves() = to_proto(outside);
-    ASSERT_TRUE(stream->Write(f));
-    ASSERT_TRUE(stream->Read(&r));
+    TrackStream track(*stub_);
+    ASSERT_TRUE(track.step(frame(id, 2, outside), &r));
     EXPECT_EQ(r.status(), v1::StepResult::REJECTED);
     EXPECT_FALSE(r.message().empty());
-    stream->WritesDone();
-    EXPECT_TRUE(stream->Finish().ok());
+    EXPECT_TRUE(track.finish().ok());
   }
   EXPECT_EQ(get_mesh(*stub_, id).SerializeAsString(), before.SerializeAsString());
 
@@ -67,12 +59,9 @@ TEST_F(CouplingTest, IterationsOfAWindowShareTheirBase) {
   const auto c0 = circle(0.5, 0.5), c1a = circle(0.52, 0.5), c1b = circle(0.53, 0.51);
   const std::string a = create_session(*stub_, mesh);
   v1::StepResult r0, r1a, r1b;
-  ASSERT_TRUE(align(*stub_, a, c0, 0, 0, &r0, true).ok());
-  ASSERT_TRUE(align(*stub_, a, c1a, 1, 0, &r1a, true).ok());
-  ASSERT_TRUE(align(*stub_, a, c1b, 1, 1, &r1b, true).ok());
-  ASSERT_EQ(r0.status(), v1::StepResult::ALIGNED);
-  ASSERT_EQ(r1a.status(), v1::StepResult::ALIGNED);
-  ASSERT_EQ(r1b.status(), v1::StepResult::ALIGNED);
+  ASSERT_TRUE(aligned(*stub_, a, c0, 0, 0, &r0, true));
+  ASSERT_TRUE(aligned(*stub_, a, c1a, 1, 0, &r1a, true));
+  ASSERT_TRUE(aligned(*stub_, a, c1b, 1, 1, &r1b, true));
   EXPECT_EQ(r1b.iteration(), 1);
 
   // Both iterations are measured from window 0's result ...
@@ -114,8 +103,7 @@ TEST_F(CouplingTest, AnIncompleteStepReturnsPositionsAndChangesNothing) {
   const Mesh mesh = grid_mesh(10);
   const std::string id = create_session(*stub_, mesh);
   v1::StepResult good;
-  ASSERT_TRUE(align(*stub_, id, line("a", 0.5), 0, 0, &good, true).ok());
-  ASSERT_EQ(good.status(), v1::StepResult::ALIGNED) << good.message();
+  ASSERT_TRUE(aligned(*stub_, id, line("a", 0.5), 0, 0, &good, true));
   const v1::GetMeshResponse before = get_mesh(*stub_, id);
 
   // Three curves 0.02 apart on a mesh of size 0.1: not all can be edges.
@@ -156,27 +144,18 @@ TEST_F(CouplingTest, WindowsMaySkipNumbers) {
 TEST_F(CouplingTest, ExplicitCouplingThroughTrack) {
   const Mesh mesh = grid_mesh(20);
   const std::string id = create_session(*stub_, mesh);
-  grpc::ClientContext ctx;
-  set_deadline(ctx);
-  auto stream = stub_->Track(&ctx);
+  TrackStream track(*stub_);
   std::vector<double> mine = xyz_of(mesh);  // applied deltas, one window a frame
   for (int k = 0; k < 6; ++k) {
-    v1::Frame f;
-    f.set_session_id(id);
-    f.set_window(k);
-    f.set_include_positions(k == 5);
-    *f.mutable_curves() = to_proto(circle(0.45 + 0.02 * k, 0.5));
-    ASSERT_TRUE(stream->Write(f));
     v1::StepResult r;
-    ASSERT_TRUE(stream->Read(&r));
+    ASSERT_TRUE(track.step(frame(id, k, circle(0.45 + 0.02 * k, 0.5), k == 5), &r));
     ASSERT_EQ(r.status(), v1::StepResult::ALIGNED) << r.message();
     mine = apply_step(mine, r);
     if (k == 5) {
       EXPECT_LE(relative_difference(mine, to_vector(r.positions())), 1e-12);
     }
   }
-  stream->WritesDone();
-  EXPECT_TRUE(stream->Finish().ok());
+  EXPECT_TRUE(track.finish().ok());
   EXPECT_LE(relative_difference(mine, to_vector(get_mesh(*stub_, id).current_xyz())), 1e-12);
 }
 

@@ -124,45 +124,27 @@ TEST_F(ErrorTest, BadCurvesInAlign) {
   EXPECT_EQ(stub_->Align(&ctx, request, &r).error_code(), grpc::StatusCode::INVALID_ARGUMENT);
   // The session is untouched and works.
   EXPECT_FALSE(get_mesh(*stub_, id).has_window());
-  ASSERT_TRUE(align(*stub_, id, circle(0.5, 0.5), 0, 0, &r).ok());
-  EXPECT_EQ(r.status(), v1::StepResult::ALIGNED);
+  EXPECT_TRUE(aligned(*stub_, id, circle(0.5, 0.5), 0, 0, &r));
 }
 
 TEST_F(ErrorTest, BadCurvesInTrackAreRejectedFramesAndTheStreamGoesOn) {
   const std::string id = create_session(*stub_, grid_mesh(20));
-  grpc::ClientContext ctx;
-  set_deadline(ctx);
-  auto stream = stub_->Track(&ctx);
+  TrackStream track(*stub_);
   long window = 0;
   for (const auto& [what, curves] : bad_curve_sets()) {
-    v1::Frame f;
-    f.set_session_id(id);
-    f.set_window(window++);
-    *f.mutable_curves() = to_proto(curves);
-    ASSERT_TRUE(stream->Write(f));
     v1::StepResult r;
-    ASSERT_TRUE(stream->Read(&r)) << what;
+    ASSERT_TRUE(track.step(frame(id, window++, curves), &r)) << what;
     EXPECT_EQ(r.status(), v1::StepResult::REJECTED) << what;
     EXPECT_FALSE(r.message().empty()) << what;
     EXPECT_EQ(r.moved_nodes_size(), 0) << what;
   }
-  v1::Frame other;  // a frame naming another session
-  other.set_session_id("0123456789abcdef0123456789abcdef");
-  other.set_window(window);
-  *other.mutable_curves() = to_proto(circle(0.5, 0.5));
-  ASSERT_TRUE(stream->Write(other));
+  // A frame naming another session is rejected; one naming none is for the stream's own.
   v1::StepResult r;
-  ASSERT_TRUE(stream->Read(&r));
+  ASSERT_TRUE(track.step(frame("0123456789abcdef0123456789abcdef", window, circle(0.5, 0.5)), &r));
   EXPECT_EQ(r.status(), v1::StepResult::REJECTED);
-
-  v1::Frame good;
-  good.set_window(window);
-  *good.mutable_curves() = to_proto(circle(0.5, 0.5));
-  ASSERT_TRUE(stream->Write(good));
-  ASSERT_TRUE(stream->Read(&r));
+  ASSERT_TRUE(track.step(frame("", window, circle(0.5, 0.5)), &r));
   EXPECT_EQ(r.status(), v1::StepResult::ALIGNED) << r.message();
-  stream->WritesDone();
-  EXPECT_TRUE(stream->Finish().ok());
+  EXPECT_TRUE(track.finish().ok());
 }
 
 TEST_F(ErrorTest, UnknownSession) {
@@ -170,42 +152,16 @@ TEST_F(ErrorTest, UnknownSession) {
   v1::StepResult r;
   EXPECT_EQ(align(*stub_, nobody, circle(0.5, 0.5), 0, 0, &r).error_code(),
             grpc::StatusCode::NOT_FOUND);
-  {
-    grpc::ClientContext ctx;
-    set_deadline(ctx);
-    v1::GetMeshRequest q;
-    q.set_session_id(nobody);
-    v1::GetMeshResponse a;
-    EXPECT_EQ(stub_->GetMesh(&ctx, q, &a).error_code(), grpc::StatusCode::NOT_FOUND);
-  }
-  {
-    grpc::ClientContext ctx;
-    set_deadline(ctx);
-    v1::ResetSessionRequest q;
-    q.set_session_id(nobody);
-    v1::ResetSessionResponse a;
-    EXPECT_EQ(stub_->ResetSession(&ctx, q, &a).error_code(), grpc::StatusCode::NOT_FOUND);
-  }
-  {
-    grpc::ClientContext ctx;
-    set_deadline(ctx);
-    v1::CloseSessionRequest q;
-    q.set_session_id(nobody);
-    v1::CloseSessionResponse a;
-    EXPECT_EQ(stub_->CloseSession(&ctx, q, &a).error_code(), grpc::StatusCode::NOT_FOUND);
-  }
+  EXPECT_EQ(get_mesh_status(*stub_, nobody).error_code(), grpc::StatusCode::NOT_FOUND);
+  EXPECT_EQ(reset_session(*stub_, nobody).error_code(), grpc::StatusCode::NOT_FOUND);
+  EXPECT_EQ(close_session(*stub_, nobody).error_code(), grpc::StatusCode::NOT_FOUND);
   for (const std::string& first : {nobody, std::string()}) {
-    grpc::ClientContext ctx;
-    set_deadline(ctx);
-    auto stream = stub_->Track(&ctx);
-    v1::Frame f;
-    f.set_session_id(first);
-    *f.mutable_curves() = to_proto(circle(0.5, 0.5));
-    stream->Write(f);
-    stream->WritesDone();
+    TrackStream track(*stub_);
+    track->Write(frame(first, 0, circle(0.5, 0.5)));
+    track->WritesDone();
     v1::StepResult ignored;
-    EXPECT_FALSE(stream->Read(&ignored));
-    EXPECT_EQ(stream->Finish().error_code(),
+    EXPECT_FALSE(track->Read(&ignored));
+    EXPECT_EQ(track->Finish().error_code(),
               first.empty() ? grpc::StatusCode::INVALID_ARGUMENT : grpc::StatusCode::NOT_FOUND);
   }
 }
@@ -219,19 +175,11 @@ TEST_F(ErrorTest, LowerWindowIsRefused) {
   EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
   EXPECT_NE(s.error_message().find("window"), std::string::npos) << s.error_message();
 
-  grpc::ClientContext ctx;
-  set_deadline(ctx);
-  auto stream = stub_->Track(&ctx);
-  v1::Frame f;
-  f.set_session_id(id);
-  f.set_window(2);
-  *f.mutable_curves() = to_proto(circle(0.52, 0.5));
-  ASSERT_TRUE(stream->Write(f));
-  ASSERT_TRUE(stream->Read(&r));
+  TrackStream track(*stub_);
+  ASSERT_TRUE(track.step(frame(id, 2, circle(0.52, 0.5)), &r));
   EXPECT_EQ(r.status(), v1::StepResult::REJECTED);
   EXPECT_EQ(r.session_window(), 4);
-  stream->WritesDone();
-  EXPECT_TRUE(stream->Finish().ok());
+  EXPECT_TRUE(track.finish().ok());
 
   const v1::GetMeshResponse after = get_mesh(*stub_, id);
   EXPECT_EQ(after.SerializeAsString(), before.SerializeAsString());
@@ -239,20 +187,13 @@ TEST_F(ErrorTest, LowerWindowIsRefused) {
 
 TEST_F(ErrorTest, SecondConcurrentStreamOnASession) {
   const std::string id = create_session(*stub_, grid_mesh(20));
-  grpc::ClientContext ctx1;
-  set_deadline(ctx1);
-  auto first = stub_->Track(&ctx1);
-  v1::Frame f;
-  f.set_session_id(id);
-  *f.mutable_curves() = to_proto(circle(0.5, 0.5));
-  ASSERT_TRUE(first->Write(f));
+  TrackStream first(*stub_);
+  v1::Frame f = frame(id, 0, circle(0.5, 0.5));
   v1::StepResult r;
-  ASSERT_TRUE(first->Read(&r));  // the first stream holds the session now
+  ASSERT_TRUE(first.step(f, &r));  // the first stream holds the session now
 
   {
-    grpc::ClientContext ctx2;
-    set_deadline(ctx2);
-    auto second = stub_->Track(&ctx2);
+    TrackStream second(*stub_);
     f.set_window(1);
     second->Write(f);
     second->WritesDone();
@@ -262,22 +203,16 @@ TEST_F(ErrorTest, SecondConcurrentStreamOnASession) {
   }
   // The first stream is unaffected.
   f.set_window(1);
-  ASSERT_TRUE(first->Write(f));
-  ASSERT_TRUE(first->Read(&r));
+  ASSERT_TRUE(first.step(f, &r));
   EXPECT_EQ(r.status(), v1::StepResult::ALIGNED);
-  first->WritesDone();
-  EXPECT_TRUE(first->Finish().ok());
+  EXPECT_TRUE(first.finish().ok());
 
   // Once it ended, a new stream may attach.
-  grpc::ClientContext ctx3;
-  set_deadline(ctx3);
-  auto third = stub_->Track(&ctx3);
+  TrackStream third(*stub_);
   f.set_window(2);
-  ASSERT_TRUE(third->Write(f));
-  ASSERT_TRUE(third->Read(&r));
+  ASSERT_TRUE(third.step(f, &r));
   EXPECT_EQ(r.status(), v1::StepResult::ALIGNED);
-  third->WritesDone();
-  EXPECT_TRUE(third->Finish().ok());
+  EXPECT_TRUE(third.finish().ok());
 }
 
 class SmallMessageTest : public ServiceTest {
@@ -305,12 +240,7 @@ TEST_F(FewSessionsTest, TooManySessions) {
   v1::CreateSessionRequest request;
   *request.mutable_mesh() = to_proto(grid_mesh(4));
   EXPECT_EQ(create(*stub_, request).error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
-  grpc::ClientContext ctx;
-  set_deadline(ctx);
-  v1::CloseSessionRequest close;
-  close.set_session_id(a);
-  v1::CloseSessionResponse closed;
-  ASSERT_TRUE(stub_->CloseSession(&ctx, close, &closed).ok());
+  ASSERT_TRUE(close_session(*stub_, a).ok());
   EXPECT_TRUE(create(*stub_, request).ok());  // room again
 }
 
@@ -336,12 +266,7 @@ TEST_F(IdleTimeoutTest, IdleSessionsAreClosed) {
     get_mesh(*stub_, busy);
   }
   std::this_thread::sleep_for(500ms);
-  grpc::ClientContext ctx;
-  set_deadline(ctx);
-  v1::GetMeshRequest q;
-  q.set_session_id(idle);
-  v1::GetMeshResponse a;
-  EXPECT_EQ(stub_->GetMesh(&ctx, q, &a).error_code(), grpc::StatusCode::NOT_FOUND);
+  EXPECT_EQ(get_mesh_status(*stub_, idle).error_code(), grpc::StatusCode::NOT_FOUND);
   get_mesh(*stub_, busy);  // still there
 }
 

@@ -103,24 +103,18 @@ TEST_F(RpcTest, AlignReturnsPositionsAndTotals) {
 
 TEST_F(RpcTest, TrackStreamsFrames) {
   const std::string id = create_session(*stub_, grid_mesh(20));
-  grpc::ClientContext ctx;
-  set_deadline(ctx);
-  auto stream = stub_->Track(&ctx);
+  TrackStream track(*stub_);
   for (int k = 0; k < 5; ++k) {
-    v1::Frame f;
-    if (k == 0) f.set_session_id(id);  // later frames may leave it out
-    f.set_window(k);
+    // Later frames may leave the session out.
+    v1::Frame f = frame(k == 0 ? id : "", k, circle(0.45 + 0.02 * k, 0.5));
     f.set_time(0.1 * k);
-    *f.mutable_curves() = to_proto(circle(0.45 + 0.02 * k, 0.5));
-    ASSERT_TRUE(stream->Write(f));
     v1::StepResult r;
-    ASSERT_TRUE(stream->Read(&r));
+    ASSERT_TRUE(track.step(f, &r));
     EXPECT_EQ(r.status(), v1::StepResult::ALIGNED) << "frame " << k << ": " << r.message();
     EXPECT_EQ(r.window(), k);
     EXPECT_DOUBLE_EQ(r.time(), 0.1 * k);
   }
-  stream->WritesDone();
-  EXPECT_TRUE(stream->Finish().ok());
+  EXPECT_TRUE(track.finish().ok());
 }
 
 TEST_F(RpcTest, GetMeshBeforeAndAfterSteps) {
@@ -135,8 +129,7 @@ TEST_F(RpcTest, GetMeshBeforeAndAfterSteps) {
   EXPECT_FALSE(m.has_pending());
 
   v1::StepResult r;
-  ASSERT_TRUE(align(*stub_, id, circle(0.5, 0.5), 3, 0, &r, true).ok());
-  ASSERT_EQ(r.status(), v1::StepResult::ALIGNED);
+  ASSERT_TRUE(aligned(*stub_, id, circle(0.5, 0.5), 3, 0, &r, true));
   m = get_mesh(*stub_, id);
   EXPECT_TRUE(m.has_window());
   EXPECT_EQ(m.window(), 3);
@@ -152,39 +145,19 @@ TEST_F(RpcTest, ResetSessionGoesBackToTheReference) {
   v1::StepResult r;
   ASSERT_TRUE(align(*stub_, id, circle(0.5, 0.5), 5, 0, &r).ok());
   ASSERT_TRUE(align(*stub_, id, circle(0.52, 0.5), 6, 0, &r).ok());
-  {
-    grpc::ClientContext ctx;
-    set_deadline(ctx);
-    v1::ResetSessionRequest request;
-    request.set_session_id(id);
-    v1::ResetSessionResponse response;
-    ASSERT_TRUE(stub_->ResetSession(&ctx, request, &response).ok());
-  }
+  ASSERT_TRUE(reset_session(*stub_, id).ok());
   const v1::GetMeshResponse m = get_mesh(*stub_, id);
   EXPECT_EQ(to_vector(m.current_xyz()), xyz_of(mesh));
   EXPECT_EQ(to_vector(m.committed_xyz()), xyz_of(mesh));
   EXPECT_FALSE(m.has_window());
   // Any window goes again, and it starts from the reference.
-  ASSERT_TRUE(align(*stub_, id, circle(0.5, 0.5), 0, 0, &r).ok());
-  EXPECT_EQ(r.status(), v1::StepResult::ALIGNED);
+  EXPECT_TRUE(aligned(*stub_, id, circle(0.5, 0.5), 0, 0, &r));
 }
 
 TEST_F(RpcTest, CloseSessionForgetsIt) {
   const std::string id = create_session(*stub_, grid_mesh(8));
-  {
-    grpc::ClientContext ctx;
-    set_deadline(ctx);
-    v1::CloseSessionRequest request;
-    request.set_session_id(id);
-    v1::CloseSessionResponse response;
-    ASSERT_TRUE(stub_->CloseSession(&ctx, request, &response).ok());
-  }
-  grpc::ClientContext ctx;
-  set_deadline(ctx);
-  v1::GetMeshRequest request;
-  request.set_session_id(id);
-  v1::GetMeshResponse response;
-  EXPECT_EQ(stub_->GetMesh(&ctx, request, &response).error_code(), grpc::StatusCode::NOT_FOUND);
+  ASSERT_TRUE(close_session(*stub_, id).ok());
+  EXPECT_EQ(get_mesh_status(*stub_, id).error_code(), grpc::StatusCode::NOT_FOUND);
 }
 
 TEST_F(RpcTest, HealthIsServing) {

@@ -8,13 +8,9 @@ namespace {
 
 using namespace std::chrono_literals;
 
-v1::Frame frame(const std::string& session, long window, double cx) {
-  v1::Frame f;
-  f.set_session_id(session);
-  f.set_window(window);
-  f.set_include_positions(true);
-  *f.mutable_curves() = to_proto(circle(cx, 0.5));
-  return f;
+// The frames here move a circle along x, and want the positions back.
+v1::Frame circle_frame(const std::string& session, long window, double cx) {
+  return frame(session, window, circle(cx, 0.5), true);
 }
 
 using StreamTest = ServiceTest;
@@ -29,19 +25,15 @@ TEST_F(StreamTest, TwoClientsStreamToTwoSessionsAtOnce) {
     threads.emplace_back([&, c] {
       auto stub = make_stub(server_->address());  // a channel of its own
       const std::string id = create_session(*stub, mesh);
-      grpc::ClientContext ctx;
-      set_deadline(ctx);
-      auto stream = stub->Track(&ctx);
+      TrackStream track(*stub);
       for (int k = 0; k < kFrames; ++k) {
         // The two clients move their circles in opposite directions.
-        if (!stream->Write(frame(id, k, 0.5 + (c == 0 ? 1 : -1) * 0.01 * k))) break;
         v1::StepResult r;
-        if (!stream->Read(&r)) break;
+        if (!track.step(circle_frame(id, k, 0.5 + (c == 0 ? 1 : -1) * 0.01 * k), &r)) break;
         aligned[c] += r.status() == v1::StepResult::ALIGNED;
         last[c] = to_vector(r.positions());
       }
-      stream->WritesDone();
-      EXPECT_TRUE(stream->Finish().ok());
+      EXPECT_TRUE(track.finish().ok());
       EXPECT_EQ(to_vector(get_mesh(*stub, id).current_xyz()), last[c]);
     });
   }
@@ -54,15 +46,12 @@ TEST_F(StreamTest, TwoClientsStreamToTwoSessionsAtOnce) {
 TEST_F(StreamTest, ClientCancelsMidStreamAndTheSessionStaysUsable) {
   const std::string id = create_session(*stub_, grid_mesh(20));
   {
-    grpc::ClientContext ctx;
-    set_deadline(ctx);
-    auto stream = stub_->Track(&ctx);
-    ASSERT_TRUE(stream->Write(frame(id, 0, 0.5)));
+    TrackStream track(*stub_);
     v1::StepResult r;
-    ASSERT_TRUE(stream->Read(&r));
-    stream->Write(frame(id, 1, 0.51));  // in flight when we cancel
-    ctx.TryCancel();
-    EXPECT_EQ(stream->Finish().error_code(), grpc::StatusCode::CANCELLED);
+    ASSERT_TRUE(track.step(circle_frame(id, 0, 0.5), &r));
+    track->Write(circle_frame(id, 1, 0.51));  // in flight when we cancel
+    track.context().TryCancel();
+    EXPECT_EQ(track->Finish().error_code(), grpc::StatusCode::CANCELLED);
   }
   // A unary step works at once; a new stream once the server noticed the
   // cancellation and let go of the session.
@@ -71,14 +60,12 @@ TEST_F(StreamTest, ClientCancelsMidStreamAndTheSessionStaysUsable) {
   EXPECT_EQ(r.status(), v1::StepResult::ALIGNED);
   grpc::Status last;
   for (int attempt = 0; attempt < 50; ++attempt) {
-    grpc::ClientContext ctx;
-    set_deadline(ctx);
-    auto stream = stub_->Track(&ctx);
-    stream->Write(frame(id, 3, 0.53));
-    stream->WritesDone();
+    TrackStream track(*stub_);
+    track->Write(circle_frame(id, 3, 0.53));
+    track->WritesDone();
     v1::StepResult got;
-    const bool read = stream->Read(&got);
-    last = stream->Finish();
+    const bool read = track->Read(&got);
+    last = track->Finish();
     if (last.error_code() == grpc::StatusCode::FAILED_PRECONDITION) {
       std::this_thread::sleep_for(100ms);
       continue;
@@ -96,19 +83,16 @@ class ShutdownTest : public ServiceTest {
 
 TEST_F(ShutdownTest, SigtermDuringAStreamEndsItCleanlyAndExitsZero) {
   const std::string id = create_session(*stub_, grid_mesh(20));
-  grpc::ClientContext ctx;
-  set_deadline(ctx);
-  auto stream = stub_->Track(&ctx);
-  ASSERT_TRUE(stream->Write(frame(id, 0, 0.5)));
+  TrackStream track(*stub_);
   v1::StepResult r;
-  ASSERT_TRUE(stream->Read(&r));
+  ASSERT_TRUE(track.step(circle_frame(id, 0, 0.5), &r));
 
   const auto t0 = std::chrono::steady_clock::now();
   std::thread stop([&] { EXPECT_EQ(server_->terminate(), 0); });
   // The stream ends without a reply; the status says the server went away.
-  while (stream->Read(&r)) {
+  while (track->Read(&r)) {
   }
-  const grpc::Status s = stream->Finish();
+  const grpc::Status s = track->Finish();
   stop.join();
   EXPECT_TRUE(s.error_code() == grpc::StatusCode::UNAVAILABLE ||
               s.error_code() == grpc::StatusCode::CANCELLED)

@@ -18,8 +18,7 @@ TEST_F(SurfaceSessionTest, TracksAContourMovingOnATerrain) {
   contour.plane.origin = Vec3(0, 0, -1);  // any plane below the terrain, normal +z
   for (int step = 0; step < 4; ++step) {
     v1::StepResult r;
-    ASSERT_TRUE(align(*stub_, session, {contour}, step, 0, &r, true).ok());
-    ASSERT_EQ(r.status(), v1::StepResult::ALIGNED) << "step " << step << ": " << r.message();
+    ASSERT_TRUE(aligned(*stub_, session, {contour}, step, 0, &r, true)) << "step " << step;
     EXPECT_EQ(r.report().quality_after().inverted(), 0);
     ASSERT_EQ(r.positions_size(), 3 * terrain.num_nodes());
     // Nodes that moved stay on the terrain: at grid nodes the surface is
