@@ -247,11 +247,12 @@ Alignment Aligner::solve_from(const AlignmentState& start, std::vector<Curve> cu
   r.curves = curve_reports(ws);
   std::vector<double> q = qualities_of(ws, start.triangle_quality);
   r.quality_after = summarize_quality(q);
-  out.state = to_state(ws);
+  const std::vector<int> touched = ws.touched_nodes;  // the only nodes that can have moved
+  out.state = to_state(std::move(ws));
   out.state.quality = r.quality_after;
   out.state.has_quality = true;
   out.state.triangle_quality = std::move(q);
-  for (int v : ws.touched_nodes) r.nodes_moved += out.state.positions[v] != start.positions[v];
+  for (int v : touched) r.nodes_moved += out.state.positions[v] != start.positions[v];
   if (r.quality_after.inverted > 0) {
     r.status = AlignStatus::Rejected;
     r.message = "no untangled mesh could be reached (" + std::to_string(r.quality_after.inverted) +

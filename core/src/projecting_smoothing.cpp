@@ -12,8 +12,14 @@
 namespace ralign {
 namespace {
 
+// A state of the run, kept as the nodes touched so far and their values:
+// every other node is as it was when the run started. (On a surface the
+// 3-D position and face go with the plane position.)
 struct Snapshot {
+  std::size_t touched = 0;  // ws.touched_nodes[0 .. touched) at the time
   std::vector<Vec2> pos;
+  std::vector<Vec3> pos3;
+  std::vector<int> face;
   std::vector<NodeRole> role;
   std::vector<CurvePlace> place;
   std::vector<std::pair<int, CurvePlace>> extra;
@@ -22,18 +28,39 @@ struct Snapshot {
 };
 
 void take(const Workspace& ws, bool covered, Snapshot& s) {
-  s.pos = ws.pos;
-  s.role = ws.role;
-  s.place = ws.place;
+  s.touched = ws.touched_nodes.size();
+  s.pos.clear();
+  s.pos3.clear();
+  s.face.clear();
+  s.role.clear();
+  s.place.clear();
+  for (int v : ws.touched_nodes) {
+    s.pos.push_back(ws.pos[v]);
+    if (ws.surface) {
+      s.pos3.push_back(ws.pos3[v]);
+      s.face.push_back(ws.face[v]);
+    }
+    s.role.push_back(ws.role[v]);
+    s.place.push_back(ws.place[v]);
+  }
   s.extra = ws.extra_places;
   s.covered = covered;
   s.valid = true;
 }
 
 void restore(Workspace& ws, const Snapshot& s) {
-  ws.pos = s.pos;
-  ws.role = s.role;
-  ws.place = s.place;
+  for (std::size_t i = s.touched; i < ws.touched_nodes.size(); ++i)
+    revert_node(ws, ws.touched_nodes[i]);  // touched after the snapshot
+  for (std::size_t i = 0; i < s.touched; ++i) {
+    const int v = ws.touched_nodes[i];
+    ws.pos[v] = s.pos[i];
+    if (ws.surface) {
+      ws.pos3[v] = s.pos3[i];
+      ws.face[v] = s.face[i];
+    }
+    ws.role[v] = s.role[i];
+    ws.place[v] = s.place[i];
+  }
   ws.extra_places = s.extra;
 }
 

@@ -48,20 +48,21 @@ void init_workspace(Workspace& ws, const Mesh& mesh, const Topology& topo,
       ws.start_curve_nodes.push_back(v);
     }
   ws.start_inverted = state.has_quality ? state.quality.inverted : -1;
+  ws.start = &state;
   ws.slide_dir.assign(nv, Vec2::Zero());
   ws.size = node_size;
 }
 
-AlignmentState to_state(const Workspace& ws) {
+AlignmentState to_state(Workspace&& ws) {
   AlignmentState s;
   s.positions.resize(ws.num_nodes());
   for (int v = 0; v < ws.num_nodes(); ++v)
     s.positions[v] =
         ws.surface ? ws.pos3[v] : Vec3(ws.pos[v].x(), ws.pos[v].y(), ws.mesh->nodes[v].z());
-  s.role = ws.role;
-  s.place = ws.place;
-  s.extra_places = ws.extra_places;
-  s.curves = ws.curves;
+  s.role = std::move(ws.role);
+  s.place = std::move(ws.place);
+  s.extra_places = std::move(ws.extra_places);
+  s.curves = std::move(ws.curves);
   s.aligned = true;
   return s;
 }
@@ -161,6 +162,19 @@ void reset_node(Workspace& ws, int v) {
   } else {
     ws.pos[v] = ws.mesh->nodes[v].head<2>();
   }
+}
+
+void revert_node(Workspace& ws, int v) {
+  const AlignmentState& s = *ws.start;
+  if (ws.surface) {  // as solve_from sets a surface run up
+    ws.pos3[v] = s.positions[v];
+    ws.face[v] = ws.ref_surface->face_of_node(v);
+    ws.pos[v] = ws.ref_surface->plane().to_plane(ws.pos3[v]);
+  } else {
+    ws.pos[v] = s.positions[v].head<2>();
+  }
+  ws.role[v] = s.role[v];
+  ws.place[v] = s.place[v];
 }
 
 void gather_local(const Workspace& ws, int v, LocalMesh& out) {

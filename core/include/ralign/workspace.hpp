@@ -41,9 +41,10 @@ struct Workspace {
   // its band costs.
   std::vector<char> touched;  // #V
   std::vector<int> touched_nodes;
-  std::vector<int> start_curve_nodes;  // on a curve when the run started
-  std::vector<char> started_on_curve;  // #V
-  int start_inverted = -1;             // inverted triangles at the start (-1: not known)
+  std::vector<int> start_curve_nodes;     // on a curve when the run started
+  std::vector<char> started_on_curve;     // #V
+  int start_inverted = -1;                // inverted triangles at the start (-1: not known)
+  const AlignmentState* start = nullptr;  // the state the run started from
 
   // Surface mode (a mesh off the plane z = 0): nodes live on the reference
   // surface at pos3; pos holds their coordinates in the curves' plane P.
@@ -70,8 +71,9 @@ std::vector<double> node_sizes(const Mesh& mesh, const Topology& topo);
 void init_workspace(Workspace& ws, const Mesh& mesh, const Topology& topo,
                     const std::vector<double>& node_size, const AlignOptions& options,
                     const AlignmentState& state, std::vector<Curve> curves);
-// Writes ws back into a state.
-AlignmentState to_state(const Workspace& ws);
+// Moves ws's roles, places and curves into a state, with its positions;
+// ws is done with after this (its positions and touched nodes stay).
+AlignmentState to_state(Workspace&& ws);
 
 // The local mesh N(q) of node v at the current positions, in the plane P
 // (on a surface with the ideal triangles of section 4.4).
@@ -91,6 +93,8 @@ std::vector<int> curve_node_candidates(const Workspace& ws);
 bool move_node(Workspace& ws, int v, const Vec2& x);
 // Puts node v back at its reference position.
 void reset_node(Workspace& ws, int v);
+// Puts node v back as it was in the starting state: position, role, place.
+void revert_node(Workspace& ws, int v);
 // Unit normal of the star of v (area-weighted, current positions).
 Vec3 star_normal(const Workspace& ws, int v);
 // R_q: the bounding box of the local mesh of node v.
