@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "ralign/aligner.hpp"
+#include "ralign/allocator.hpp"
 #include "ralign/demo_cases.hpp"
 
 namespace {
@@ -70,4 +71,13 @@ void cold_step(benchmark::State& state) {
 
 BENCHMARK(warm_step)->Unit(benchmark::kMillisecond)->Iterations(60);
 BENCHMARK(cold_step)->Unit(benchmark::kMillisecond)->Iterations(10);
-BENCHMARK_MAIN();
+// As ralign-server does: without it glibc maps and unmaps the step's large
+// vectors, and a step costs from 15 to 75 ms depending on the heap's history.
+int main(int argc, char** argv) {
+  ralign::keep_step_buffers_on_heap();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

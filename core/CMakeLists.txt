@@ -24,6 +24,7 @@ ralign_add_library(core
   src/aligner.cpp
   src/report.cpp
   src/demo_cases.cpp
+  src/allocator.cpp
 )
 target_link_libraries(ralign_core PUBLIC Eigen3::Eigen)
 

@@ -26,6 +26,7 @@
 #include <memory>
 #include <string>
 
+#include "ralign/allocator.hpp"
 #include "security.hpp"
 #include "service.hpp"
 #include "session_store.hpp"
@@ -116,6 +117,7 @@ int serve(const Config& config, const sigset_t& signals) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ralign::keep_step_buffers_on_heap();  // steps on large meshes without a page fault a page
   Config config;
   CLI::App app{"ralign-server: moving-mesh alignment (projecting/smoothing) over gRPC"};
   app.add_option("--listen", config.listen, "address to listen on; port 0 picks a free port")
