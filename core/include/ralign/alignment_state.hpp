@@ -40,7 +40,8 @@ struct AlignmentState {
   QualitySummary quality;     // of the positions, when has_quality
   bool has_quality = false;
   // Mean ratio of each triangle (#T, or empty): the next step recomputes
-  // only the triangles it moves.
+  // only the triangles it moves. Like quality, it must describe positions:
+  // leave it empty (and has_quality false) in a state made by hand.
   std::vector<double> triangle_quality;
 };
 
