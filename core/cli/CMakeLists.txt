@@ -1,8 +1,9 @@
-# ralign command: align, quality, demo. A thin layer over ralign::core and
+# ralign command: align, track, quality, demo. A thin layer over ralign::core and
 # ralign::io; argument parsing (CLI11) lives only in main.cpp.
 add_executable(ralign
   main.cpp
   align_command.cpp
+  track_command.cpp
   quality_command.cpp
   demo_command.cpp
   report_json.cpp

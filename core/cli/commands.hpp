@@ -1,7 +1,8 @@
-// The three subcommands of `ralign`. Each returns the process exit code:
-//   0  done (align: every curve aligned)
+// The subcommands of `ralign`. Each returns the process exit code:
+//   0  done (align: every curve aligned; track: every step aligned)
 //   1  align: not aligned (incomplete: the valid mesh is still written;
-//      rejected: no untangled mesh reached, no mesh written)
+//      rejected: no untangled mesh reached, no mesh written); track: some
+//      step not aligned (its file shows the mesh it left)
 //   2  bad input: ralign::InputError (mesh, curve document, file names)
 //   3  other failure (e.g. an output file cannot be written)
 // Bad input is thrown as ralign::InputError; main() turns it into exit 2.
@@ -21,6 +22,12 @@ struct AlignArgs {
   AlignOptions options;
 };
 
+struct TrackArgs {
+  std::string mesh, frames, out_dir;
+  std::string report;  // empty: not written
+  AlignOptions options;
+};
+
 struct QualityArgs {
   std::string mesh;
   bool json = false;
@@ -32,6 +39,7 @@ struct DemoArgs {
 };
 
 int run_align(const AlignArgs& args);
+int run_track(const TrackArgs& args);
 int run_quality(const QualityArgs& args);
 int run_demo(const DemoArgs& args);
 

@@ -1,6 +1,6 @@
 // ralign: align a plane triangle mesh with interior curves (projecting/
 // smoothing). This file only wires the command line; the subcommands live in
-// align_command.cpp, quality_command.cpp and demo_command.cpp.
+// align_command.cpp, track_command.cpp, quality_command.cpp and demo_command.cpp.
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -15,6 +15,21 @@ namespace {
 
 constexpr int kBadInput = 2, kFailure = 3;
 
+void add_alignment_options(CLI::App* cmd, ralign::AlignOptions& o) {
+  cmd->add_option("--max-iterations", o.max_iterations, "Projecting/smoothing sweeps")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmd->add_option("--epsilon", o.epsilon,
+                  "Admissibility threshold: sigma > epsilon * sigma_ref (section 4.2)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--n", o.n, "Exponent n of the objective's norm, eq. (1)")
+      ->check(CLI::IsMember({1, 2}))
+      ->capture_default_str();
+  cmd->add_flag("--slide-boundary", o.slide_boundary,
+                "Let boundary nodes slide along straight boundary edges");
+}
+
 void add_align(CLI::App& app, ralign::cli::AlignArgs& a) {
   CLI::App* cmd = app.add_subcommand("align", "Align a mesh with the curves of a curve document");
   cmd->add_option("--mesh", a.mesh, "Input mesh (.msh, .vtk, .vtu, .obj, .off)")->required();
@@ -25,18 +40,17 @@ void add_align(CLI::App& app, ralign::cli::AlignArgs& a) {
   cmd->add_option("--report", a.report, "JSON report of the alignment");
   cmd->add_option("--picture", a.picture, "SVG picture of the aligned mesh");
   cmd->add_option("--zoom", a.zoom, "Zoom box of the picture: X0 Y0 X1 Y1")->expected(4);
-  cmd->add_option("--max-iterations", a.options.max_iterations, "Projecting/smoothing sweeps")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
-  cmd->add_option("--epsilon", a.options.epsilon,
-                  "Admissibility threshold: sigma > epsilon * sigma_ref (section 4.2)")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
-  cmd->add_option("--n", a.options.n, "Exponent n of the objective's norm, eq. (1)")
-      ->check(CLI::IsMember({1, 2}))
-      ->capture_default_str();
-  cmd->add_flag("--slide-boundary", a.options.slide_boundary,
-                "Let boundary nodes slide along straight boundary edges");
+  add_alignment_options(cmd, a.options);
+}
+
+void add_track(CLI::App& app, ralign::cli::TrackArgs& a) {
+  CLI::App* cmd = app.add_subcommand(
+      "track", "Align a stream of curve documents (.jsonl, a time step a line), warm-started");
+  cmd->add_option("--mesh", a.mesh, "Reference mesh (.msh, .vtk, .vtu, .obj, .off)")->required();
+  cmd->add_option("--frames", a.frames, "Curve documents, one a line (.jsonl)")->required();
+  cmd->add_option("--out-dir", a.out_dir, "Where step_NNNN.vtu go")->required();
+  cmd->add_option("--report", a.report, "JSON reports of every step");
+  add_alignment_options(cmd, a.options);
 }
 
 void add_quality(CLI::App& app, ralign::cli::QualityArgs& a) {
@@ -69,9 +83,11 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
       ->capture_default_str();
   ralign::cli::AlignArgs align_args;
+  ralign::cli::TrackArgs track_args;
   ralign::cli::QualityArgs quality_args;
   ralign::cli::DemoArgs demo_args;
   add_align(app, align_args);
+  add_track(app, track_args);
   add_quality(app, quality_args);
   add_demo(app, demo_args);
 
@@ -84,6 +100,7 @@ int run(int argc, char** argv) {
   set_up_logging(log_level);
   try {
     if (app.got_subcommand("align")) return ralign::cli::run_align(align_args);
+    if (app.got_subcommand("track")) return ralign::cli::run_track(track_args);
     if (app.got_subcommand("quality")) return ralign::cli::run_quality(quality_args);
     return ralign::cli::run_demo(demo_args);
   } catch (const ralign::InputError& e) {

@@ -45,6 +45,17 @@ class RalignCommand : public ::testing::Test {
     write_text(dir_ / name, doc.dump());
   }
 
+  // A .jsonl stream: one curve document a line.
+  void write_frames(const std::string& name, const std::vector<std::vector<CurveSpec>>& frames) {
+    std::string text;
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      nlohmann::json doc = {{"step", k}, {"time", 0.1 * k}, {"curves", nlohmann::json::array()}};
+      for (const CurveSpec& c : frames[k]) doc["curves"].push_back(curve_json(c));
+      text += doc.dump() + "\n";
+    }
+    write_text(dir_ / name, text);
+  }
+
   RunResult run(const std::string& args) {
     const RunResult r = run_ralign(args, dir_);
     std::printf("[ ralign   ] %s -> exit %d\n", args.c_str(), r.exit_code);
@@ -206,6 +217,64 @@ TEST_F(RalignCommand, HelpExitsZero) {
   const RunResult r = run("align --help");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("--curves"), std::string::npos) << r.out;
+}
+
+// A disc moving right a little each step.
+std::vector<std::vector<CurveSpec>> moving_disc(int steps) {
+  std::vector<std::vector<CurveSpec>> frames;
+  for (int k = 0; k < steps; ++k)
+    frames.push_back({circle("disc", {0.45 + 0.01 * k, 0.5}, 0.25, 20)});
+  return frames;
+}
+
+TEST_F(RalignCommand, TrackAlignsEveryStepWarmAndWritesAFileEach) {
+  write_frames("frames.jsonl", moving_disc(6));
+  const RunResult r =
+      run("track --mesh grid.msh --frames frames.jsonl --out-dir out --report report.json");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const nlohmann::json report = nlohmann::json::parse(read_text(dir_ / "report.json"));
+  EXPECT_EQ(report["aligned"], 6);
+  ASSERT_EQ(report["steps"].size(), 6u);
+  for (int k = 0; k < 6; ++k) {
+    const nlohmann::json& step = report["steps"][k];
+    EXPECT_EQ(step["status"], "aligned") << k;
+    EXPECT_EQ(step["warm_start"], k > 0) << k;  // the first step has nothing to start from
+    EXPECT_EQ(step["quality_after"]["inverted"], 0) << k;
+    for (const auto& c : step["curves"]) EXPECT_EQ(c["coverage"], 1.0) << k;
+    char name[32];
+    std::snprintf(name, sizeof name, "step_%04d.vtu", k);
+    const Mesh m = io::read_mesh((dir_ / "out" / name).string()).mesh;
+    EXPECT_EQ(m.triangles, grid_.triangles) << name;  // topology kept
+    EXPECT_EQ(count_inverted(m), 0) << name;
+  }
+}
+
+TEST_F(RalignCommand, TrackRejectsAFrameWhoseCurveLeavesTheMeshAndGoesOn) {
+  std::vector<std::vector<CurveSpec>> frames = moving_disc(4);
+  frames[2] = {circle("disc", {0.95, 0.5}, 0.25, 20)};  // out of the unit square
+  write_frames("frames.jsonl", frames);
+  const RunResult r =
+      run("track --mesh grid.msh --frames frames.jsonl --out-dir out --report report.json");
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  const nlohmann::json report = nlohmann::json::parse(read_text(dir_ / "report.json"));
+  EXPECT_EQ(report["aligned"], 3);
+  EXPECT_EQ(report["rejected"], 1);
+  const std::string message = report["steps"][2]["message"];
+  EXPECT_NE(message.find("frame 2"), std::string::npos) << message;
+  EXPECT_NE(message.find("leaves the mesh"), std::string::npos) << message;
+  // The rejected step left the mesh as it was, and the next one went on from it.
+  EXPECT_EQ(read_text(dir_ / "out" / "step_0002.vtu"), read_text(dir_ / "out" / "step_0001.vtu"));
+  EXPECT_EQ(report["steps"][3]["status"], "aligned");
+  EXPECT_EQ(report["steps"][3]["warm_start"], true);
+}
+
+TEST_F(RalignCommand, TrackRefusesAMalformedStreamNamingTheLine) {
+  write_frames("frames.jsonl", moving_disc(2));
+  write_text(dir_ / "frames.jsonl", read_text(dir_ / "frames.jsonl") +
+                                        "{\"curves\": [{\"id\": \"a\", \"points\": [[0.1,\n");
+  expect_bad_input(run("track --mesh grid.msh --frames frames.jsonl --out-dir out"),
+                   {"frames.jsonl:3"});
+  EXPECT_FALSE(fs::exists(dir_ / "out"));  // refused before anything is written
 }
 
 }  // namespace

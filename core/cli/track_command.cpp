@@ -1,0 +1,93 @@
+// ralign track: a stream of curve documents (.jsonl, one a time step) on one
+// mesh, each step warm-started from the last aligned one, in this process:
+// what ralign-client track does through a server, without one.
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "commands.hpp"
+#include "output_fields.hpp"
+#include "ralign/aligner.hpp"
+#include "ralign/errors.hpp"
+#include "ralign/io/curve_json.hpp"
+#include "ralign/io/mesh_io.hpp"
+#include "report_json.hpp"
+
+namespace ralign::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string step_file(const std::string& dir, std::size_t k) {
+  char name[32];
+  std::snprintf(name, sizeof name, "step_%04zu.vtu", k);
+  return (fs::path(dir) / name).string();
+}
+
+// A frame the aligner refuses (a curve leaving the mesh) is a rejected step,
+// as in a server's Track stream: the state stays, the stream goes on.
+Alignment solve_frame(const Aligner& aligner, const CurveDocument& frame, std::size_t k,
+                      const std::string& source) {
+  try {
+    return aligner.solve(frame.curves, Start::Warm);
+  } catch (const InputError& e) {
+    Alignment a;
+    a.state = aligner.state();
+    a.report.status = AlignStatus::Rejected;
+    a.report.message = source + ": frame " + std::to_string(k) + ": " + e.what();
+    return a;
+  }
+}
+
+nlohmann::json step_json(std::size_t k, const CurveDocument& frame, const AlignReport& r) {
+  nlohmann::json j = report_json(r);
+  j["index"] = k;
+  j["step"] = frame.step;
+  j["time"] = frame.time;
+  return j;
+}
+
+}  // namespace
+
+int run_track(const TrackArgs& args) {
+  const io::ReadResult in = io::read_mesh(args.mesh);
+  for (const std::string& w : in.warnings) spdlog::warn("{}", w);
+  const std::vector<CurveDocument> frames = io::read_curve_stream(args.frames);
+  if (frames.empty()) throw InputError(args.frames + ": no frame");
+  fs::create_directories(args.out_dir);
+
+  Aligner aligner(in.mesh, args.options);
+  nlohmann::json steps = nlohmann::json::array();
+  int counts[3] = {0, 0, 0};  // aligned, incomplete, rejected
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const Alignment a = solve_frame(aligner, frames[k], k, args.frames);
+    const AlignReport& r = a.report;
+    if (r.status == AlignStatus::Aligned) aligner.commit(a.state);
+    // A rejected step leaves the mesh as it was; its file shows that mesh.
+    const AlignmentState& shown = r.status == AlignStatus::Rejected ? aligner.state() : a.state;
+    const std::string path = step_file(args.out_dir, k);
+    io::write_mesh(path, mesh_at(aligner.reference(), shown),
+                   output_fields(aligner.reference(), shown));
+    ++counts[r.status == AlignStatus::Aligned ? 0 : r.status == AlignStatus::Incomplete ? 1 : 2];
+    steps.push_back(step_json(k, frames[k], r));
+    std::cout << fs::path(path).filename().string() << ": " << to_string(r.status) << ", "
+              << r.nodes_moved << " nodes moved, min quality " << r.quality_after.min
+              << (r.warm_start ? "" : " (cold)")
+              << (r.message.empty() ? "" : " (" + r.message + ")") << '\n';
+  }
+  std::cout << counts[0] << " of " << frames.size() << " steps aligned\n";
+  if (!args.report.empty()) {
+    write_json_file(args.report, {{"mesh", args.mesh},
+                                  {"frames", args.frames},
+                                  {"options", options_json(args.options)},
+                                  {"aligned", counts[0]},
+                                  {"incomplete", counts[1]},
+                                  {"rejected", counts[2]},
+                                  {"steps", steps}});
+  }
+  return counts[0] == static_cast<int>(frames.size()) ? 0 : 1;
+}
+
+}  // namespace ralign::cli
