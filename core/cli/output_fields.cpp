@@ -13,9 +13,7 @@ Mesh mesh_at(const Mesh& reference, const AlignmentState& state) {
 std::vector<int> on_curve_index(const AlignmentState& state) {
   std::vector<int> curve(state.role.size(), -1);
   for (size_t v = 0; v < state.role.size(); ++v) {
-    const NodeRole r = state.role[v];
-    if (r == NodeRole::OnCurve || r == NodeRole::Pinned || r == NodeRole::Forced)
-      curve[v] = state.place[v].curve;
+    if (is_curve_role(state.role[v])) curve[v] = state.place[v].curve;
   }
   return curve;
 }

@@ -52,7 +52,7 @@ double quality_at(const Workspace& ws, int f) {
 // a triangle's nodes in place, when that saves work.
 std::vector<double> qualities_of(const Workspace& ws, const std::vector<double>& start) {
   const int nt = ws.mesh->num_triangles();
-  if (static_cast<int>(start.size()) == nt && 4 * ws.touched_nodes.size() < ws.touched.size()) {
+  if (static_cast<int>(start.size()) == nt && few_touched(ws)) {
     std::vector<double> q = start;
     for (int f : touched_triangles(ws)) q[f] = quality_at(ws, f);
     return q;
@@ -106,10 +106,16 @@ Aligner::Aligner(Mesh reference, AlignOptions options)
           mean_ratio(reference_.nodes[t[0]], reference_.nodes[t[1]], reference_.nodes[t[2]]));
   }
   reference_quality_ = summarize_quality(reference_triangle_quality_);
-  state_ = reference_state();
+  reference_state_ = make_reference_state();
+  state_ = reference_state_;
 }
 
-AlignmentState Aligner::reference_state() const {
+void Aligner::set_options(const AlignOptions& o) {
+  options_ = o;
+  reference_state_ = make_reference_state();  // roles follow slide_boundary, feature_angle
+}
+
+AlignmentState Aligner::make_reference_state() const {
   AlignmentState s;
   s.positions = reference_.nodes;
   s.quality = reference_quality_;
@@ -185,8 +191,7 @@ Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start) const
     check_inside(curves);
   }
   const bool warm = start == Start::Warm && state_.aligned;
-  const AlignmentState cold_start = warm ? AlignmentState{} : reference_state();
-  Alignment a = solve_from(warm ? state_ : cold_start, curves, warm, surface.get());
+  Alignment a = solve_from(warm ? state_ : reference_state_, curves, warm, surface.get());
   if (!warm) return a;
   const bool failed = a.report.status != AlignStatus::Aligned;
   // A warm step that aligns but loses much of the quality it started with
@@ -196,7 +201,7 @@ Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start) const
       !failed && a.report.quality_after.min < kQualityGuard * a.report.quality_before.min;
   if (failed || dipped) {
     const double warm_seconds = a.report.seconds;
-    Alignment cold = solve_from(reference_state(), std::move(curves), false, surface.get());
+    Alignment cold = solve_from(reference_state_, std::move(curves), false, surface.get());
     if (dipped && !(cold.report.status == AlignStatus::Aligned &&
                     cold.report.quality_after.min > a.report.quality_after.min)) {
       a.report.seconds += cold.report.seconds;
@@ -281,7 +286,7 @@ AlignReport Aligner::advance(const std::vector<CurveSpec>& curves) {
 
 void Aligner::commit(AlignmentState state) { state_ = std::move(state); }
 
-void Aligner::reset() { state_ = reference_state(); }
+void Aligner::reset() { state_ = reference_state_; }
 
 Mesh Aligner::current_mesh() const {
   Mesh m = reference_;

@@ -47,7 +47,7 @@ std::vector<std::vector<CurveEntry>> curve_orders(const Workspace& ws) {
   auto add = [&](int v) {
     if (ws.on_curve(v)) orders[ws.place[v].curve].push_back({v, curve_key(ws.place[v])});
   };
-  if (2 * ws.touched_nodes.size() < ws.touched.size()) {
+  if (few_touched(ws)) {
     for (int v : curve_node_candidates(ws)) add(v);
   } else {
     for (int v = 0; v < ws.num_nodes(); ++v) add(v);

@@ -258,10 +258,6 @@ bool inverted(const Workspace& ws, int f) {
 
 }  // namespace
 
-bool few_touched(const Workspace& ws) {
-  return ws.start_inverted == 0 && 4 * ws.touched_nodes.size() < ws.touched.size();
-}
-
 std::vector<int> touched_triangles(const Workspace& ws) {
   std::vector<int> faces;
   for (int v : ws.touched_nodes)
@@ -277,7 +273,9 @@ std::vector<int> touched_triangles(const Workspace& ws) {
 
 int count_inverted(const Workspace& ws) {
   int n = 0;
-  if (few_touched(ws)) {  // only triangles at moved nodes can have turned over
+  const AlignmentState& s = *ws.start;
+  if (s.has_quality && s.quality.inverted == 0 && few_touched(ws)) {
+    // Only triangles at moved nodes can have turned over.
     for (int f : touched_triangles(ws)) n += inverted(ws, f);
     return n;
   }

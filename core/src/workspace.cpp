@@ -40,17 +40,12 @@ void init_workspace(Workspace& ws, const Mesh& mesh, const Topology& topo,
   ws.active_nodes.clear();
   ws.touched.assign(nv, 0);
   ws.touched_nodes.clear();
-  ws.started_on_curve.assign(nv, 0);
   ws.start_curve_nodes.clear();
   for (int v = 0; v < nv; ++v)
-    if (ws.on_curve(v)) {
-      ws.started_on_curve[v] = 1;
-      ws.start_curve_nodes.push_back(v);
-    }
-  ws.start_inverted = state.has_quality ? state.quality.inverted : -1;
+    if (ws.on_curve(v)) ws.start_curve_nodes.push_back(v);
   ws.start = &state;
   ws.slide_dir.assign(nv, Vec2::Zero());
-  ws.size = node_size;
+  ws.size = node_size.data();
 }
 
 AlignmentState to_state(Workspace&& ws) {
@@ -134,7 +129,7 @@ void mark_touched(Workspace& ws, int v) {
 std::vector<int> curve_node_candidates(const Workspace& ws) {
   std::vector<int> out = ws.start_curve_nodes;
   for (int v : ws.touched_nodes)
-    if (!ws.started_on_curve[v]) out.push_back(v);
+    if (!is_curve_role(ws.start->role[v])) out.push_back(v);  // else listed already
   return out;
 }
 

@@ -48,14 +48,15 @@ class Aligner {
   const Mesh& reference() const { return reference_; }
   const Topology& topology() const { return topology_; }
   const AlignOptions& options() const { return options_; }
-  void set_options(const AlignOptions& o) { options_ = o; }
+  void set_options(const AlignOptions& o);
   const AlignmentState& state() const { return state_; }
   Mesh current_mesh() const;  // reference topology at the committed positions
 
   int reference_inverted() const { return reference_inverted_; }
 
  private:
-  AlignmentState reference_state() const;
+  // The cold start: reference positions, boundary and feature roles.
+  AlignmentState make_reference_state() const;
   // Throws CurveError when a curve leaves the mesh.
   void check_inside(const std::vector<Curve>& curves) const;
   // Surfaces: every curve must lift onto the surface exactly once.
@@ -70,6 +71,7 @@ class Aligner {
   std::vector<double> node_size_;  // mean edge length at each node
   AlignOptions options_;
   AlignmentState state_;
+  AlignmentState reference_state_;  // make_reference_state() for the current options
   TriangleLocator locator_;
   int reference_inverted_ = 0;
   QualitySummary reference_quality_;

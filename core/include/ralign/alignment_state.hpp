@@ -21,6 +21,11 @@ enum class NodeRole : std::uint8_t {
   Forced    // forced projection (section 4.3): held while its neighbours untangle
 };
 
+// The roles of a node that sits on a curve.
+inline bool is_curve_role(NodeRole r) {
+  return r == NodeRole::OnCurve || r == NodeRole::Pinned || r == NodeRole::Forced;
+}
+
 struct CurvePlace {
   int curve = -1;
   int segment = -1;

@@ -26,8 +26,5 @@ int release_forced(Workspace& ws);
 int count_inverted(const Workspace& ws);
 // The triangles with a touched node, each once.
 std::vector<int> touched_triangles(const Workspace& ws);
-// True when the run started without inverted triangles and has touched few
-// nodes: checks then look at the touched part of the mesh only.
-bool few_touched(const Workspace& ws);
 
 }  // namespace ralign

@@ -32,7 +32,7 @@ struct Workspace {
   std::vector<char> active;       // #V: to visit in the next sweep
   std::vector<int> active_nodes;  // the nodes with active[v] set
   std::vector<Vec2> slide_dir;    // #V: unit direction of a Sliding boundary node
-  std::vector<double> size;       // #V: local edge length in the reference mesh
+  const double* size = nullptr;   // #V: local edge length in the reference mesh (the aligner's)
 
   // Nodes whose position changed in this run, in the order first moved.
   // Inversions, forced nodes and new curve nodes can only be among them (or
@@ -42,8 +42,6 @@ struct Workspace {
   std::vector<char> touched;  // #V
   std::vector<int> touched_nodes;
   std::vector<int> start_curve_nodes;     // on a curve when the run started
-  std::vector<char> started_on_curve;     // #V
-  int start_inverted = -1;                // inverted triangles at the start (-1: not known)
   const AlignmentState* start = nullptr;  // the state the run started from
 
   // Surface mode (a mesh off the plane z = 0): nodes live on the reference
@@ -58,16 +56,14 @@ struct Workspace {
     return role[v] == NodeRole::Free || role[v] == NodeRole::OnCurve ||
            role[v] == NodeRole::Sliding;
   }
-  bool on_curve(int v) const {
-    return role[v] == NodeRole::OnCurve || role[v] == NodeRole::Pinned ||
-           role[v] == NodeRole::Forced;
-  }
+  bool on_curve(int v) const { return is_curve_role(role[v]); }
 };
 
 // Mean length of the edges at each node of the reference mesh.
 std::vector<double> node_sizes(const Mesh& mesh, const Topology& topo);
 // Fills ws from a state (positions, roles, places) and builds the index;
-// node_size is node_sizes(mesh, topo), computed once per mesh.
+// node_size is node_sizes(mesh, topo), computed once per mesh. ws refers to
+// state, mesh, topo and node_size: they must outlive it.
 void init_workspace(Workspace& ws, const Mesh& mesh, const Topology& topo,
                     const std::vector<double>& node_size, const AlignOptions& options,
                     const AlignmentState& state, std::vector<Curve> curves);
@@ -83,6 +79,11 @@ void gather_local_in(const Workspace& ws, int v, const PlaneFrame& frame, LocalM
 // On a surface: whether the star of v faces the plane P, so that it can be
 // optimised in P and meet the curves there. Always true in the plane.
 bool over_plane(const Workspace& ws, int v);
+// True when the run has touched few nodes (under a quarter): the checks
+// then look at the touched part of the mesh rather than scan all of it.
+inline bool few_touched(const Workspace& ws) {
+  return 4 * ws.touched_nodes.size() < ws.touched.size();
+}
 // Records that node v's position changes (every move goes through here).
 void mark_touched(Workspace& ws, int v);
 // The nodes that are, or may be, on a curve: the starting curve nodes and
