@@ -1,19 +1,24 @@
 # Benchmarks (Google Benchmark): they print figures; they are not tests.
 # Run: ralign_bench_align --benchmark_counters_tabular=true (see README.md).
 add_executable(ralign_bench_align align_naca0012.cpp)
-target_link_libraries(ralign_bench_align PRIVATE ralign::core benchmark::benchmark)
+target_link_libraries(ralign_bench_align PRIVATE ralign::cases ralign::core benchmark::benchmark)
 
 add_executable(ralign_bench_warm warm_vs_cold.cpp)
-target_link_libraries(ralign_bench_warm PRIVATE ralign::core benchmark::benchmark)
+target_link_libraries(ralign_bench_warm PRIVATE ralign::cases ralign::core benchmark::benchmark)
 
 add_executable(ralign_bench_surface surface_vs_plane.cpp)
-target_link_libraries(ralign_bench_surface PRIVATE ralign::core benchmark::benchmark)
+target_link_libraries(ralign_bench_surface PRIVATE ralign::cases ralign::core benchmark::benchmark)
 
 if(RALIGN_BUILD_SERVICE)
   add_executable(ralign_bench_service service_roundtrip.cpp)
-  target_link_libraries(ralign_bench_service PRIVATE ralign::client ralign::core benchmark::benchmark)
+  target_link_libraries(ralign_bench_service PRIVATE ralign::client ralign::cases ralign::core benchmark::benchmark)
   target_compile_definitions(ralign_bench_service PRIVATE RALIGN_SERVER="$<TARGET_FILE:ralign-server>")
 endif()
 
 add_executable(ralign_bench_large large_mesh_steps.cpp)
-target_link_libraries(ralign_bench_large PRIVATE ralign::core benchmark::benchmark)
+target_link_libraries(ralign_bench_large PRIVATE ralign::cases ralign::core benchmark::benchmark)
+
+# Not a benchmark: a line per solve for a fixed set of cases, to diff before
+# and after a change that must keep results (see case_digest.cpp).
+add_executable(ralign_case_digest case_digest.cpp)
+target_link_libraries(ralign_case_digest PRIVATE ralign::cases ralign::io ralign::core)

@@ -10,7 +10,13 @@ ralign_add_library(core
   src/objective.cpp
   src/local_optimizer.cpp
   src/curve_search.cpp
-  src/workspace.cpp
+  src/mesh_state.cpp
+  src/schedule.cpp
+  src/reference_mesh.cpp
+  src/problem.cpp
+  src/geometry.cpp
+  src/plane_geometry.cpp
+  src/surface_geometry.cpp
   src/projection.cpp
   src/sweep.cpp
   src/prescribed_points.cpp
@@ -21,12 +27,14 @@ ralign_add_library(core
   src/surface.cpp
   src/projecting_smoothing.cpp
   src/coverage.cpp
+  src/single_solve.cpp
+  src/step_policy.cpp
   src/aligner.cpp
   src/report.cpp
-  src/demo_cases.cpp
   src/allocator.cpp
 )
 target_link_libraries(ralign_core PUBLIC Eigen3::Eigen)
 
+add_subdirectory(cases)
 add_subdirectory(io)
 add_subdirectory(cli)

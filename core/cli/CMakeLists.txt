@@ -13,7 +13,7 @@ add_executable(ralign
   alignment_outputs.cpp
 )
 target_link_libraries(ralign PRIVATE
-  ralign::core ralign::io CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+  ralign::cases ralign::core ralign::io CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 
 install(TARGETS ralign RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

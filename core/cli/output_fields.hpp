@@ -1,6 +1,6 @@
 // The fields written with an aligned mesh (VTU/VTK point and cell data):
 //   point  on_curve        index of the curve the node sits on, -1 if none
-//          role            NodeRole as a number (0 Free, 1 Fixed, 2 Sliding,
+//          role            NodeRole as a number (0 Free, 1 Fixed, 2 OnBoundary,
 //                          3 OnCurve, 4 Pinned, 5 Forced)
 //          displacement_x  position minus reference position
 //          displacement_y

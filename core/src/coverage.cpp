@@ -27,32 +27,32 @@ CurveGap make_gap(const Curve& c, int from, int to, double k0, double k1) {
   return g;
 }
 
-int pinned_met(const Workspace& ws, int c, const std::vector<CurveEntry>& e) {
+int pinned_met(const Problem& p, const MeshState& s, int c, const std::vector<CurveEntry>& e) {
   std::vector<int> met;
   for (const CurveEntry& x : e)
-    if (ws.role[x.node] == NodeRole::Pinned && ws.place[x.node].curve == c)
-      met.push_back(ws.place[x.node].point);
-  for (const auto& [v, place] : ws.extra_places)
+    if (s.role[x.node] == NodeRole::Pinned && s.place[x.node].curve == c)
+      met.push_back(s.place[x.node].point);
+  for (const auto& [v, place] : s.extra_places)
     if (place.curve == c) met.push_back(place.point);
-  const auto& pinned = ws.curves[c].pinned;
-  return static_cast<int>(std::count_if(pinned.begin(), pinned.end(), [&](int p) {
-    return std::find(met.begin(), met.end(), p) != met.end();
+  const auto& pinned = p.curves[c].pinned;
+  return static_cast<int>(std::count_if(pinned.begin(), pinned.end(), [&](int q) {
+    return std::find(met.begin(), met.end(), q) != met.end();
   }));
 }
 
 }  // namespace
 
-std::vector<std::vector<CurveEntry>> curve_orders(const Workspace& ws) {
-  std::vector<std::vector<CurveEntry>> orders(ws.curves.size());
+std::vector<std::vector<CurveEntry>> curve_orders(const Problem& p, const MeshState& s) {
+  std::vector<std::vector<CurveEntry>> orders(p.curves.size());
   auto add = [&](int v) {
-    if (ws.on_curve(v)) orders[ws.place[v].curve].push_back({v, curve_key(ws.place[v])});
+    if (s.on_curve(v)) orders[s.place[v].curve].push_back({v, curve_key(s.place[v])});
   };
-  if (few_touched(ws)) {
-    for (int v : curve_node_candidates(ws)) add(v);
+  if (s.few_touched()) {
+    for (int v : curve_node_candidates(p, s)) add(v);
   } else {
-    for (int v = 0; v < ws.num_nodes(); ++v) add(v);
+    for (int v = 0; v < s.num_nodes(); ++v) add(v);
   }
-  for (const auto& [v, place] : ws.extra_places)
+  for (const auto& [v, place] : s.extra_places)
     orders[place.curve].push_back({v, curve_key(place)});
   for (auto& o : orders)  // by key, ties by node: the same order however found
     std::sort(o.begin(), o.end(), [](const CurveEntry& a, const CurveEntry& b) {
@@ -61,14 +61,15 @@ std::vector<std::vector<CurveEntry>> curve_orders(const Workspace& ws) {
   return orders;
 }
 
-CurveReport curve_report(const Workspace& ws, int c, const std::vector<CurveEntry>& e) {
-  const Curve& curve = ws.curves[c];
+CurveReport curve_report(const Problem& p, const MeshState& s, int c,
+                         const std::vector<CurveEntry>& e) {
+  const Curve& curve = p.curves[c];
   CurveReport r;
   r.id = curve.id;
   r.length = curve.length();
   r.nodes_on_curve = static_cast<int>(e.size());
   r.pinned_total = static_cast<int>(curve.pinned.size());
-  r.pinned_met = pinned_met(ws, c, e);
+  r.pinned_met = pinned_met(p, s, c, e);
   for (const CurveEntry& x : e) r.nodes.push_back(x.node);
   const double S = curve.num_segments();
   if (e.empty()) {
@@ -84,10 +85,10 @@ CurveReport curve_report(const Workspace& ws, int c, const std::vector<CurveEntr
     uncovered += wraps ? r.length - g.arc_from + g.arc_to : g.arc_to - g.arc_from;
   };
   for (size_t i = 0; i + 1 < e.size(); ++i)
-    if (!ws.topo->has_edge(e[i].node, e[i + 1].node))
+    if (!p.topo().has_edge(e[i].node, e[i + 1].node))
       gap(e[i].node, e[i + 1].node, e[i].key, e[i + 1].key, false);
   if (curve.closed) {
-    if (e.size() < 2 || !ws.topo->has_edge(e.back().node, e.front().node))
+    if (e.size() < 2 || !p.topo().has_edge(e.back().node, e.front().node))
       gap(e.back().node, e.front().node, e.back().key, e.front().key, true);
   } else {
     if (e.front().key > 1e-12) gap(-1, e.front().node, 0.0, e.front().key, false);
@@ -99,11 +100,11 @@ CurveReport curve_report(const Workspace& ws, int c, const std::vector<CurveEntr
   return r;
 }
 
-std::vector<CurveReport> curve_reports(const Workspace& ws) {
-  const auto orders = curve_orders(ws);
+std::vector<CurveReport> curve_reports(const Problem& p, const MeshState& s) {
+  const auto orders = curve_orders(p, s);
   std::vector<CurveReport> out;
-  for (size_t c = 0; c < ws.curves.size(); ++c)
-    out.push_back(curve_report(ws, static_cast<int>(c), orders[c]));
+  for (size_t c = 0; c < p.curves.size(); ++c)
+    out.push_back(curve_report(p, s, static_cast<int>(c), orders[c]));
   return out;
 }
 
@@ -113,22 +114,18 @@ bool fully_covered(const std::vector<CurveReport>& reports) {
   });
 }
 
-}  // namespace ralign
-
-namespace ralign {
-
-bool fully_covered(const Workspace& ws) {
-  const auto orders = curve_orders(ws);
+bool fully_covered(const Problem& p, const MeshState& s) {
+  const auto orders = curve_orders(p, s);
   for (size_t c = 0; c < orders.size(); ++c) {
     const auto& e = orders[c];
-    const Curve& curve = ws.curves[c];
+    const Curve& curve = p.curves[c];
     if (e.size() < 2) return false;
     for (size_t i = 0; i + 1 < e.size(); ++i)
-      if (!ws.topo->has_edge(e[i].node, e[i + 1].node)) return false;
-    if (curve.closed && !ws.topo->has_edge(e.back().node, e.front().node)) return false;
+      if (!p.topo().has_edge(e[i].node, e[i + 1].node)) return false;
+    if (curve.closed && !p.topo().has_edge(e.back().node, e.front().node)) return false;
     if (!curve.closed && (e.front().key > 1e-12 || e.back().key < curve.num_segments() - 1e-12))
       return false;
-    if (pinned_met(ws, static_cast<int>(c), e) < static_cast<int>(curve.pinned.size()))
+    if (pinned_met(p, s, static_cast<int>(c), e) < static_cast<int>(curve.pinned.size()))
       return false;
   }
   return true;

@@ -48,7 +48,7 @@ MoveResult minimize_free(const LocalMesh& local, const Vec2& x0, const MoveSetti
   const double smin0 = min_sigma(local, x0);
   const double scale = sigma_scale(local, x0);
   const bool was_valid = smin0 > 0.0;
-  const double delta = choose_delta(smin0, scale);
+  const double delta = choose_delta(smin0, scale, s.untangle_delta);
   const double tol = s.step_tolerance * local_size(scale);
   Vec2 x = x0;
   double f = 0;
@@ -78,7 +78,7 @@ MoveResult minimize_on_line(const LocalMesh& local, const Vec2& x0, const Vec2& 
   const double smin0 = min_sigma(local, x0);
   const bool was_valid = smin0 > 0.0;
   const double scale = sigma_scale(local, x0);
-  const double delta = choose_delta(smin0, scale);
+  const double delta = choose_delta(smin0, scale, s.untangle_delta);
   const double tol = s.step_tolerance * local_size(scale);
   double t = 0, f = objective_value(local, x0, s.n, delta);
   int it = 0;

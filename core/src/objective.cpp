@@ -72,8 +72,8 @@ double min_quality(const LocalMesh& local, const Vec2& x) {
   return q;
 }
 
-double choose_delta(double sigma_min, double scale) {
-  const double eps = 1e-3 * scale;
+double choose_delta(double sigma_min, double scale, double fraction) {
+  const double eps = fraction * scale;
   return sigma_min < eps ? std::sqrt(eps * (eps - sigma_min)) : 0.0;
 }
 

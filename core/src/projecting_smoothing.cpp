@@ -12,86 +12,65 @@
 namespace ralign {
 namespace {
 
-// A state of the run, kept as the nodes touched so far and their values:
-// every other node is as it was when the run started. (On a surface the
-// 3-D position and face go with the plane position.)
+// A state of the run, kept as the nodes touched so far: every other node
+// is as it was when the run started.
 struct Snapshot {
-  std::size_t touched = 0;  // ws.touched_nodes[0 .. touched) at the time
-  std::vector<Vec2> pos;
-  std::vector<Vec3> pos3;
-  std::vector<int> face;
-  std::vector<NodeRole> role;
-  std::vector<CurvePlace> place;
+  std::size_t touched = 0;  // s.touched_nodes[0 .. touched) at the time
+  std::vector<NodeRecord> nodes;
   std::vector<std::pair<int, CurvePlace>> extra;
   bool covered = false;
   bool valid = false;
 };
 
-void take(const Workspace& ws, bool covered, Snapshot& s) {
-  s.touched = ws.touched_nodes.size();
-  s.pos.clear();
-  s.pos3.clear();
-  s.face.clear();
-  s.role.clear();
-  s.place.clear();
-  for (int v : ws.touched_nodes) {
-    s.pos.push_back(ws.pos[v]);
-    if (ws.surface) {
-      s.pos3.push_back(ws.pos3[v]);
-      s.face.push_back(ws.face[v]);
-    }
-    s.role.push_back(ws.role[v]);
-    s.place.push_back(ws.place[v]);
-  }
-  s.extra = ws.extra_places;
-  s.covered = covered;
-  s.valid = true;
+void take(const MeshState& s, bool covered, Snapshot& snap) {
+  snap.touched = s.touched_nodes.size();
+  snap.nodes.clear();
+  for (int v : s.touched_nodes) snap.nodes.push_back(s.record(v));
+  snap.extra = s.extra_places;
+  snap.covered = covered;
+  snap.valid = true;
 }
 
-void restore(Workspace& ws, const Snapshot& s) {
-  for (std::size_t i = s.touched; i < ws.touched_nodes.size(); ++i)
-    revert_node(ws, ws.touched_nodes[i]);  // touched after the snapshot
-  for (std::size_t i = 0; i < s.touched; ++i) {
-    const int v = ws.touched_nodes[i];
-    ws.pos[v] = s.pos[i];
-    if (ws.surface) {
-      ws.pos3[v] = s.pos3[i];
-      ws.face[v] = s.face[i];
-    }
-    ws.role[v] = s.role[i];
-    ws.place[v] = s.place[i];
-  }
-  ws.extra_places = s.extra;
+// Puts node v back as it was in the starting state.
+void revert_node(const Problem& p, MeshState& s, int v) {
+  p.geometry.put(s, v, p.start.positions[v]);
+  s.role[v] = p.start.role[v];
+  s.place[v] = p.start.place[v];
 }
 
-bool any_forced(const Workspace& ws) {  // a forced node has been moved
-  return std::any_of(ws.touched_nodes.begin(), ws.touched_nodes.end(),
-                     [&](int v) { return ws.role[v] == NodeRole::Forced; });
+void restore(const Problem& p, MeshState& s, const Snapshot& snap) {
+  for (std::size_t i = snap.touched; i < s.touched_nodes.size(); ++i)
+    revert_node(p, s, s.touched_nodes[i]);  // touched after the snapshot
+  for (std::size_t i = 0; i < snap.touched; ++i) s.restore(s.touched_nodes[i], snap.nodes[i]);
+  s.extra_places = snap.extra;
 }
 
-bool any_active(const Workspace& ws) { return !ws.active_nodes.empty(); }
+bool any_forced(const MeshState& s) {  // a forced node has been moved
+  return std::any_of(s.touched_nodes.begin(), s.touched_nodes.end(),
+                     [&](int v) { return s.role[v] == NodeRole::Forced; });
+}
 
 }  // namespace
 
-RunStats run_projecting_smoothing(Workspace& ws) {
+RunStats run_projecting_smoothing(const Problem& p, MeshState& s, Schedule& sched) {
   RunStats st;
   GapRepair repair;
   Snapshot best;
-  if (count_inverted(ws) == 0) take(ws, false, best);
-  pin_points(ws);
+  if (count_inverted(p, s) == 0) take(s, false, best);
+  pin_points(p, s, sched);
   static const bool trace = std::getenv("RALIGN_TRACE") != nullptr;
   bool at_rest = false;  // covered, valid, nothing left to move
-  for (int it = 1; it <= ws.options.max_iterations; ++it) {
-    release_forced(ws);
-    const SweepStats ss = sweep(ws);
+  for (int it = 1; it <= p.options.max_iterations; ++it) {
+    release_forced(p, s, sched);
+    const SweepStats ss = sweep(p, s, sched);
     st.iterations = it;
-    const bool covered = fully_covered(ws);
-    const bool settled = !any_forced(ws) && !any_active(ws);
+    const bool covered = fully_covered(p, s);
+    const bool quiet = !any_forced(s) && sched.idle();
     // Validity matters once the curves are covered, and only for the first
     // covered state (kept in case later sweeps lose it) and at the end.
-    const int inverted = covered && (!best.covered || settled) ? count_inverted(ws) : -1;
+    const int inverted = covered && (!best.covered || quiet) ? count_inverted(p, s) : -1;
     if (inverted == 0 && !best.covered) {
-      take(ws, true, best);
+      take(s, true, best);
       st.iterations_to_cover = it;
     }
     if (trace)
@@ -99,21 +78,21 @@ RunStats run_projecting_smoothing(Workspace& ws) {
           stderr,
           "sweep %d: visited %d moved %d projected %d extracted %d covered %d inverted %d\n", it,
           ss.visited, ss.moved, ss.projected, ss.extracted, covered, inverted);
-    at_rest = inverted == 0 && settled;
+    at_rest = inverted == 0 && quiet;
     if (at_rest) break;
     if (!covered) {
-      pin_points(ws);
-      repair_gaps(ws, curve_reports(ws), repair);
+      pin_points(p, s, sched);
+      repair_gaps(p, s, sched, curve_reports(p, s), repair);
     }
   }
   st.forced = repair.forced;
-  st.inverted = at_rest ? 0 : count_inverted(ws);
-  st.covered = at_rest || fully_covered(ws);
-  if ((st.inverted > 0 || !st.covered || any_forced(ws)) && best.valid &&
+  st.inverted = at_rest ? 0 : count_inverted(p, s);
+  st.covered = at_rest || fully_covered(p, s);
+  if ((st.inverted > 0 || !st.covered || any_forced(s)) && best.valid &&
       (best.covered || st.inverted > 0)) {
-    restore(ws, best);
+    restore(p, s, best);
     st.restored = true;
-    st.inverted = count_inverted(ws);
+    st.inverted = count_inverted(p, s);
     st.covered = best.covered;
   }
   return st;

@@ -42,95 +42,104 @@ void key_pieces(const Curve& c, double lo, double hi, std::vector<Piece>& out) {
   }
 }
 
-int sample_count(const Curve& c, int s, double t0, double t1, double size) {
+int sample_count(const Tuning::Search& t, const Curve& c, int s, double t0, double t1,
+                 double size) {
   const double len = (c.arc_start[s + 1] - c.arc_start[s]) * (t1 - t0);
-  return std::clamp(static_cast<int>(std::ceil(6.0 * len / size)) + 1, 4, 48);
+  return std::clamp(static_cast<int>(std::ceil(t.samples_per_size * len / size)) + 1, t.min_samples,
+                    t.max_samples);
 }
 
-// delta of the search along the curve: small, so that the minimum is that
-// of eq. (1) inside the feasible region, but positive, so that positions
-// outside it are ranked instead of infinite.
-double search_delta(const LocalMesh& local, const Vec2& x) { return 1e-2 * sigma_scale(local, x); }
+// The segment search of one piece (eq. 7), restricted to sigma > eps.
+SegmentMinimum search_piece(const Problem& p, int v, const LocalMesh& local, int c,
+                            const Piece& piece, double delta, double eps) {
+  const Curve& curve = p.curves[c];
+  const int samples =
+      sample_count(p.tuning().search, curve, piece.segment, piece.t0, piece.t1, p.size(v));
+  return minimize_on_segment(local, curve.segments[piece.segment], piece.t0, piece.t1, p.options.n,
+                             delta, samples, eps);
+}
 
-void consider(const Workspace& ws, int v, const LocalMesh& local, int c, const Piece& p,
+double search_delta(const Problem& p, const LocalMesh& local, const Vec2& x) {
+  return p.tuning().search.delta * sigma_scale(local, x);
+}
+
+void consider(const Problem& p, int v, const LocalMesh& local, int c, const Piece& piece,
               double delta, double eps, CurveCandidate& best, bool& found) {
-  if (p.t1 < p.t0) return;
-  const Curve& curve = ws.curves[c];
-  const CubicSegment& seg = curve.segments[p.segment];
-  const int samples = sample_count(curve, p.segment, p.t0, p.t1, ws.size[v]);
-  const SegmentMinimum m =
-      minimize_on_segment(local, seg, p.t0, p.t1, ws.options.n, delta, samples, eps);
+  if (piece.t1 < piece.t0) return;
+  const SegmentMinimum m = search_piece(p, v, local, c, piece, delta, eps);
   if (!std::isfinite(m.value) || !admissible(local, m.x, eps)) return;
   if (!found || m.value < best.value) {
-    best = {c, p.segment, m.t, m.x, m.value};
+    best = {c, piece.segment, m.t, m.x, m.value};
     found = true;
   }
 }
 
 }  // namespace
 
-double admissible_epsilon(const Workspace& ws, int v, const LocalMesh& local) {
-  return ws.options.epsilon * ws.eps_scale[v] * sigma_scale(local, ws.pos[v]);
+double admissible_epsilon(const Problem& p, const MeshState& s, const Schedule& sched, int v,
+                          const LocalMesh& local) {
+  return p.options.epsilon * sched.eps_scale[v] * sigma_scale(local, s.pos[v]);
 }
 
-bool best_projection(const Workspace& ws, int v, const LocalMesh& local, CurveCandidate& best,
+bool best_projection(const Problem& p, const MeshState& s, const Schedule& sched, int v,
+                     const LocalMesh& local, CurveCandidate& best,
                      std::vector<SegmentRef>& scratch) {
-  ws.index.query(local_box(ws, v), scratch);
+  p.index.query(local_box(p, s, v), scratch);
   if (scratch.empty()) return false;
-  const double delta = search_delta(local, ws.pos[v]);
-  const double eps = admissible_epsilon(ws, v, local);
+  const double delta = search_delta(p, local, s.pos[v]);
+  const double eps = admissible_epsilon(p, s, sched, v, local);
   bool found = false;
   for (const SegmentRef& r : scratch) {
-    const Piece p{r.segment, 0.0, segment_t_max(ws.curves[r.curve], r.segment)};
-    consider(ws, v, local, r.curve, p, delta, eps, best, found);
+    const Piece piece{r.segment, 0.0, segment_t_max(p.curves[r.curve], r.segment)};
+    consider(p, v, local, r.curve, piece, delta, eps, best, found);
   }
   return found;
 }
 
-bool best_slide(const Workspace& ws, int v, const LocalMesh& local, double lo, double hi,
-                CurveCandidate& best, std::vector<SegmentRef>& scratch) {
-  const int c = ws.place[v].curve;
-  ws.index.query(local_box(ws, v), scratch);
+bool best_slide(const Problem& p, const MeshState& s, const Schedule& sched, int v,
+                const LocalMesh& local, double lo, double hi, CurveCandidate& best,
+                std::vector<SegmentRef>& scratch) {
+  const int c = s.place[v].curve;
+  p.index.query(local_box(p, s, v), scratch);
   std::vector<Piece> pieces;
-  key_pieces(ws.curves[c], lo, hi, pieces);
-  const double delta = search_delta(local, ws.pos[v]);
+  key_pieces(p.curves[c], lo, hi, pieces);
+  const double delta = search_delta(p, local, s.pos[v]);
   // Sliding keeps a node that is already there unless a better admissible
   // place exists, so the test uses the same epsilon as projection.
-  const double eps = admissible_epsilon(ws, v, local);
+  const double eps = admissible_epsilon(p, s, sched, v, local);
   bool found = false;
-  for (const Piece& p : pieces) {
+  for (const Piece& piece : pieces) {
     const bool near = std::any_of(scratch.begin(), scratch.end(), [&](const SegmentRef& r) {
-      return r.curve == c && r.segment == p.segment;
+      return r.curve == c && r.segment == piece.segment;
     });
-    if (near) consider(ws, v, local, c, p, delta, eps, best, found);
+    if (near) consider(p, v, local, c, piece, delta, eps, best, found);
   }
   return found;
 }
 
-bool best_in_interval(const Workspace& ws, int v, const LocalMesh& local, int c, double lo,
-                      double hi, double eps, CurveCandidate& best) {
+bool best_in_interval(const Problem& p, const MeshState& s, int v, const LocalMesh& local, int c,
+                      double lo, double hi, double eps, CurveCandidate& best) {
   std::vector<Piece> pieces;
-  key_pieces(ws.curves[c], lo, hi, pieces);
-  const double delta = search_delta(local, ws.pos[v]);
+  key_pieces(p.curves[c], lo, hi, pieces);
+  const double delta = search_delta(p, local, s.pos[v]);
   bool found = false;
-  for (const Piece& p : pieces) consider(ws, v, local, c, p, delta, eps, best, found);
+  for (const Piece& piece : pieces) consider(p, v, local, c, piece, delta, eps, best, found);
   return found;
 }
 
-CurveCandidate forced_position(const Workspace& ws, int v, int c, double lo, double hi) {
+CurveCandidate forced_position(const Problem& p, const MeshState& s, int v, int c, double lo,
+                               double hi) {
   LocalMesh local;
-  gather_local(ws, v, local);
+  p.geometry.local_mesh(s, v, local);
   std::vector<Piece> pieces;
-  key_pieces(ws.curves[c], lo, hi, pieces);
-  const double delta = search_delta(local, ws.pos[v]);
+  key_pieces(p.curves[c], lo, hi, pieces);
+  const double delta = search_delta(p, local, s.pos[v]);
   CurveCandidate best;
   best.value = std::numeric_limits<double>::infinity();
-  for (const Piece& p : pieces) {
-    const CubicSegment& seg = ws.curves[c].segments[p.segment];
-    const int samples = sample_count(ws.curves[c], p.segment, p.t0, p.t1, ws.size[v]);
+  for (const Piece& piece : pieces) {
     const SegmentMinimum m =
-        minimize_on_segment(local, seg, p.t0, p.t1, ws.options.n, delta, samples);
-    if (m.value < best.value || best.curve < 0) best = {c, p.segment, m.t, m.x, m.value};
+        search_piece(p, v, local, c, piece, delta, -std::numeric_limits<double>::infinity());
+    if (m.value < best.value || best.curve < 0) best = {c, piece.segment, m.t, m.x, m.value};
   }
   return best;
 }

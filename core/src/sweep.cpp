@@ -16,49 +16,57 @@ struct Neighbours {
 };
 
 // Previous and next on-curve node of every on-curve node, in curve order.
-std::vector<Neighbours> curve_neighbours(const Workspace& ws) {
-  std::vector<Neighbours> nb(ws.num_nodes());
-  const auto orders = curve_orders(ws);
+std::vector<Neighbours> curve_neighbours(const Problem& p, const MeshState& s) {
+  std::vector<Neighbours> nb(s.num_nodes());
+  const auto orders = curve_orders(p, s);
   for (size_t c = 0; c < orders.size(); ++c) {
     const auto& e = orders[c];
     const int m = static_cast<int>(e.size());
     for (int i = 0; i < m; ++i) {
-      if (ws.place[e[i].node].curve != static_cast<int>(c)) continue;  // a shared pin
+      if (s.place[e[i].node].curve != static_cast<int>(c)) continue;  // a shared pin
       Neighbours& n = nb[e[i].node];
-      if (i > 0 || ws.curves[c].closed) n.prev = e[(i - 1 + m) % m].node;
-      if (i + 1 < m || ws.curves[c].closed) n.next = e[(i + 1) % m].node;
+      if (i > 0 || p.curves[c].closed) n.prev = e[(i - 1 + m) % m].node;
+      if (i + 1 < m || p.curves[c].closed) n.next = e[(i + 1) % m].node;
       if (m == 1) n.prev = n.next = -1;
     }
   }
   return nb;
 }
 
-double key_of(const Workspace& ws, int v, int c, double fallback) {
+double key_of(const MeshState& s, int v, int c, double fallback) {
   if (v < 0) return fallback;
-  const double k = curve_key_of(ws, v, c);
+  const double k = curve_key_of(s, v, c);
   return std::isnan(k) ? fallback : k;
+}
+
+MoveSettings move_settings(const Problem& p) {
+  MoveSettings m;
+  m.n = p.options.n;
+  m.max_iterations = p.tuning().move.iterations;
+  m.step_tolerance = p.tuning().move.step_tolerance;
+  m.untangle_delta = p.tuning().untangle_delta;
+  return m;
 }
 
 class Sweeper {
  public:
-  explicit Sweeper(Workspace& ws) : ws_(ws), nb_(curve_neighbours(ws)) {
-    settings_.n = ws.options.n;
-  }
+  Sweeper(const Problem& p, MeshState& s, Schedule& sched)
+      : p_(p), s_(s), sched_(sched), nb_(curve_neighbours(p, s)), settings_(move_settings(p)) {}
 
   void visit(int v) {
     ++stats_.visited;
-    const Vec2 old = ws_.pos[v];
-    const Vec3 old3 = ws_.surface ? ws_.pos3[v] : Vec3::Zero();
-    if (ws_.surface && !over_plane(ws_, v)) {
-      smooth_on_local_plane(v);  // away from the plane of the curves (ref. [1])
-    } else {
-      gather_local(ws_, v, local_);
+    const Vec3 old = p_.geometry.position(s_, v);
+    const Chart chart = p_.geometry.chart_of(s_, v);
+    const Vec2 here = p_.geometry.local_mesh(s_, v, chart, local_);
+    if (chart.curve_plane) {
       move(v);
+    } else if (s_.role[v] == NodeRole::Free) {  // off the curves' plane: smoothing only
+      p_.geometry.place(s_, v, chart, minimize_free(local_, here, settings_).x);
     }
-    const double moved = ws_.surface ? (ws_.pos3[v] - old3).norm() : (ws_.pos[v] - old).norm();
-    if (moved > ws_.options.tolerance * ws_.size[v]) {
+    const double moved = (p_.geometry.position(s_, v) - old).norm();
+    if (moved > p_.move_tolerance * p_.size(v)) {
       ++stats_.moved;
-      activate_around(ws_, v);
+      sched_.activate_around(p_.topo(), v);
     }
   }
 
@@ -66,20 +74,20 @@ class Sweeper {
 
  private:
   void move(int v) {
-    switch (ws_.role[v]) {
+    switch (s_.role[v]) {
       case NodeRole::OnCurve:
-        slide(v);
+        move_along_curve(v);
         break;
       case NodeRole::Free:
-        if (ws_.hold[v] > 0) {
-          --ws_.hold[v];
+        if (sched_.hold[v] > 0) {
+          --sched_.hold[v];
           smooth(v);
         } else if (!project(v)) {
           smooth(v);
         }
         break;
-      case NodeRole::Sliding:
-        slide_boundary(v);
+      case NodeRole::OnBoundary:
+        move_along_boundary(v);
         break;
       default:
         return;
@@ -88,90 +96,87 @@ class Sweeper {
 
   bool project(int v) {
     CurveCandidate best;
-    if (!best_projection(ws_, v, local_, best, scratch_)) return false;
-    if (!move_node(ws_, v, best.x)) return false;
-    ws_.role[v] = NodeRole::OnCurve;
-    ws_.place[v] = {best.curve, best.segment, best.t, -1};
+    if (!best_projection(p_, s_, sched_, v, local_, best, scratch_)) return false;
+    if (!p_.geometry.place(s_, v, best.x)) return false;
+    s_.role[v] = NodeRole::OnCurve;
+    s_.place[v] = {best.curve, best.segment, best.t, -1};
     ++stats_.projected;
     return true;
   }
 
-  void slide(int v) {
-    const int c = ws_.place[v].curve;
-    const double S = ws_.curves[c].num_segments();
-    const double lo = key_of(ws_, nb_[v].prev, c, -1.0);
-    const double hi = key_of(ws_, nb_[v].next, c, S + 1.0);
+  // The search interval of an admissible on-curve node: half an element
+  // either way of where it is, within its neighbours.
+  std::pair<double, double> near_window(int v, int c, double lo, double hi) const {
+    const Tuning::Search& t = p_.tuning().search;
+    const Curve& curve = p_.curves[c];
+    const double S = curve.num_segments();
+    const double k = curve_key(s_.place[v]);
+    const int sg = s_.place[v].segment;
+    const double seg_len = std::max(curve.arc_start[sg + 1] - curve.arc_start[sg], 1e-300);
+    const double w = std::clamp(t.slide_window * p_.size(v) / seg_len, t.min_window, 1.0);
+    auto gap = [&](double from, double to) {
+      return curve.closed ? std::fmod(to - from + 2 * S, S) : to - from;
+    };
+    const double below = nb_[v].prev < 0 ? w : std::min(w, gap(lo, k));
+    const double above = nb_[v].next < 0 ? w : std::min(w, gap(k, hi));
+    return {k - below, k + above};
+  }
+
+  void move_along_curve(int v) {
+    const int c = s_.place[v].curve;
+    const double S = p_.curves[c].num_segments();
+    const double lo = key_of(s_, nb_[v].prev, c, -1.0);
+    const double hi = key_of(s_, nb_[v].next, c, S + 1.0);
     CurveCandidate best;
-    const bool valid = min_sigma(local_, ws_.pos[v]) > 0.0;
-    const double eps = admissible_epsilon(ws_, v, local_);
-    const bool settled = valid && admissible(local_, ws_.pos[v], eps);
+    const bool valid = min_sigma(local_, s_.pos[v]) > 0.0;
+    const double eps = admissible_epsilon(p_, s_, sched_, v, local_);
+    const bool admissible_here = valid && admissible(local_, s_.pos[v], eps);
     bool found;
-    if (settled) {
-      // A node already well placed searches near where it is, half an
-      // element either way; the whole stretch between its neighbours is
-      // searched only when its place is no longer admissible.
-      const Curve& curve = ws_.curves[c];
-      const double k = curve_key(ws_.place[v]);
-      const int sg = ws_.place[v].segment;
-      const double w = std::clamp(
-          0.5 * ws_.size[v] / std::max(curve.arc_start[sg + 1] - curve.arc_start[sg], 1e-300), 0.02,
-          1.0);
-      auto gap = [&](double from, double to) {
-        return curve.closed ? std::fmod(to - from + 2 * S, S) : to - from;
-      };
-      const double below = nb_[v].prev < 0 ? w : std::min(w, gap(lo, k));
-      const double above = nb_[v].next < 0 ? w : std::min(w, gap(k, hi));
-      found = best_in_interval(ws_, v, local_, c, k - below, k + above, eps, best);
+    if (admissible_here) {
+      // A node already well placed searches near where it is; the whole
+      // stretch between its neighbours only when its place is no longer
+      // admissible.
+      const auto [from, to] = near_window(v, c, lo, hi);
+      found = best_in_interval(p_, s_, v, local_, c, from, to, eps, best);
     } else {
-      found = best_slide(ws_, v, local_, lo, hi, best, scratch_);
+      found = best_slide(p_, s_, sched_, v, local_, lo, hi, best, scratch_);
     }
     if (found) {
-      const double delta = 1e-2 * sigma_scale(local_, ws_.pos[v]);
-      const double here = objective_value(local_, ws_.pos[v], ws_.options.n, delta);
-      if ((best.value < here || !valid) && move_node(ws_, v, best.x))
-        ws_.place[v] = {c, best.segment, best.t, -1};
+      const double delta = p_.tuning().search.delta * sigma_scale(local_, s_.pos[v]);
+      const double value_here = objective_value(local_, s_.pos[v], p_.options.n, delta);
+      if ((best.value < value_here || !valid) && p_.geometry.place(s_, v, best.x))
+        s_.place[v] = {c, best.segment, best.t, -1};
       return;
     }
     // Section 4.3: extract nodes whose position is no longer admissible.
-    if (!settled) {
-      ws_.role[v] = NodeRole::Free;
-      ws_.place[v] = {};
-      ws_.hold[v] = 2;
+    if (!admissible_here) {
+      s_.role[v] = NodeRole::Free;
+      s_.place[v] = {};
+      sched_.hold[v] = p_.tuning().extract_hold;
       ++stats_.extracted;
       smooth(v);
     }
   }
 
-  void smooth(int v) { move_node(ws_, v, minimize_free(local_, ws_.pos[v], settings_).x); }
+  void smooth(int v) { p_.geometry.place(s_, v, minimize_free(local_, s_.pos[v], settings_).x); }
 
-  // Surface smoothing on the node's own plane, mapped back onto the
-  // reference surface by closest point.
-  void smooth_on_local_plane(int v) {
-    if (ws_.role[v] != NodeRole::Free) return;
-    const PlaneFrame frame = PlaneFrame::at(ws_.pos3[v], star_normal(ws_, v));
-    gather_local_in(ws_, v, frame, local_);
-    const Vec2 q = minimize_free(local_, Vec2::Zero(), settings_).x;
-    const SurfacePoint p = ws_.ref_surface->closest(frame.to_space(q), ws_.face[v]);
-    mark_touched(ws_, v);
-    ws_.pos3[v] = p.x;
-    ws_.face[v] = p.face;
-    ws_.pos[v] = ws_.ref_surface->plane().to_plane(p.x);
-  }
-
-  void slide_boundary(int v) {
-    const Vec2 d = ws_.slide_dir[v];
+  void move_along_boundary(int v) {
+    const Vec2 d = p_.ref.boundary_direction[v];
+    const double reach = p_.tuning().boundary_reach;
     double lo = -std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const int* w = ws_.topo->neighbours_begin(v); w != ws_.topo->neighbours_end(v); ++w) {
-      if (!ws_.topo->is_boundary_node[*w]) continue;
-      const double s = (ws_.pos[*w] - ws_.pos[v]).dot(d);
-      if (s > 0) hi = std::min(hi, 0.9 * s);
-      if (s < 0) lo = std::max(lo, 0.9 * s);
+    for (const int* w = p_.topo().neighbours_begin(v); w != p_.topo().neighbours_end(v); ++w) {
+      if (!p_.topo().is_boundary_node[*w]) continue;
+      const double along = (s_.pos[*w] - s_.pos[v]).dot(d);
+      if (along > 0) hi = std::min(hi, reach * along);
+      if (along < 0) lo = std::max(lo, reach * along);
     }
     if (!std::isfinite(lo) || !std::isfinite(hi)) return;
-    move_node(ws_, v, minimize_on_line(local_, ws_.pos[v], d, lo, hi, settings_).x);
+    p_.geometry.place(s_, v, minimize_on_line(local_, s_.pos[v], d, lo, hi, settings_).x);
   }
 
-  Workspace& ws_;
+  const Problem& p_;
+  MeshState& s_;
+  Schedule& sched_;
   std::vector<Neighbours> nb_;
   LocalMesh local_;
   std::vector<SegmentRef> scratch_;
@@ -179,12 +184,13 @@ class Sweeper {
   SweepStats stats_;
 };
 
-double distance_to_curves(const Workspace& ws, int v, std::vector<SegmentRef>& scratch) {
-  ws.index.query(local_box(ws, v), scratch);
+double distance_to_curves(const Problem& p, const MeshState& s, int v,
+                          std::vector<SegmentRef>& scratch) {
+  p.index.query(local_box(p, s, v), scratch);
   double d = std::numeric_limits<double>::infinity();
   for (const SegmentRef& r : scratch) {
-    const CubicSegment& s = ws.curves[r.curve].segments[r.segment];
-    d = std::min(d, (s.eval(s.closest_t(ws.pos[v])) - ws.pos[v]).norm());
+    const CubicSegment& seg = p.curves[r.curve].segments[r.segment];
+    d = std::min(d, (seg.eval(seg.closest_t(s.pos[v])) - s.pos[v]).norm());
   }
   return d;
 }
@@ -192,18 +198,20 @@ double distance_to_curves(const Workspace& ws, int v, std::vector<SegmentRef>& s
 // Visiting order: on-curve nodes first, then free nodes near a curve from
 // the closest outwards (the nearest node gets the curve, its neighbours then
 // find their place relative to it), then everything else.
-std::vector<int> visit_order(const Workspace& ws, const std::vector<int>& active) {
+std::vector<int> visit_order(const Problem& p, const MeshState& s, const Schedule& sched,
+                             const std::vector<int>& active) {
   std::vector<int> on, rest;
   std::vector<std::pair<double, int>> near;
   std::vector<SegmentRef> scratch;
   for (int v : active) {
-    if (!ws.movable(v)) continue;
-    if (ws.role[v] == NodeRole::OnCurve) {
+    if (!s.movable(v)) continue;
+    if (s.role[v] == NodeRole::OnCurve) {
       on.push_back(v);
-    } else if (ws.role[v] == NodeRole::Free && ws.hold[v] == 0 && over_plane(ws, v)) {
-      const double d = distance_to_curves(ws, v, scratch);
+    } else if (s.role[v] == NodeRole::Free && sched.hold[v] == 0 &&
+               p.geometry.faces_curve_plane(s, v)) {
+      const double d = distance_to_curves(p, s, v, scratch);
       if (std::isfinite(d))
-        near.push_back({d / ws.size[v], v});
+        near.push_back({d / p.size(v), v});
       else
         rest.push_back(v);
     } else {
@@ -218,68 +226,49 @@ std::vector<int> visit_order(const Workspace& ws, const std::vector<int>& active
 
 }  // namespace
 
-SweepStats sweep(Workspace& ws) {
-  std::vector<int> active = std::move(ws.active_nodes);
-  ws.active_nodes.clear();
-  for (int v : active) ws.active[v] = 0;
-  std::sort(active.begin(), active.end());  // node order, as a scan of the mesh gives
-  const std::vector<int> order = visit_order(ws, active);
-  Sweeper s(ws);
-  for (int v : order) s.visit(v);
-  return s.stats();
+SweepStats sweep(const Problem& p, MeshState& s, Schedule& sched) {
+  const std::vector<int> order = visit_order(p, s, sched, sched.take_active());
+  Sweeper sweeper(p, s, sched);
+  for (int v : order) sweeper.visit(v);
+  return sweeper.stats();
 }
 
-int release_forced(Workspace& ws) {
+int release_forced(const Problem& p, MeshState& s, Schedule& sched) {
   int released = 0;
   LocalMesh local;
-  for (int v : ws.touched_nodes) {  // a forced node has been moved
-    if (ws.role[v] != NodeRole::Forced) continue;
-    gather_local(ws, v, local);
-    if (min_sigma(local, ws.pos[v]) > 0.0) {
-      ws.role[v] = NodeRole::OnCurve;
-      activate_around(ws, v);
+  for (int v : s.touched_nodes) {  // a forced node has been moved
+    if (s.role[v] != NodeRole::Forced) continue;
+    p.geometry.local_mesh(s, v, local);
+    if (min_sigma(local, s.pos[v]) > 0.0) {
+      s.role[v] = NodeRole::OnCurve;
+      sched.activate_around(p.topo(), v);
       ++released;
     }
   }
   return released;
 }
 
-namespace {
-
-bool inverted(const Workspace& ws, int f) {
-  const Triangle& t = ws.mesh->triangles[f];
-  if (ws.surface) {  // judged against the reference normals
-    const Vec3 c = (ws.pos3[t[1]] - ws.pos3[t[0]]).cross(ws.pos3[t[2]] - ws.pos3[t[0]]);
-    return c.dot(ws.ref_surface->normal(f)) <= 0.0;
-  }
-  const Vec2 e1 = ws.pos[t[1]] - ws.pos[t[0]], e2 = ws.pos[t[2]] - ws.pos[t[0]];
-  return e1.x() * e2.y() - e1.y() * e2.x() <= 0.0;
-}
-
-}  // namespace
-
-std::vector<int> touched_triangles(const Workspace& ws) {
+std::vector<int> touched_triangles(const Problem& p, const MeshState& s) {
   std::vector<int> faces;
-  for (int v : ws.touched_nodes)
-    for (const int* f = ws.topo->triangles_begin(v); f != ws.topo->triangles_end(v); ++f) {
+  for (int v : s.touched_nodes)
+    for (const int* f = p.topo().triangles_begin(v); f != p.topo().triangles_end(v); ++f) {
       // Each triangle once: from its lowest touched node.
-      const Triangle& t = ws.mesh->triangles[*f];
+      const Triangle& t = p.ref.mesh.triangles[*f];
       bool lowest = true;
-      for (int w : t) lowest = lowest && (w >= v || !ws.touched[w]);
+      for (int w : t) lowest = lowest && (w >= v || !s.touched[w]);
       if (lowest) faces.push_back(*f);
     }
   return faces;
 }
 
-int count_inverted(const Workspace& ws) {
+int count_inverted(const Problem& p, const MeshState& s) {
   int n = 0;
-  const AlignmentState& s = *ws.start;
-  if (s.has_quality && s.quality.inverted == 0 && few_touched(ws)) {
+  if (p.start.has_quality && p.start.quality.inverted == 0 && s.few_touched()) {
     // Only triangles at moved nodes can have turned over.
-    for (int f : touched_triangles(ws)) n += inverted(ws, f);
+    for (int f : touched_triangles(p, s)) n += p.geometry.inverted(s, f);
     return n;
   }
-  for (int f = 0; f < ws.mesh->num_triangles(); ++f) n += inverted(ws, f);
+  for (int f = 0; f < p.ref.mesh.num_triangles(); ++f) n += p.geometry.inverted(s, f);
   return n;
 }
 

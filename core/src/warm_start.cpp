@@ -45,16 +45,16 @@ Vec2 place_point(const Curve& c, const CurvePlace& p) { return c.segments[p.segm
 
 // Free nodes within `rings` of the seeds, with their ring number in depth
 // (0 for the seeds, -1 outside).
-std::vector<int> free_rings(const Workspace& ws, const std::vector<int>& seeds, int rings,
-                            std::vector<int>& depth) {
-  depth.assign(ws.num_nodes(), -1);
+std::vector<int> free_rings(const Problem& p, const MeshState& s, const std::vector<int>& seeds,
+                            int rings, std::vector<int>& depth) {
+  depth.assign(s.num_nodes(), -1);
   std::vector<int> frontier = seeds, all;
   for (int v : seeds) depth[v] = 0;
   for (int r = 1; r <= rings; ++r) {
     std::vector<int> next;
     for (int v : frontier)
-      for (const int* w = ws.topo->neighbours_begin(v); w != ws.topo->neighbours_end(v); ++w)
-        if (depth[*w] < 0 && ws.movable(*w) && !ws.on_curve(*w)) {
+      for (const int* w = p.topo().neighbours_begin(v); w != p.topo().neighbours_end(v); ++w)
+        if (depth[*w] < 0 && s.movable(*w) && !s.on_curve(*w)) {
           depth[*w] = r;
           next.push_back(*w);
           all.push_back(*w);
@@ -67,14 +67,14 @@ std::vector<int> free_rings(const Workspace& ws, const std::vector<int>& seeds, 
 // Harmonic-like spreading of the curve nodes' displacement over the band
 // (Jacobi on the graph Laplacian, zero at the band's outer edge), so a
 // motion of many element sizes does not tangle the mesh at once.
-void spread(Workspace& ws, const std::vector<int>& free_band, const std::vector<int>& depth,
-            std::vector<Vec2>& disp, int iterations) {
+void spread(const Problem& p, MeshState& s, const std::vector<int>& free_band,
+            const std::vector<int>& depth, std::vector<Vec2>& disp, int iterations) {
   std::vector<Vec2> next(disp);
   for (int it = 0; it < iterations; ++it) {
     for (int v : free_band) {
       Vec2 sum = Vec2::Zero();
       int n = 0;
-      for (const int* w = ws.topo->neighbours_begin(v); w != ws.topo->neighbours_end(v); ++w) {
+      for (const int* w = p.topo().neighbours_begin(v); w != p.topo().neighbours_end(v); ++w) {
         sum += depth[*w] >= 0 ? disp[*w] : Vec2::Zero();
         ++n;
       }
@@ -82,94 +82,92 @@ void spread(Workspace& ws, const std::vector<int>& free_band, const std::vector<
     }
     for (int v : free_band) disp[v] = next[v];
   }
-  for (int v : free_band) move_node(ws, v, ws.pos[v] + disp[v]);
+  for (int v : free_band) p.geometry.place(s, v, s.pos[v] + disp[v]);
 }
 
 // "Where that stays admissible": a carried node whose local mesh is not
 // valid at its new place goes back to its reference position, free; a
 // pinned one is pinned again from scratch by pin_points.
-void drop_inadmissible(Workspace& ws, const std::vector<int>& carried) {
+void drop_inadmissible(const Problem& p, MeshState& s, const std::vector<int>& carried) {
   LocalMesh local;
-  for (int pass = 0; pass < 3; ++pass) {
+  const double keep = p.tuning().warm.keep_fraction * p.options.epsilon;
+  for (int pass = 0; pass < 3; ++pass) {  // a reset can spoil a neighbour's place
     bool changed = false;
     for (int v : carried) {
-      if (!ws.on_curve(v)) continue;
-      gather_local(ws, v, local);
-      if (min_sigma(local, ws.pos[v]) > 0.25 * ws.options.epsilon * sigma_scale(local, ws.pos[v]))
-        continue;
-      reset_node(ws, v);
-      ws.role[v] = NodeRole::Free;
-      ws.place[v] = {};
+      if (!s.on_curve(v)) continue;
+      p.geometry.local_mesh(s, v, local);
+      if (min_sigma(local, s.pos[v]) > keep * sigma_scale(local, s.pos[v])) continue;
+      p.geometry.put(s, v, p.ref.mesh.nodes[v]);
+      s.role[v] = NodeRole::Free;
+      s.place[v] = {};
       changed = true;
     }
     if (!changed) break;
   }
   std::vector<std::pair<int, CurvePlace>> extra;
-  for (const auto& e : ws.extra_places)
-    if (ws.role[e.first] == NodeRole::Pinned) extra.push_back(e);
-  ws.extra_places = std::move(extra);
+  for (const auto& e : s.extra_places)
+    if (s.role[e.first] == NodeRole::Pinned) extra.push_back(e);
+  s.extra_places = std::move(extra);
 }
 
 }  // namespace
 
-// A chain node that has drifted this far (in element sizes) from its
-// reference position lets go of the curve: the chain slips through the
-// mesh as the curves move instead of dragging, and twisting, the mesh along.
-constexpr double kSlip = 0.75;
-constexpr int kResetRings = 2;
-
-int carry_to_moved_curves(Workspace& ws, const std::vector<Curve>& old_curves) {
+int carry_to_moved_curves(const Problem& p, MeshState& s, Schedule& sched) {
+  const Tuning::Warm& t = p.tuning().warm;
+  const std::vector<Curve>& old_curves = p.start.curves;
   std::map<std::string, int> by_id;
-  for (int c = 0; c < static_cast<int>(ws.curves.size()); ++c) by_id[ws.curves[c].id] = c;
-  std::vector<Vec2> disp(ws.num_nodes(), Vec2::Zero());
+  for (int c = 0; c < static_cast<int>(p.curves.size()); ++c) by_id[p.curves[c].id] = c;
+  std::vector<Vec2> disp(s.num_nodes(), Vec2::Zero());
   std::vector<int> carried, released;
   double max_move = 0;
-  for (int v : ws.start_curve_nodes) {
-    const auto it = by_id.find(old_curves[ws.place[v].curve].id);
+  for (int v : p.start_curve_nodes) {
+    const auto it = by_id.find(old_curves[s.place[v].curve].id);
     if (it != by_id.end()) {
-      const Curve& nc = ws.curves[it->second];
-      carry_place(old_curves[ws.place[v].curve], nc, it->second, ws.place[v]);
-      ws.role[v] = ws.place[v].point >= 0 ? NodeRole::Pinned : NodeRole::OnCurve;
-      const Vec2 to = place_point(nc, ws.place[v]);
-      const Vec2 ref = ws.surface ? ws.ref_surface->plane().to_plane(ws.mesh->nodes[v])
-                                  : Vec2(ws.mesh->nodes[v].head<2>());
-      if ((to - ref).norm() <= kSlip * ws.size[v]) {
-        const Vec2 from = ws.pos[v];
-        if (move_node(ws, v, to)) {
+      const Curve& nc = p.curves[it->second];
+      carry_place(old_curves[s.place[v].curve], nc, it->second, s.place[v]);
+      s.role[v] = s.place[v].point >= 0 ? NodeRole::Pinned : NodeRole::OnCurve;
+      const Vec2 to = place_point(nc, s.place[v]);
+      const Vec2 ref = p.geometry.to_curve_plane(p.ref.mesh.nodes[v]);
+      // A node drifted too far from its reference position lets go (Tuning::Warm::slip).
+      if ((to - ref).norm() <= t.slip * p.size(v)) {
+        const Vec2 from = s.pos[v];
+        if (p.geometry.place(s, v, to)) {
           disp[v] = to - from;
-          max_move = std::max(max_move, disp[v].norm() / ws.size[v]);
+          max_move = std::max(max_move, disp[v].norm() / p.size(v));
           carried.push_back(v);
           continue;
         }
       }
     }
-    ws.role[v] = NodeRole::Free;  // removed curve, or slipped
-    ws.place[v] = {};
+    s.role[v] = NodeRole::Free;  // removed curve, or slipped
+    s.place[v] = {};
     released.push_back(v);
   }
   std::vector<std::pair<int, CurvePlace>> extra;
-  for (auto [v, p] : ws.extra_places) {
-    const auto it = by_id.find(old_curves[p.curve].id);
-    if (it == by_id.end() || p.point < 0 || ws.role[v] != NodeRole::Pinned) continue;
-    if (carry_place(old_curves[p.curve], ws.curves[it->second], it->second, p) && p.point >= 0)
-      extra.push_back({v, p});
+  for (auto [v, pl] : s.extra_places) {
+    const auto it = by_id.find(old_curves[pl.curve].id);
+    if (it == by_id.end() || pl.point < 0 || s.role[v] != NodeRole::Pinned) continue;
+    if (carry_place(old_curves[pl.curve], p.curves[it->second], it->second, pl) && pl.point >= 0)
+      extra.push_back({v, pl});
   }
-  ws.extra_places = std::move(extra);
+  s.extra_places = std::move(extra);
   // Around released nodes the mesh goes back to the reference.
   std::vector<int> depth;
-  std::vector<int> reset = free_rings(ws, released, kResetRings, depth);
+  std::vector<int> reset = free_rings(p, s, released, t.reset_rings, depth);
   reset.insert(reset.end(), released.begin(), released.end());
-  for (int v : reset) reset_node(ws, v);
-  drop_inadmissible(ws, carried);
+  for (int v : reset) p.geometry.put(s, v, p.ref.mesh.nodes[v]);
+  drop_inadmissible(p, s, carried);
   // The carried nodes' motion is spread over a band that grows with it.
-  const int rings = std::clamp(static_cast<int>(std::ceil(2.0 * max_move)) + 2, 2, 12);
-  const std::vector<int> band = free_rings(ws, carried, rings, depth);
-  spread(ws, band, depth, disp, 2 * rings);
+  const int rings = std::clamp(static_cast<int>(std::ceil(t.band_per_move * max_move)) + t.min_band,
+                               t.min_band, t.max_band);
+  const std::vector<int> band = free_rings(p, s, carried, rings, depth);
+  spread(p, s, band, depth, disp, 2 * rings);
+  const double tol = p.move_tolerance;
   for (int v : carried)
-    if (disp[v].norm() > ws.options.tolerance * ws.size[v]) activate_around(ws, v);
-  for (int v : reset) activate_around(ws, v);
+    if (disp[v].norm() > tol * p.size(v)) sched.activate_around(p.topo(), v);
+  for (int v : reset) sched.activate_around(p.topo(), v);
   for (int v : band)
-    if (disp[v].norm() > ws.options.tolerance * ws.size[v]) activate_around(ws, v);
+    if (disp[v].norm() > tol * p.size(v)) sched.activate_around(p.topo(), v);
   return static_cast<int>(carried.size() + reset.size() + band.size());
 }
 

@@ -27,7 +27,7 @@ target_include_directories(ralign_service_tests SYSTEM PRIVATE ${gen})
 # client/src/convert.hpp: curves and reports to and from messages.
 target_include_directories(ralign_service_tests PRIVATE ${PROJECT_SOURCE_DIR}/client/src)
 target_link_libraries(ralign_service_tests PRIVATE
-  ralign::client ralign::proto ralign::io ralign::core gRPC::grpc++
+  ralign::client ralign::proto ralign::cases ralign::io ralign::core gRPC::grpc++
   nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_definitions(ralign_service_tests PRIVATE
   RALIGN_SERVER_BINARY="$<TARGET_FILE:ralign-server>"

@@ -13,12 +13,12 @@
 namespace ralign {
 
 enum class NodeRole : std::uint8_t {
-  Free,     // smoothed freely
-  Fixed,    // mesh boundary (or otherwise held)
-  Sliding,  // boundary node free to slide along its straight boundary line
-  OnCurve,  // projected: slides along its curve
-  Pinned,   // sits on an end, corner or prescribed point of a curve
-  Forced    // forced projection (section 4.3): held while its neighbours untangle
+  Free,        // smoothed freely
+  Fixed,       // mesh boundary (or otherwise held)
+  OnBoundary,  // boundary node that moves along its straight boundary line
+  OnCurve,     // projected: moves along its curve
+  Pinned,      // sits on an end, corner or prescribed point of a curve
+  Forced       // forced projection (section 4.3): held while its neighbours untangle
 };
 
 // The roles of a node that sits on a curve.

@@ -4,8 +4,9 @@
 
 #include <vector>
 
+#include "ralign/mesh_state.hpp"
+#include "ralign/problem.hpp"
 #include "ralign/report.hpp"
-#include "ralign/workspace.hpp"
 
 namespace ralign {
 
@@ -15,15 +16,16 @@ struct CurveEntry {
 };
 
 // On-curve nodes of every curve, sorted in curve order.
-std::vector<std::vector<CurveEntry>> curve_orders(const Workspace& ws);
+std::vector<std::vector<CurveEntry>> curve_orders(const Problem& p, const MeshState& s);
 
 // Coverage, gaps and pinned points of curve c from its sorted entries.
-CurveReport curve_report(const Workspace& ws, int c, const std::vector<CurveEntry>& entries);
+CurveReport curve_report(const Problem& p, const MeshState& s, int c,
+                         const std::vector<CurveEntry>& entries);
 
-std::vector<CurveReport> curve_reports(const Workspace& ws);
+std::vector<CurveReport> curve_reports(const Problem& p, const MeshState& s);
 
 bool fully_covered(const std::vector<CurveReport>& reports);
 // The same verdict without measuring arc lengths (for the sweep loop).
-bool fully_covered(const Workspace& ws);
+bool fully_covered(const Problem& p, const MeshState& s);
 
 }  // namespace ralign

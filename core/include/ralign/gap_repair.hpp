@@ -9,8 +9,10 @@
 #include <utility>
 #include <vector>
 
+#include "ralign/mesh_state.hpp"
+#include "ralign/problem.hpp"
 #include "ralign/report.hpp"
-#include "ralign/workspace.hpp"
+#include "ralign/schedule.hpp"
 
 namespace ralign {
 
@@ -22,6 +24,7 @@ struct GapRepair {
 };
 
 // Acts on every gap of the reports. Returns the number of actions taken.
-int repair_gaps(Workspace& ws, const std::vector<CurveReport>& reports, GapRepair& state);
+int repair_gaps(const Problem& p, MeshState& s, Schedule& sched,
+                const std::vector<CurveReport>& reports, GapRepair& state);
 
 }  // namespace ralign

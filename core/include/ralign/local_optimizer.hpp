@@ -15,10 +15,12 @@ struct MoveResult {
   bool untangled;  // the local mesh was tangled at x0 and is valid at x
 };
 
+// Defaults: Tuning::Move and Tuning::untangle_delta (tuning.hpp).
 struct MoveSettings {
   int n = 1;
   int max_iterations = 3;        // a sweep revisits the node, so a few Newton steps suffice
   double step_tolerance = 1e-6;  // relative to the local size
+  double untangle_delta = 1e-3;  // of choose_delta, relative to the local sigma scale
 };
 
 // Free node in the plane.

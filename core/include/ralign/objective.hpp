@@ -50,9 +50,10 @@ double h_sigma(double sigma, double delta);
 
 // delta from the local mesh, after Escobar et al. (the paper's ref. [9]):
 // delta^2 = eps (eps - sigma_min) when sigma_min < eps, else delta = 0, with
-// eps = 1e-3 * sigma_scale. A valid, well-shaped local mesh keeps the pure
-// barrier (delta = 0); a tangled one gets a delta that grows with the tangle.
-double choose_delta(double sigma_min, double scale);
+// eps = fraction * sigma_scale (Tuning::untangle_delta). A valid,
+// well-shaped local mesh keeps the pure barrier (delta = 0); a tangled one
+// gets a delta that grows with the tangle.
+double choose_delta(double sigma_min, double scale, double fraction = 1e-3);
 
 struct ObjectiveValue {
   double value = 0;

@@ -4,7 +4,9 @@
 // relocated there.
 #pragma once
 
-#include "ralign/workspace.hpp"
+#include "ralign/mesh_state.hpp"
+#include "ralign/problem.hpp"
+#include "ralign/schedule.hpp"
 
 namespace ralign {
 
@@ -15,6 +17,6 @@ CurvePlace point_place(const Curve& curve, int c, int p);
 // Pins every pinned point that has no node yet. Returns how many were
 // placed; a point with no valid candidate gets its nearest node anyway (a
 // forced placement whose neighbours are then untangled).
-int pin_points(Workspace& ws);
+int pin_points(const Problem& p, MeshState& s, Schedule& sched);
 
 }  // namespace ralign

@@ -1,11 +1,14 @@
 // The projecting/smoothing iteration (sections 2-4): pin the points that
 // must be nodes, sweep until every curve is interpolated by mesh edges and
-// nothing moves, repair gaps on the way. The workspace never ends tangled:
-// if the last sweep leaves inverted triangles (or loses a coverage it had),
+// nothing moves, repair gaps on the way. The state never ends tangled: if
+// the last sweep leaves inverted triangles (or loses a coverage it had),
 // the first covered valid state, or else the starting one, is restored.
+// When it stops is said in tuning.hpp.
 #pragma once
 
-#include "ralign/workspace.hpp"
+#include "ralign/mesh_state.hpp"
+#include "ralign/problem.hpp"
+#include "ralign/schedule.hpp"
 
 namespace ralign {
 
@@ -18,6 +21,6 @@ struct RunStats {
   int inverted = 0;
 };
 
-RunStats run_projecting_smoothing(Workspace& ws);
+RunStats run_projecting_smoothing(const Problem& p, MeshState& s, Schedule& sched);
 
 }  // namespace ralign

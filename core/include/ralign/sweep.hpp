@@ -1,10 +1,15 @@
 // One projecting/smoothing iteration over the active nodes: on-curve nodes
-// slide along their curve (or are extracted when no longer admissible),
-// free nodes near a curve are projected when projectable, every other
-// movable node is smoothed (and untangled) by the local optimiser.
+// move along their curve (or are extracted when no longer admissible),
+// free nodes near a curve are projected when projectable, boundary nodes
+// move along their boundary line, every other movable node is smoothed
+// (and untangled) by the local optimiser.
 #pragma once
 
-#include "ralign/workspace.hpp"
+#include <vector>
+
+#include "ralign/mesh_state.hpp"
+#include "ralign/problem.hpp"
+#include "ralign/schedule.hpp"
 
 namespace ralign {
 
@@ -15,16 +20,16 @@ struct SweepStats {
   int extracted = 0;
 };
 
-SweepStats sweep(Workspace& ws);
+SweepStats sweep(const Problem& p, MeshState& s, Schedule& sched);
 
-// Forced nodes whose local mesh has become valid go back to sliding on their curve.
-int release_forced(Workspace& ws);
+// Forced nodes whose local mesh has become valid go back to moving along their curve.
+int release_forced(const Problem& p, MeshState& s, Schedule& sched);
 
-// Count of triangles with non-positive area at the current positions (on a
-// surface: turned against the reference normal). When the run started with
-// none, only the triangles at touched nodes are looked at.
-int count_inverted(const Workspace& ws);
+// Count of triangles the geometry calls inverted at the current positions.
+// When the run started with none, only the triangles at touched nodes are
+// looked at.
+int count_inverted(const Problem& p, const MeshState& s);
 // The triangles with a touched node, each once.
-std::vector<int> touched_triangles(const Workspace& ws);
+std::vector<int> touched_triangles(const Problem& p, const MeshState& s);
 
 }  // namespace ralign

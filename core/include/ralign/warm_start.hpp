@@ -4,16 +4,16 @@
 // tangle the mesh, and activates only that band for projecting/smoothing.
 #pragma once
 
-#include <vector>
-
-#include "ralign/workspace.hpp"
+#include "ralign/mesh_state.hpp"
+#include "ralign/problem.hpp"
+#include "ralign/schedule.hpp"
 
 namespace ralign {
 
-// ws holds the previous state's positions, roles and places (curve indices
-// of old_curves) and already the new curves. Curves are matched by id;
-// nodes of a removed curve become free; a curve whose number of points
+// s holds the starting state's positions, roles and places (curve indices
+// of p.start.curves); p.curves are the moved curves. Curves are matched by
+// id; nodes of a removed curve become free; a curve whose number of points
 // changed is matched by arc-length fraction. Returns the nodes moved.
-int carry_to_moved_curves(Workspace& ws, const std::vector<Curve>& old_curves);
+int carry_to_moved_curves(const Problem& p, MeshState& s, Schedule& sched);
 
 }  // namespace ralign

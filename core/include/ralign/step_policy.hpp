@@ -1,0 +1,27 @@
+// The time-stepping policy: which solves a step runs and which result it
+// keeps. The mechanism of a single solve is single_solve.hpp's.
+//   Cold  one alignment from the reference mesh.
+//   Warm  from the committed state first. A warm step that cannot align
+//         falls back to a cold alignment. One that aligns but ends below
+//         Tuning::quality_guard of the minimum quality it started from (a
+//         chain caught in a poor place by the motion) is compared with a
+//         cold alignment, and the better of the two is kept.
+#pragma once
+
+#include <functional>
+
+#include "ralign/single_solve.hpp"
+#include "ralign/tuning.hpp"
+
+namespace ralign {
+
+enum class Start { Cold, Warm };
+
+// A single solve of the step's curves from the committed state (Warm) or
+// the reference state (Cold).
+using SolveFrom = std::function<Alignment(Start)>;
+
+// Warm only when there is a committed alignment to start from.
+Alignment solve_step(const SolveFrom& solve, Start start, const Tuning& tuning);
+
+}  // namespace ralign

@@ -1,0 +1,106 @@
+// Every tuning constant of projecting/smoothing, with what it controls and
+// why it has its value, and the rules that end a run. The user-facing knobs
+// (n, epsilon, sweeps, tolerances) are in AlignOptions; these are set once
+// by measurement on the paper's cases and the made-up ones of tests/e2e,
+// and rarely need changing. AlignOptions::tuning carries them to a run, so
+// a test can provoke a rare path (a forced projection, a restore) directly.
+//
+// When a run ends (the termination rules in one place):
+//  * A sweep visits the active nodes. A node that moves more than
+//    AlignOptions::tolerance (surface_tolerance on surfaces) times its
+//    element size wakes its neighbours for the next sweep.
+//  * The run is at rest, and stops, when every curve is covered, no
+//    triangle is inverted, no forced node is held and no node is active.
+//  * Otherwise it stops after AlignOptions::max_iterations sweeps; a run
+//    that ends tangled, or loses a coverage it had, restores the first
+//    covered valid state (or the starting one).
+//  * Each visit moves a free node by at most Move::iterations Newton steps:
+//    a sweep revisits it, so a full solve per visit would be wasted.
+//  * A gap is given Gaps::relax_sweeps sweeps of targeted projection before
+//    a node is forced onto it.
+#pragma once
+
+namespace ralign {
+
+struct Tuning {
+  // The vertex mover (local_optimizer): a few Newton steps a visit.
+  struct Move {
+    int iterations = 3;            // Newton steps per visit (the sweep revisits)
+    double step_tolerance = 1e-6;  // stop below this step, relative to the local size
+  } move;
+
+  // h(sigma) of the vertex mover, after the paper's ref. [9]: delta^2 =
+  // e (e - sigma_min) below e = untangle_delta * the local sigma scale.
+  // Small, so a valid well-shaped local mesh keeps the pure barrier.
+  double untangle_delta = 1e-3;
+
+  // The search along a curve segment (eq. 7).
+  struct Search {
+    // delta of the search, relative to the local sigma scale: small, so the
+    // minimum is that of eq. (1) inside the feasible region, but positive,
+    // so that places outside it are ranked instead of infinite.
+    double delta = 1e-2;
+    // Samples of a segment piece: samples_per_size per element size along
+    // it, clamped; enough that an admissible window of half an element is
+    // never stepped over, few enough that a long segment stays cheap.
+    double samples_per_size = 6.0;
+    int min_samples = 4;
+    int max_samples = 48;
+    // A settled on-curve node searches this many element sizes either way
+    // of where it is (not less than min_window of its segment): the whole
+    // stretch between its neighbours only when its place is inadmissible.
+    double slide_window = 0.5;
+    double min_window = 0.02;
+  } search;
+
+  // Extraction (section 4.3): a node taken off a curve stays off it for
+  // this many sweeps, so it does not jump straight back where it failed.
+  int extract_hold = 2;
+
+  // Gap repair (section 4.3).
+  struct Gaps {
+    int relax_sweeps = 3;        // sweeps of targeted projection, epsilon halved each
+    int max_path = 6;            // longest free path across a gap that is repaired
+    double min_eps_scale = 0.1;  // floor of the relaxed epsilon (and of a forced node's)
+  } gaps;
+
+  // A pinned point (end, corner, prescribed) is taken by the best node
+  // within this many element sizes of it: one and a half reaches every
+  // node of the triangle around the point and its neighbours.
+  double pin_radius = 1.5;
+
+  // Surfaces: a star is optimised in the curves' plane only when every
+  // triangle faces it by more than this cosine (steeper than ~75 degrees,
+  // the plane's metric is too distorted and the node's own plane is used).
+  double facing_cosine = 0.25;
+
+  // A boundary node slides at most this fraction of the way to its
+  // boundary neighbours in one visit, so it never lands on them.
+  double boundary_reach = 0.9;
+
+  // Warm start (the service's step).
+  struct Warm {
+    // A chain node that has drifted this far (element sizes) from its
+    // reference position lets go of the curve: the chain slips through the
+    // mesh instead of dragging, and twisting, the mesh along.
+    double slip = 0.75;
+    // Around released nodes the mesh goes back to the reference this many rings out.
+    int reset_rings = 2;
+    // A carried node stays on its curve when its local mesh keeps
+    // sigma > keep_fraction * epsilon * scale at the new place.
+    double keep_fraction = 0.25;
+    // The carried motion is spread over band_per_move rings per element of
+    // the largest carried move, plus min_band, at most max_band.
+    double band_per_move = 2.0;
+    int min_band = 2;
+    int max_band = 12;
+  } warm;
+
+  // The time-stepping policy: a warm step that aligns but ends below this
+  // fraction of the minimum quality it started from is compared with a cold
+  // alignment and the better kept (pitching NACA0012: 2 of 60 steps, worst
+  // 0.301 -> 0.382 for 3 % more work).
+  double quality_guard = 0.85;
+};
+
+}  // namespace ralign

@@ -1,0 +1,89 @@
+#include "ralign/reference_mesh.hpp"
+
+#include <cmath>
+
+#include "ralign/errors.hpp"
+#include "ralign/surface.hpp"
+
+namespace ralign {
+namespace {
+
+Mesh checked(Mesh mesh) {
+  const auto issues = check_mesh(mesh, 1);
+  if (!issues.empty()) throw MeshError(issues.front().message);
+  orient_consistently(mesh);
+  return mesh;
+}
+
+// A boundary node whose two boundary edges are collinear may move along
+// them: the unit direction, or zero.
+Vec2 straight_boundary(const Mesh& mesh, const Topology& topo, int v) {
+  std::vector<int> nb;
+  for (const int* w = topo.neighbours_begin(v); w != topo.neighbours_end(v); ++w)
+    if (topo.is_boundary_node[*w]) nb.push_back(*w);
+  if (nb.size() != 2) return Vec2::Zero();
+  const Vec2 a = mesh.xy(nb[0]) - mesh.xy(v), b = mesh.xy(nb[1]) - mesh.xy(v);
+  if (std::abs(a.x() * b.y() - a.y() * b.x()) > 1e-9 * a.norm() * b.norm() || a.dot(b) >= 0)
+    return Vec2::Zero();
+  return (b - a).normalized();
+}
+
+std::vector<double> qualities(const Mesh& mesh, bool planar) {
+  if (planar) return triangle_qualities(mesh);
+  std::vector<double> q;  // a surface: each triangle in its own plane
+  for (const Triangle& t : mesh.triangles)
+    q.push_back(mean_ratio(mesh.nodes[t[0]], mesh.nodes[t[1]], mesh.nodes[t[2]]));
+  return q;
+}
+
+}  // namespace
+
+std::vector<double> node_sizes(const Mesh& mesh, const Topology& topo) {
+  std::vector<double> size(mesh.num_nodes(), 1.0);
+  for (int v = 0; v < mesh.num_nodes(); ++v) {
+    double sum = 0;
+    for (const int* w = topo.neighbours_begin(v); w != topo.neighbours_end(v); ++w)
+      sum += (mesh.nodes[*w] - mesh.nodes[v]).norm();
+    if (topo.degree(v)) size[v] = sum / topo.degree(v);
+  }
+  return size;
+}
+
+ReferenceMesh::ReferenceMesh(Mesh m)
+    : mesh(checked(std::move(m))),
+      topo(build_topology(mesh)),
+      node_size(node_sizes(mesh, topo)),
+      planar(is_planar(mesh)),
+      locator(mesh) {
+  boundary_direction.assign(mesh.num_nodes(), Vec2::Zero());
+  for (int v = 0; v < mesh.num_nodes(); ++v)
+    if (topo.is_boundary_node[v]) boundary_direction[v] = straight_boundary(mesh, topo, v);
+  triangle_quality = qualities(mesh, planar);
+  quality = summarize_quality(triangle_quality);
+  inverted = planar ? count_inverted(mesh) : 0;
+}
+
+AlignmentState reference_state(const ReferenceMesh& ref, const AlignOptions& options) {
+  AlignmentState s;
+  s.positions = ref.mesh.nodes;
+  s.quality = ref.quality;
+  s.triangle_quality = ref.triangle_quality;
+  s.has_quality = true;
+  const int nv = ref.num_nodes();
+  s.role.assign(nv, NodeRole::Free);
+  s.place.assign(nv, {});
+  if (!ref.planar) {
+    const std::vector<char> feature = feature_nodes(ref.mesh, ref.topo, options.feature_angle);
+    for (int v = 0; v < nv; ++v)
+      if (feature[v] || ref.topo.is_boundary_node[v]) s.role[v] = NodeRole::Fixed;
+    return s;
+  }
+  for (int v = 0; v < nv; ++v) {
+    if (!ref.topo.is_boundary_node[v]) continue;
+    const bool slides = options.slide_boundary && ref.boundary_direction[v] != Vec2::Zero();
+    s.role[v] = slides ? NodeRole::OnBoundary : NodeRole::Fixed;
+  }
+  return s;
+}
+
+}  // namespace ralign

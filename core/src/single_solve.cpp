@@ -1,0 +1,108 @@
+#include "ralign/single_solve.hpp"
+
+#include <chrono>
+#include <sstream>
+
+#include "ralign/coverage.hpp"
+#include "ralign/problem.hpp"
+#include "ralign/projecting_smoothing.hpp"
+#include "ralign/sweep.hpp"
+#include "ralign/warm_start.hpp"
+
+namespace ralign {
+namespace {
+
+// Quality of every triangle: from the starting state's where the run left
+// a triangle's nodes in place, when that saves work.
+std::vector<double> qualities_of(const Problem& p, const MeshState& s,
+                                 const std::vector<double>& start) {
+  const int nt = p.ref.mesh.num_triangles();
+  if (static_cast<int>(start.size()) == nt && s.few_touched()) {
+    std::vector<double> q = start;
+    for (int f : touched_triangles(p, s)) q[f] = p.geometry.quality(s, f);
+    return q;
+  }
+  std::vector<double> q(nt);
+  for (int f = 0; f < nt; ++f) q[f] = p.geometry.quality(s, f);
+  return q;
+}
+
+std::string describe_gaps(const std::vector<CurveReport>& reports) {
+  std::ostringstream s;
+  for (const CurveReport& r : reports) {
+    for (const CurveGap& g : r.gaps) {
+      s << "curve '" << r.id << "' not interpolated between arc " << g.arc_from << " and "
+        << g.arc_to << " (near (" << g.from_point.x() << ", " << g.from_point.y() << ")); ";
+    }
+    if (r.pinned_met < r.pinned_total)
+      s << "curve '" << r.id << "': " << r.pinned_total - r.pinned_met
+        << " corner/prescribed/end points are not nodes; ";
+  }
+  return s.str();
+}
+
+// The state a run leaves: its positions in space, roles, places, curves.
+AlignmentState to_state(const Problem& p, MeshState&& s, std::vector<Curve>&& curves) {
+  AlignmentState out;
+  out.positions.resize(s.num_nodes());
+  for (int v = 0; v < s.num_nodes(); ++v) out.positions[v] = p.geometry.position(s, v);
+  out.role = std::move(s.role);
+  out.place = std::move(s.place);
+  out.extra_places = std::move(s.extra_places);
+  out.curves = std::move(curves);
+  out.aligned = true;
+  return out;
+}
+
+void set_status(AlignReport& r) {
+  if (r.quality_after.inverted > 0) {
+    r.status = AlignStatus::Rejected;
+    r.message = "no untangled mesh could be reached (" + std::to_string(r.quality_after.inverted) +
+                " inverted triangles remain)";
+  } else if (!fully_covered(r.curves)) {
+    r.status = AlignStatus::Incomplete;
+    r.message = describe_gaps(r.curves);
+  } else {
+    r.status = AlignStatus::Aligned;
+  }
+}
+
+}  // namespace
+
+Alignment solve_from(const ReferenceMesh& ref, const AlignOptions& options,
+                     const Geometry& geometry, std::vector<Curve> curves,
+                     const AlignmentState& start, bool warm) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const SegmentIndex index(curves);
+  const Problem p(ref, options, geometry, curves, index, start);
+  MeshState s = mesh_state_from(start);
+  geometry.load(s, start.positions);
+  Schedule sched(ref.num_nodes());
+  Alignment out;
+  AlignReport& r = out.report;
+  r.quality_before = start.has_quality ? start.quality : summarize_quality(qualities_of(p, s, {}));
+  r.warm_start = warm;
+  if (warm) {
+    carry_to_moved_curves(p, s, sched);
+  } else {
+    sched.activate_all();
+  }
+  const RunStats st = run_projecting_smoothing(p, s, sched);
+  r.iterations = st.iterations;
+  r.iterations_to_cover = st.iterations_to_cover;
+  r.forced_projections = st.forced;
+  r.curves = curve_reports(p, s);
+  std::vector<double> q = qualities_of(p, s, start.triangle_quality);
+  r.quality_after = summarize_quality(q);
+  const std::vector<int> touched = s.touched_nodes;  // the only nodes that can have moved
+  out.state = to_state(p, std::move(s), std::move(curves));
+  out.state.quality = r.quality_after;
+  out.state.has_quality = true;
+  out.state.triangle_quality = std::move(q);
+  for (int v : touched) r.nodes_moved += out.state.positions[v] != start.positions[v];
+  set_status(r);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace ralign

@@ -1,0 +1,35 @@
+#include "ralign/step_policy.hpp"
+
+namespace ralign {
+namespace {
+
+// The cold result of a warm step: reported as a warm step that fell back,
+// its quality "before" that of the state the step started from.
+Alignment as_fallback(Alignment cold, const Alignment& warm) {
+  cold.report.warm_start = true;
+  cold.report.fell_back_to_cold = true;
+  cold.report.seconds += warm.report.seconds;
+  cold.report.quality_before = warm.report.quality_before;
+  return cold;
+}
+
+}  // namespace
+
+Alignment solve_step(const SolveFrom& solve, Start start, const Tuning& tuning) {
+  Alignment warm = solve(start);
+  if (start == Start::Cold) return warm;
+  const AlignReport& r = warm.report;
+  const bool failed = r.status != AlignStatus::Aligned;
+  const bool dipped = !failed && r.quality_after.min < tuning.quality_guard * r.quality_before.min;
+  if (!failed && !dipped) return warm;
+  Alignment cold = solve(Start::Cold);
+  const bool cold_better = cold.report.status == AlignStatus::Aligned &&
+                           cold.report.quality_after.min > r.quality_after.min;
+  if (dipped && !cold_better) {
+    warm.report.seconds += cold.report.seconds;
+    return warm;
+  }
+  return as_fallback(std::move(cold), warm);
+}
+
+}  // namespace ralign
