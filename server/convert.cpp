@@ -195,6 +195,7 @@ void fill_report(const AlignReport& r, v1::StepReport* out) {
   out->set_iterations(r.iterations);
   out->set_nodes_moved(r.nodes_moved);
   out->set_forced_projections(r.forced_projections);
+  out->set_extractions(r.extractions);
   out->set_warm_start(r.warm_start);
   out->set_fell_back_to_cold(r.fell_back_to_cold);
   out->set_compute_seconds(r.seconds);

@@ -93,6 +93,7 @@ AlignReport to_report(const v1::StepReport& r, v1::StepResult::Status status,
   a.iterations = r.iterations();
   a.nodes_moved = r.nodes_moved();
   a.forced_projections = r.forced_projections();
+  a.extractions = r.extractions();
   a.warm_start = r.warm_start();
   a.fell_back_to_cold = r.fell_back_to_cold();
   a.seconds = r.compute_seconds();

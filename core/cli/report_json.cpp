@@ -47,6 +47,7 @@ nlohmann::json report_json(const AlignReport& r) {
           {"iterations", r.iterations},
           {"iterations_to_cover", r.iterations_to_cover},
           {"forced_projections", r.forced_projections},
+          {"extractions", r.extractions},
           {"nodes_moved", r.nodes_moved},
           {"warm_start", r.warm_start},
           {"fell_back_to_cold", r.fell_back_to_cold},

@@ -88,7 +88,9 @@ CurveReport curve_report(const Problem& p, const MeshState& s, int c,
     if (!p.topo().has_edge(e[i].node, e[i + 1].node))
       gap(e[i].node, e[i + 1].node, e[i].key, e[i + 1].key, false);
   if (curve.closed) {
-    if (e.size() < 2 || !p.topo().has_edge(e.back().node, e.front().node))
+    // The closing section needs an edge of its own: on two nodes the one
+    // edge between them would count for both sections.
+    if (e.size() < 3 || !p.topo().has_edge(e.back().node, e.front().node))
       gap(e.back().node, e.front().node, e.back().key, e.front().key, true);
   } else {
     if (e.front().key > 1e-12) gap(-1, e.front().node, 0.0, e.front().key, false);
@@ -119,7 +121,7 @@ bool fully_covered(const Problem& p, const MeshState& s) {
   for (size_t c = 0; c < orders.size(); ++c) {
     const auto& e = orders[c];
     const Curve& curve = p.curves[c];
-    if (e.size() < 2) return false;
+    if (e.size() < (curve.closed ? 3u : 2u)) return false;
     for (size_t i = 0; i + 1 < e.size(); ++i)
       if (!p.topo().has_edge(e[i].node, e[i + 1].node)) return false;
     if (curve.closed && !p.topo().has_edge(e.back().node, e.front().node)) return false;

@@ -26,9 +26,17 @@ Sample best_sample(const LocalMesh& local, const CubicSegment& seg, double lo, d
   return best;
 }
 
-// Newton on g(t) = Phi(Q(t)) within [a, b], keeping the best value seen.
+// Newton on g(t) = Phi(Q(t)) within [a, b], keeping the best value seen
+// among the admissible places (sigma_m > eps): the start is one, and a
+// step that leaves them is cut back like one that does not descend.
 Sample refine(const LocalMesh& local, const CubicSegment& seg, Sample s, double a, double b, int n,
-              double delta) {
+              double delta, double eps) {
+  const bool restricted = eps > -std::numeric_limits<double>::infinity();
+  auto value_at = [&](double t) {
+    const Vec2 x = seg.eval(t);
+    if (restricted && !(min_sigma(local, x) > eps)) return std::numeric_limits<double>::infinity();
+    return objective_value(local, x, n, delta);
+  };
   for (int it = 0; it < 8; ++it) {
     const Vec2 x = seg.eval(s.t), d1 = seg.d1(s.t), d2 = seg.d2(s.t);
     const ObjectiveValue v = objective(local, x, n, delta);
@@ -37,11 +45,11 @@ Sample refine(const LocalMesh& local, const CubicSegment& seg, Sample s, double 
     const double g2 = d1.dot(v.hessian * d1) + v.gradient.dot(d2);
     double t = g2 > 0 ? s.t - g1 / g2 : (g1 > 0 ? a : b);
     t = std::clamp(t, a, b);
-    double value = objective_value(local, seg.eval(t), n, delta);
+    double value = value_at(t);
     // Bisect back towards the current point until the value drops.
     for (int k = 0; k < 10 && !(value < s.value); ++k) {
       t = 0.5 * (t + s.t);
-      value = objective_value(local, seg.eval(t), n, delta);
+      value = value_at(t);
     }
     if (!(value < s.value)) break;
     const double moved = std::abs(t - s.t);
@@ -60,14 +68,12 @@ SegmentMinimum minimize_on_segment(const LocalMesh& local, const CubicSegment& s
   Sample s = best_sample(local, seg, t_lo, t_hi, n, delta, eps, samples, spacing);
   if (std::isfinite(s.value))
     s = refine(local, seg, s, std::max(t_lo, s.t - spacing), std::min(t_hi, s.t + spacing), n,
-               delta);
+               delta, eps);
   return {s.t, seg.eval(s.t), s.value};
 }
 
 bool admissible(const LocalMesh& local, const Vec2& x, double epsilon) {
-  for (int m = 0; m < local.size(); ++m)
-    if (!(sigma(x, local.a[m], local.b[m]) > epsilon)) return false;
-  return true;
+  return min_sigma(local, x) > epsilon;  // with the surface metric, if any
 }
 
 }  // namespace ralign

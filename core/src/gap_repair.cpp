@@ -83,18 +83,21 @@ bool targeted_projection(const Problem& p, MeshState& s, Schedule& sched, int c,
 
 // Section 4.3, last remedy: the first node of the path is forced onto the
 // gap at the minimum of the modified objective, and held there while its
-// neighbours untangle.
-void force_first(const Problem& p, MeshState& s, Schedule& sched, int c, int a, int b,
+// neighbours untangle. False when it cannot be placed there (its star is
+// not seen in the curves' plane, or the place has no lift).
+bool force_first(const Problem& p, MeshState& s, Schedule& sched, int c, int a, int b,
                  const std::vector<int>& path) {
   const int v = path.front();
   const auto [lo, hi] = slice(p, s, c, a, b, 0, static_cast<int>(path.size()));
   const CurveCandidate q = forced_position(p, s, v, c, lo, hi);
-  if (q.curve < 0 || !p.geometry.faces_curve_plane(s, v) || !p.geometry.place(s, v, q.x)) return;
+  if (q.curve < 0 || !p.geometry.faces_curve_plane(s, v) || !p.geometry.place(s, v, q.x))
+    return false;
   s.role[v] = NodeRole::Forced;
   s.place[v] = {c, q.segment, q.t, -1};
   // Once untangled it must not be extracted at once.
   sched.eps_scale[v] = p.tuning().gaps.min_eps_scale;
   sched.activate_around(p.topo(), v);
+  return true;
 }
 
 }  // namespace
@@ -116,10 +119,7 @@ int repair_gaps(const Problem& p, MeshState& s, Schedule& sched,
       // epsilon is halved each sweep the gap persists, down to a floor.
       const double scale = std::max(t.min_eps_scale, std::pow(0.5, n));
       if (n <= t.relax_sweeps && targeted_projection(p, s, sched, c, a, b, path, scale)) continue;
-      if (n > t.relax_sweeps) {
-        force_first(p, s, sched, c, a, b, path);
-        ++state.forced;
-      }
+      if (n > t.relax_sweeps && force_first(p, s, sched, c, a, b, path)) ++state.forced;
     }
   }
   state.age = std::move(age);

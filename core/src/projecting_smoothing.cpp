@@ -64,6 +64,7 @@ RunStats run_projecting_smoothing(const Problem& p, MeshState& s, Schedule& sche
     release_forced(p, s, sched);
     const SweepStats ss = sweep(p, s, sched);
     st.iterations = it;
+    st.extracted += ss.extracted;
     const bool covered = fully_covered(p, s);
     const bool quiet = !any_forced(s) && sched.idle();
     // Validity matters once the curves are covered, and only for the first

@@ -96,9 +96,9 @@ bool best_projection(const Problem& p, const MeshState& s, const Schedule& sched
   return found;
 }
 
-bool best_slide(const Problem& p, const MeshState& s, const Schedule& sched, int v,
-                const LocalMesh& local, double lo, double hi, CurveCandidate& best,
-                std::vector<SegmentRef>& scratch) {
+bool best_on_own_curve(const Problem& p, const MeshState& s, const Schedule& sched, int v,
+                       const LocalMesh& local, double lo, double hi, CurveCandidate& best,
+                       std::vector<SegmentRef>& scratch) {
   const int c = s.place[v].curve;
   p.index.query(local_box(p, s, v), scratch);
   std::vector<Piece> pieces;

@@ -91,6 +91,7 @@ Alignment solve_from(const ReferenceMesh& ref, const AlignOptions& options,
   r.iterations = st.iterations;
   r.iterations_to_cover = st.iterations_to_cover;
   r.forced_projections = st.forced;
+  r.extractions = st.extracted;
   r.curves = curve_reports(p, s);
   std::vector<double> q = qualities_of(p, s, start.triangle_quality);
   r.quality_after = summarize_quality(q);

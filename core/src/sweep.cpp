@@ -139,7 +139,7 @@ class Sweeper {
       const auto [from, to] = near_window(v, c, lo, hi);
       found = best_in_interval(p_, s_, v, local_, c, from, to, eps, best);
     } else {
-      found = best_slide(p_, s_, sched_, v, local_, lo, hi, best, scratch_);
+      found = best_on_own_curve(p_, s_, sched_, v, local_, lo, hi, best, scratch_);
     }
     if (found) {
       const double delta = p_.tuning().search.delta * sigma_scale(local_, s_.pos[v]);

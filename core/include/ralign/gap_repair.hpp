@@ -19,8 +19,7 @@ namespace ralign {
 struct GapRepair {
   // How many sweeps each gap (by its end nodes) has persisted.
   std::map<std::pair<int, int>, int> age;
-  int forced = 0;     // forced projections so far
-  int extracted = 0;  // superfluous on-curve nodes taken off
+  int forced = 0;  // forced projections so far (extraction is the sweep's: SweepStats)
 };
 
 // Acts on every gap of the reports. Returns the number of actions taken.

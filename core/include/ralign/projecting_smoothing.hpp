@@ -16,6 +16,7 @@ struct RunStats {
   int iterations = 0;            // sweeps done
   int iterations_to_cover = -1;  // sweeps until every curve was first covered
   int forced = 0;                // forced projections
+  int extracted = 0;             // extractions, over all sweeps
   bool restored = false;         // a valid earlier state had to be restored
   bool covered = false;
   int inverted = 0;

@@ -33,9 +33,9 @@ bool best_projection(const Problem& p, const MeshState& s, const Schedule& sched
 // Best admissible position of on-curve node v on its own curve strictly
 // between the curve keys lo and hi of its neighbours in curve order, on the
 // segments near it.
-bool best_slide(const Problem& p, const MeshState& s, const Schedule& sched, int v,
-                const LocalMesh& local, double lo, double hi, CurveCandidate& best,
-                std::vector<SegmentRef>& scratch);
+bool best_on_own_curve(const Problem& p, const MeshState& s, const Schedule& sched, int v,
+                       const LocalMesh& local, double lo, double hi, CurveCandidate& best,
+                       std::vector<SegmentRef>& scratch);
 
 // Best position of node v on curve c strictly between the keys lo and hi
 // that is admissible with the given epsilon.

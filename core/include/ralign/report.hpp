@@ -44,6 +44,7 @@ struct AlignReport {
   int iterations_to_cover = -1;  // sweeps until every curve was first covered (-1: never)
   int nodes_moved = 0;           // nodes whose position changed in this call
   int forced_projections = 0;
+  int extractions = 0;  // on-curve nodes taken off their curve (section 4.3)
   bool warm_start = false;
   bool fell_back_to_cold = false;
   double seconds = 0;  // compute time

@@ -1,0 +1,88 @@
+// The time-stepping policy, with made-up solves: which it runs and which
+// result it keeps.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "ralign/step_policy.hpp"
+
+using namespace ralign;
+
+namespace {
+
+Alignment result(AlignStatus status, double min_before, double min_after, double seconds) {
+  Alignment a;
+  a.report.status = status;
+  a.report.quality_before.min = min_before;
+  a.report.quality_after.min = min_after;
+  a.report.seconds = seconds;
+  a.report.warm_start = false;
+  return a;
+}
+
+// A solve that answers `warm` from the committed state and `cold` from the
+// reference, and records which it was asked for.
+struct FakeSolves {
+  Alignment warm, cold;
+  std::vector<Start> calls;
+  SolveFrom fn() {
+    return [this](Start s) {
+      calls.push_back(s);
+      return s == Start::Warm ? warm : cold;
+    };
+  }
+};
+
+}  // namespace
+
+TEST(StepPolicy, ColdIsOneSolve) {
+  FakeSolves f{result(AlignStatus::Aligned, 0.5, 0.5, 1),
+               result(AlignStatus::Aligned, 0.5, 0.4, 2)};
+  const Alignment a = solve_step(f.fn(), Start::Cold, {});
+  EXPECT_EQ(f.calls, std::vector<Start>{Start::Cold});
+  EXPECT_EQ(a.report.quality_after.min, 0.4);
+}
+
+TEST(StepPolicy, AGoodWarmStepIsKept) {
+  FakeSolves f{result(AlignStatus::Aligned, 0.5, 0.45, 1),
+               result(AlignStatus::Aligned, 0.5, 0.6, 2)};
+  const Alignment a = solve_step(f.fn(), Start::Warm, {});
+  EXPECT_EQ(f.calls, std::vector<Start>{Start::Warm});
+  EXPECT_EQ(a.report.quality_after.min, 0.45);  // 0.45 >= 0.85 * 0.5: no comparison
+}
+
+TEST(StepPolicy, AWarmStepThatCannotAlignFallsBackToCold) {
+  FakeSolves f{result(AlignStatus::Incomplete, 0.5, 0.45, 1),
+               result(AlignStatus::Aligned, 0.7, 0.4, 2)};
+  const Alignment a = solve_step(f.fn(), Start::Warm, {});
+  EXPECT_EQ(f.calls, (std::vector<Start>{Start::Warm, Start::Cold}));
+  EXPECT_EQ(a.report.status, AlignStatus::Aligned);
+  EXPECT_TRUE(a.report.warm_start);
+  EXPECT_TRUE(a.report.fell_back_to_cold);
+  EXPECT_EQ(a.report.seconds, 3);               // both solves' time
+  EXPECT_EQ(a.report.quality_before.min, 0.5);  // the state the step started from
+}
+
+TEST(StepPolicy, ADippedWarmStepKeepsTheBetterOfWarmAndCold) {
+  const Tuning t;
+  FakeSolves worse{result(AlignStatus::Aligned, 0.5, 0.3, 1),
+                   result(AlignStatus::Aligned, 0.7, 0.25, 2)};
+  Alignment a = solve_step(worse.fn(), Start::Warm, t);
+  EXPECT_EQ(worse.calls.size(), 2u);
+  EXPECT_EQ(a.report.quality_after.min, 0.3);  // cold did no better: warm kept
+  EXPECT_FALSE(a.report.fell_back_to_cold);
+  EXPECT_EQ(a.report.seconds, 3);
+
+  FakeSolves better{result(AlignStatus::Aligned, 0.5, 0.3, 1),
+                    result(AlignStatus::Aligned, 0.7, 0.35, 2)};
+  a = solve_step(better.fn(), Start::Warm, t);
+  EXPECT_EQ(a.report.quality_after.min, 0.35);
+  EXPECT_TRUE(a.report.fell_back_to_cold);
+
+  Tuning no_guard;
+  no_guard.quality_guard = 0;
+  FakeSolves off{result(AlignStatus::Aligned, 0.5, 0.3, 1),
+                 result(AlignStatus::Aligned, 0.7, 0.35, 2)};
+  solve_step(off.fn(), Start::Warm, no_guard);
+  EXPECT_EQ(off.calls.size(), 1u);
+}
