@@ -3,6 +3,7 @@
 ralign_add_library(core
   src/mesh.cpp
   src/topology.cpp
+  src/boundary.cpp
   src/quality.cpp
   src/curve_spec.cpp
   src/spline.cpp

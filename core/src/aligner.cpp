@@ -23,7 +23,7 @@ CurvePlane common_plane(const std::vector<CurveSpec>& specs) {
 }  // namespace
 
 Aligner::Aligner(Mesh reference, AlignOptions options)
-    : ref_(std::move(reference)),
+    : ref_(std::move(reference), options.tuning),
       options_(options),
       state_(reference_state(ref_, options_)),
       reference_state_(state_) {}

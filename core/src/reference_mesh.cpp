@@ -15,19 +15,6 @@ Mesh checked(Mesh mesh) {
   return mesh;
 }
 
-// A boundary node whose two boundary edges are collinear may move along
-// them: the unit direction, or zero.
-Vec2 straight_boundary(const Mesh& mesh, const Topology& topo, int v) {
-  std::vector<int> nb;
-  for (const int* w = topo.neighbours_begin(v); w != topo.neighbours_end(v); ++w)
-    if (topo.is_boundary_node[*w]) nb.push_back(*w);
-  if (nb.size() != 2) return Vec2::Zero();
-  const Vec2 a = mesh.xy(nb[0]) - mesh.xy(v), b = mesh.xy(nb[1]) - mesh.xy(v);
-  if (std::abs(a.x() * b.y() - a.y() * b.x()) > 1e-9 * a.norm() * b.norm() || a.dot(b) >= 0)
-    return Vec2::Zero();
-  return (b - a).normalized();
-}
-
 std::vector<double> qualities(const Mesh& mesh, bool planar) {
   if (planar) return triangle_qualities(mesh);
   std::vector<double> q;  // a surface: each triangle in its own plane
@@ -49,15 +36,13 @@ std::vector<double> node_sizes(const Mesh& mesh, const Topology& topo) {
   return size;
 }
 
-ReferenceMesh::ReferenceMesh(Mesh m)
+ReferenceMesh::ReferenceMesh(Mesh m, const Tuning& tuning)
     : mesh(checked(std::move(m))),
       topo(build_topology(mesh)),
       node_size(node_sizes(mesh, topo)),
+      boundary(mesh, topo, tuning.boundary_corner_angle),
       planar(is_planar(mesh)),
       locator(mesh) {
-  boundary_direction.assign(mesh.num_nodes(), Vec2::Zero());
-  for (int v = 0; v < mesh.num_nodes(); ++v)
-    if (topo.is_boundary_node[v]) boundary_direction[v] = straight_boundary(mesh, topo, v);
   triangle_quality = qualities(mesh, planar);
   quality = summarize_quality(triangle_quality);
   inverted = planar ? count_inverted(mesh) : 0;
@@ -80,7 +65,7 @@ AlignmentState reference_state(const ReferenceMesh& ref, const AlignOptions& opt
   }
   for (int v = 0; v < nv; ++v) {
     if (!ref.topo.is_boundary_node[v]) continue;
-    const bool slides = options.slide_boundary && ref.boundary_direction[v] != Vec2::Zero();
+    const bool slides = options.slide_boundary && !ref.boundary.is_corner(v);
     s.role[v] = slides ? NodeRole::OnBoundary : NodeRole::Fixed;
   }
   return s;

@@ -160,18 +160,38 @@ class Sweeper {
 
   void smooth(int v) { p_.geometry.place(s_, v, minimize_free(local_, s_.pos[v], settings_).x); }
 
+  // Along the node's boundary loop, between its loop neighbours (never
+  // onto them), piece by straight piece: it stays on the reference
+  // boundary, and corners (which never move) bound its way.
   void move_along_boundary(int v) {
-    const Vec2 d = p_.ref.boundary_direction[v];
+    const Boundary& bd = p_.ref.boundary;
+    const int loop = bd.loop_of(v);
+    const double len = bd.length(loop);
+    const double s0 = bd.locate(v, s_.pos[v]);
+    auto unwrapped = [&](int w, double sign) {  // w's arc, on v's side of the loop
+      double s = bd.locate(w, s_.pos[w]);
+      while (sign * (s - s0) <= 0) s += sign * len;
+      return s;
+    };
     const double reach = p_.tuning().boundary_reach;
-    double lo = -std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const int* w = p_.topo().neighbours_begin(v); w != p_.topo().neighbours_end(v); ++w) {
-      if (!p_.topo().is_boundary_node[*w]) continue;
-      const double along = (s_.pos[*w] - s_.pos[v]).dot(d);
-      if (along > 0) hi = std::min(hi, reach * along);
-      if (along < 0) lo = std::max(lo, reach * along);
+    const double lo = s0 + reach * (unwrapped(bd.prev(v), -1) - s0);
+    const double hi = s0 + reach * (unwrapped(bd.next(v), 1) - s0);
+    const double delta = choose_delta(min_sigma(local_, s_.pos[v]), sigma_scale(local_, s_.pos[v]),
+                                      settings_.untangle_delta);
+    Vec2 best = s_.pos[v];
+    double best_value = objective_value(local_, best, p_.options.n, delta);
+    for (const BoundaryPiece& piece : bd.pieces(loop, lo, hi)) {
+      const double from = std::clamp(s0, piece.s0, piece.s1);
+      const Vec2 x0 = piece.x0 + (from - piece.s0) * piece.direction;
+      const MoveResult m = minimize_on_line(local_, x0, piece.direction, piece.s0 - from,
+                                            piece.s1 - from, settings_);
+      const double value = objective_value(local_, m.x, p_.options.n, delta);
+      if (value < best_value) {
+        best = m.x;
+        best_value = value;
+      }
     }
-    if (!std::isfinite(lo) || !std::isfinite(hi)) return;
-    p_.geometry.place(s_, v, minimize_on_line(local_, s_.pos[v], d, lo, hi, settings_).x);
+    if (best != s_.pos[v]) p_.geometry.place(s_, v, best);
   }
 
   const Problem& p_;

@@ -20,6 +20,31 @@ Mesh triangulated_grid(int nx, int ny, double x0, double x1, double y0, double y
   return m;
 }
 
+Mesh annulus_mesh(const Vec2& centre, double r0, double r1, int nr, int ns) {
+  Mesh m;
+  for (int j = 0; j <= nr; ++j) {
+    // Rings spaced geometrically, so the cells stay near square.
+    const double r = r0 * std::pow(r1 / r0, static_cast<double>(j) / nr);
+    for (int i = 0; i < ns; ++i) {
+      const double a = 2 * M_PI * i / ns;
+      m.nodes.emplace_back(centre.x() + r * std::cos(a), centre.y() + r * std::sin(a), 0.0);
+    }
+  }
+  auto id = [ns](int i, int j) { return j * ns + (i % ns); };
+  for (int j = 0; j < nr; ++j) {
+    for (int i = 0; i < ns; ++i) {
+      if ((i + j) % 2 == 0) {
+        m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+        m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      } else {
+        m.triangles.push_back({id(i, j), id(i + 1, j), id(i, j + 1)});
+        m.triangles.push_back({id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+      }
+    }
+  }
+  return m;
+}
+
 Mesh naca0012_grid() { return triangulated_grid(82, 51, -0.5, 1.55, -0.6375, 0.6375); }
 
 namespace {

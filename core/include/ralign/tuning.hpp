@@ -77,6 +77,11 @@ struct Tuning {
   // A boundary node slides at most this fraction of the way to its
   // boundary neighbours in one visit, so it never lands on them.
   double boundary_reach = 0.9;
+  // A boundary node where the boundary turns by more than this (degrees)
+  // is a corner and never moves: the corners of a channel or a polygonal
+  // hole (90 degrees and the like) are, the vertices of a curved wall's
+  // polygon (a few degrees each) are not. Read when the mesh is loaded.
+  double boundary_corner_angle = 30.0;
 
   // Warm start (the service's step).
   struct Warm {

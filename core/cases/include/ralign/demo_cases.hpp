@@ -16,6 +16,11 @@ namespace ralign {
 
 Mesh triangulated_grid(int nx, int ny, double x0, double x1, double y0, double y1);
 
+// The annulus r0 <= |x - centre| <= r1: nr rings of quads by ns sectors,
+// each quad split along a diagonal (alternating, so no direction is
+// favoured). Both boundaries are curved walls, polygons of ns sides.
+Mesh annulus_mesh(const Vec2& centre, double r0, double r1, int nr, int ns);
+
 // The grid of shared/bench/README.md: 82 x 51 squares of side 0.025 over
 // [-0.5, 1.55] x [-0.6375, 0.6375] (4,316 nodes, 8,364 triangles).
 Mesh naca0012_grid();
