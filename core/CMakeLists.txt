@@ -18,11 +18,13 @@ ralign_add_library(core
   src/geometry.cpp
   src/plane_geometry.cpp
   src/surface_geometry.cpp
+  src/curve_network.cpp
   src/projection.cpp
   src/sweep.cpp
   src/prescribed_points.cpp
   src/gap_repair.cpp
   src/warm_start.cpp
+  src/wall_nodes.cpp
   src/box_grid.cpp
   src/point_location.cpp
   src/surface.cpp

@@ -1,7 +1,7 @@
 // The fields written with an aligned mesh (VTU/VTK point and cell data):
 //   point  on_curve        index of the curve the node sits on, -1 if none
 //          role            NodeRole as a number (0 Free, 1 Fixed, 2 OnBoundary,
-//                          3 OnCurve, 4 Pinned, 5 Forced)
+//                          3 OnCurve, 4 Pinned, 5 Forced, 6 OnWall)
 //          displacement_x  position minus reference position
 //          displacement_y
 //   cell   quality         signed mean ratio of each triangle

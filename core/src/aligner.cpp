@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "ralign/curve_network.hpp"
 #include "ralign/errors.hpp"
 #include "ralign/geometry.hpp"
 
@@ -34,16 +35,21 @@ void Aligner::set_options(const AlignOptions& o) {
 }
 
 Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start) const {
-  const std::vector<Curve> curves = build_curves(specs);
+  check_curves(specs);
   const std::unique_ptr<Geometry> geometry =
       make_geometry(ref_, common_plane(specs), options_.tuning);
+  const CurveNetwork net = connect_curves(specs, ref_, geometry->is_plane(), options_.tuning);
+  const std::vector<Curve>& curves = net.curves;
   geometry->check_curves(curves);
   const bool warm = start == Start::Warm && state_.aligned;
   const SolveFrom solve = [&](Start from) {
     const bool w = from == Start::Warm;
     return solve_from(ref_, options_, *geometry, curves, w ? state_ : reference_state_, w);
   };
-  return solve_step(solve, warm ? Start::Warm : Start::Cold, options_.tuning);
+  Alignment a = solve_step(solve, warm ? Start::Warm : Start::Cold, options_.tuning);
+  a.report.snaps = net.snaps;
+  a.report.meetings = net.meetings;
+  return a;
 }
 
 AlignReport Aligner::align(const std::vector<CurveSpec>& curves) {

@@ -151,7 +151,7 @@ BoundaryPoint Boundary::nearest(const Vec2& x) const {
     const double f = closest_fraction(a, b, x);
     const Vec2 q = a + f * (b - a);
     const double d = (q - x).norm();
-    if (d < p.distance) p = {li, l.arc[i] + f * (l.arc[i + 1] - l.arc[i]), q, d};
+    if (d < p.distance) p = {li, l.arc[i] + f * (l.arc[i + 1] - l.arc[i]), q, d, l.nodes[i]};
   }
   return p;
 }

@@ -27,17 +27,15 @@ CurveGap make_gap(const Curve& c, int from, int to, double k0, double k1) {
   return g;
 }
 
-int pinned_met(const Problem& p, const MeshState& s, int c, const std::vector<CurveEntry>& e) {
+int pinned_met(const MeshState& s, int c, const std::vector<CurveEntry>& e) {
   std::vector<int> met;
   for (const CurveEntry& x : e)
     if (s.role[x.node] == NodeRole::Pinned && s.place[x.node].curve == c)
-      met.push_back(s.place[x.node].point);
+      met.push_back(s.place[x.node].pin);
   for (const auto& [v, place] : s.extra_places)
-    if (place.curve == c) met.push_back(place.point);
-  const auto& pinned = p.curves[c].pinned;
-  return static_cast<int>(std::count_if(pinned.begin(), pinned.end(), [&](int q) {
-    return std::find(met.begin(), met.end(), q) != met.end();
-  }));
+    if (place.curve == c) met.push_back(place.pin);
+  std::sort(met.begin(), met.end());
+  return static_cast<int>(std::unique(met.begin(), met.end()) - met.begin());
 }
 
 }  // namespace
@@ -68,8 +66,8 @@ CurveReport curve_report(const Problem& p, const MeshState& s, int c,
   r.id = curve.id;
   r.length = curve.length();
   r.nodes_on_curve = static_cast<int>(e.size());
-  r.pinned_total = static_cast<int>(curve.pinned.size());
-  r.pinned_met = pinned_met(p, s, c, e);
+  r.pinned_total = static_cast<int>(curve.pins.size());
+  r.pinned_met = pinned_met(s, c, e);
   for (const CurveEntry& x : e) r.nodes.push_back(x.node);
   const double S = curve.num_segments();
   if (e.empty()) {
@@ -127,8 +125,7 @@ bool fully_covered(const Problem& p, const MeshState& s) {
     if (curve.closed && !p.topo().has_edge(e.back().node, e.front().node)) return false;
     if (!curve.closed && (e.front().key > 1e-12 || e.back().key < curve.num_segments() - 1e-12))
       return false;
-    if (pinned_met(p, s, static_cast<int>(c), e) < static_cast<int>(curve.pinned.size()))
-      return false;
+    if (pinned_met(s, static_cast<int>(c), e) < static_cast<int>(curve.pins.size())) return false;
   }
   return true;
 }

@@ -3,11 +3,13 @@
 
 #include <sstream>
 
+#include "ralign/curve_network.hpp"
 #include "ralign/errors.hpp"
 
 namespace ralign {
 
-PlaneGeometry::PlaneGeometry(const ReferenceMesh& ref) : ref_(ref) {}
+PlaneGeometry::PlaneGeometry(const ReferenceMesh& ref, const Tuning& tuning)
+    : ref_(ref), boundary_snap_(tuning.boundary_snap) {}
 
 Chart PlaneGeometry::chart_of(const MeshState&, int) const { return {}; }
 
@@ -64,6 +66,8 @@ void PlaneGeometry::check_curves(const std::vector<Curve>& curves) const {
       for (int k = 0; k < 8; ++k) {  // samples enough to catch a curve leaving the mesh
         const Vec2 p = c.segments[seg].eval(k / 8.0);
         if (ref_.locator.locate(ref_.mesh, p) >= 0) continue;
+        if (ref_.boundary.nearest(p).distance <= boundary_snap_ * element_size_at(ref_, p))
+          continue;  // on the wall, within the snap distance
         std::ostringstream m;
         m << "curve '" << c.id << "' leaves the mesh near (" << p.x() << ", " << p.y()
           << "), on its segment " << seg << " (from point " << seg << ")";

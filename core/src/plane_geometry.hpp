@@ -7,7 +7,9 @@ namespace ralign {
 
 class PlaneGeometry final : public Geometry {
  public:
-  explicit PlaneGeometry(const ReferenceMesh& ref);
+  // A curve may pass outside the mesh by tuning.boundary_snap element sizes
+  // (a curved wall's polygon cuts inside the true wall a curve follows).
+  PlaneGeometry(const ReferenceMesh& ref, const Tuning& tuning);
 
   Chart chart_of(const MeshState& s, int v) const override;
   Vec2 local_mesh(const MeshState& s, int v, const Chart& c, LocalMesh& out) const override;
@@ -20,11 +22,13 @@ class PlaneGeometry final : public Geometry {
   bool inverted(const MeshState& s, int f) const override;
   void check_curves(const std::vector<Curve>& curves) const override;
   double move_tolerance(const AlignOptions& o) const override;
+  bool is_plane() const override { return true; }
   using Geometry::local_mesh;
   using Geometry::place;
 
  private:
   const ReferenceMesh& ref_;
+  double boundary_snap_;
 };
 
 }  // namespace ralign

@@ -13,6 +13,31 @@ struct Piece {
   double t0, t1;
 };
 
+// Removes the stretches where the curve runs along the boundary: boundary
+// nodes interpolate those, and an interior node must not take them.
+void without_wall_runs(const Curve& c, std::vector<Piece>& pieces) {
+  if (c.wall_runs.empty()) return;
+  std::vector<Piece> out;
+  for (Piece p : pieces) {
+    std::vector<Piece> parts{p};
+    for (const auto& [from, to] : c.wall_runs) {
+      std::vector<Piece> next;
+      for (const Piece& q : parts) {
+        const double a = from - q.segment, b = to - q.segment;  // the run in q's parameter
+        if (b <= q.t0 || a >= q.t1) {
+          next.push_back(q);
+          continue;
+        }
+        if (a > q.t0) next.push_back({q.segment, q.t0, a});
+        if (b < q.t1) next.push_back({q.segment, b, q.t1});
+      }
+      parts = std::move(next);
+    }
+    out.insert(out.end(), parts.begin(), parts.end());
+  }
+  pieces = std::move(out);
+}
+
 // Each point of a curve belongs to one segment: t in [0, 1), except the
 // last segment of an open curve, [0, 1] (end of section 4.2).
 double segment_t_max(const Curve& c, int s) {
@@ -40,6 +65,7 @@ void key_pieces(const Curve& c, double lo, double hi, std::vector<Piece>& out) {
     out.push_back({seg, k - s, std::min(t1, segment_t_max(c, seg))});
     k = s + 1.0;
   }
+  without_wall_runs(c, out);
 }
 
 int sample_count(const Tuning::Search& t, const Curve& c, int s, double t0, double t1,
@@ -89,9 +115,12 @@ bool best_projection(const Problem& p, const MeshState& s, const Schedule& sched
   const double delta = search_delta(p, local, s.pos[v]);
   const double eps = admissible_epsilon(p, s, sched, v, local);
   bool found = false;
+  std::vector<Piece> pieces;
   for (const SegmentRef& r : scratch) {
-    const Piece piece{r.segment, 0.0, segment_t_max(p.curves[r.curve], r.segment)};
-    consider(p, v, local, r.curve, piece, delta, eps, best, found);
+    pieces.assign(1, {r.segment, 0.0, segment_t_max(p.curves[r.curve], r.segment)});
+    without_wall_runs(p.curves[r.curve], pieces);
+    for (const Piece& piece : pieces)
+      consider(p, v, local, r.curve, piece, delta, eps, best, found);
   }
   return found;
 }

@@ -48,6 +48,12 @@ ReferenceMesh::ReferenceMesh(Mesh m, const Tuning& tuning)
   inverted = planar ? count_inverted(mesh) : 0;
 }
 
+NodeRole rest_role(const ReferenceMesh& ref, const AlignOptions& options, int v) {
+  if (!ref.topo.is_boundary_node[v]) return NodeRole::Free;
+  const bool slides = ref.planar && options.slide_boundary && !ref.boundary.is_corner(v);
+  return slides ? NodeRole::OnBoundary : NodeRole::Fixed;
+}
+
 AlignmentState reference_state(const ReferenceMesh& ref, const AlignOptions& options) {
   AlignmentState s;
   s.positions = ref.mesh.nodes;
@@ -63,11 +69,7 @@ AlignmentState reference_state(const ReferenceMesh& ref, const AlignOptions& opt
       if (feature[v] || ref.topo.is_boundary_node[v]) s.role[v] = NodeRole::Fixed;
     return s;
   }
-  for (int v = 0; v < nv; ++v) {
-    if (!ref.topo.is_boundary_node[v]) continue;
-    const bool slides = options.slide_boundary && !ref.boundary.is_corner(v);
-    s.role[v] = slides ? NodeRole::OnBoundary : NodeRole::Fixed;
-  }
+  for (int v = 0; v < nv; ++v) s.role[v] = rest_role(ref, options, v);
   return s;
 }
 

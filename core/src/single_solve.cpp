@@ -7,6 +7,7 @@
 #include "ralign/problem.hpp"
 #include "ralign/projecting_smoothing.hpp"
 #include "ralign/sweep.hpp"
+#include "ralign/wall_nodes.hpp"
 #include "ralign/warm_start.hpp"
 
 namespace ralign {
@@ -87,6 +88,7 @@ Alignment solve_from(const ReferenceMesh& ref, const AlignOptions& options,
   } else {
     sched.activate_all();
   }
+  assign_wall_nodes(p, s);
   const RunStats st = run_projecting_smoothing(p, s, sched);
   r.iterations = st.iterations;
   r.iterations_to_cover = st.iterations_to_cover;

@@ -229,6 +229,10 @@ Curve build_checked(const CurveSpec& spec) {
   }
   c.arc_start.assign(1, 0.0);
   for (const CubicSegment& s : c.segments) c.arc_start.push_back(c.arc_start.back() + s.length());
+  for (int q : c.pinned) {  // the last point of an open curve ends the last segment
+    const bool last = !c.closed && q == n - 1;
+    c.pins.push_back({q, last ? n - 2 : q, last ? 1.0 : 0.0, c.points[q]});
+  }
   return c;
 }
 

@@ -21,6 +21,7 @@ class SurfaceGeometry final : public Geometry {
   bool inverted(const MeshState& s, int f) const override;
   void check_curves(const std::vector<Curve>& curves) const override;
   double move_tolerance(const AlignOptions& o) const override;
+  bool is_plane() const override { return false; }
   using Geometry::local_mesh;
   using Geometry::place;
 

@@ -150,11 +150,11 @@ class Sweeper {
     }
     // Section 4.3: extract nodes whose position is no longer admissible.
     if (!admissible_here) {
-      s_.role[v] = NodeRole::Free;
+      s_.role[v] = rest_role(p_.ref, p_.options, v);
       s_.place[v] = {};
       sched_.hold[v] = p_.tuning().extract_hold;
       ++stats_.extracted;
-      smooth(v);
+      if (s_.role[v] == NodeRole::Free) smooth(v);
     }
   }
 

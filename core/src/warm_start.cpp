@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <string>
 
@@ -23,15 +24,32 @@ CurvePlace at_fraction(const Curve& c, int ci, double f) {
   return {ci, s, std::min(0.5 * (lo + hi), 1.0 - 1e-9), -1};
 }
 
+// The pin of the moved curve that is old pin q: the same point, or for a
+// meeting of curves the nearest meeting. -1 when there is none.
+int matching_pin(const Curve& old_c, const Curve& new_c, int q) {
+  const CurvePin& o = old_c.pins[q];
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < static_cast<int>(new_c.pins.size()); ++j) {
+    const CurvePin& n = new_c.pins[j];
+    if (o.point >= 0) {
+      if (n.point == o.point) return j;
+    } else if (n.point < 0 && (n.x - o.x).norm() < best_d) {
+      best_d = (n.x - o.x).norm();
+      best = j;
+    }
+  }
+  return best;
+}
+
 // The new place of an on-curve node whose curve moved.
 bool carry_place(const Curve& old_c, const Curve& new_c, int ci, CurvePlace& p) {
-  if (p.point >= 0) {
-    if (std::binary_search(new_c.pinned.begin(), new_c.pinned.end(), p.point) &&
-        p.point < static_cast<int>(new_c.points.size())) {
-      p = point_place(new_c, ci, p.point);
+  if (p.pin >= 0) {
+    if (const int j = matching_pin(old_c, new_c, p.pin); j >= 0) {
+      p = pin_place(new_c, ci, j);
       return true;
     }
-    p.point = -1;  // no longer pinned: slide on
+    p.pin = -1;  // no longer pinned: slide on
   }
   if (old_c.num_segments() == new_c.num_segments() && old_c.closed == new_c.closed) {
     p.curve = ci;
@@ -41,7 +59,9 @@ bool carry_place(const Curve& old_c, const Curve& new_c, int ci, CurvePlace& p) 
   return true;
 }
 
-Vec2 place_point(const Curve& c, const CurvePlace& p) { return c.segments[p.segment].eval(p.t); }
+Vec2 place_point(const Curve& c, const CurvePlace& p) {
+  return p.pin >= 0 ? c.pins[p.pin].x : c.segments[p.segment].eval(p.t);
+}
 
 // Free nodes within `rings` of the seeds, with their ring number in depth
 // (0 for the seeds, -1 outside).
@@ -98,7 +118,7 @@ void drop_inadmissible(const Problem& p, MeshState& s, const std::vector<int>& c
       p.geometry.local_mesh(s, v, local);
       if (min_sigma(local, s.pos[v]) > keep * sigma_scale(local, s.pos[v])) continue;
       p.geometry.put(s, v, p.ref.mesh.nodes[v]);
-      s.role[v] = NodeRole::Free;
+      s.role[v] = rest_role(p.ref, p.options, v);
       s.place[v] = {};
       changed = true;
     }
@@ -121,11 +141,12 @@ int carry_to_moved_curves(const Problem& p, MeshState& s, Schedule& sched) {
   std::vector<int> carried, released;
   double max_move = 0;
   for (int v : p.start_curve_nodes) {
+    if (s.role[v] == NodeRole::OnWall) continue;  // assigned afresh (wall_nodes.hpp)
     const auto it = by_id.find(old_curves[s.place[v].curve].id);
     if (it != by_id.end()) {
       const Curve& nc = p.curves[it->second];
       carry_place(old_curves[s.place[v].curve], nc, it->second, s.place[v]);
-      s.role[v] = s.place[v].point >= 0 ? NodeRole::Pinned : NodeRole::OnCurve;
+      s.role[v] = s.place[v].pin >= 0 ? NodeRole::Pinned : NodeRole::OnCurve;
       const Vec2 to = place_point(nc, s.place[v]);
       const Vec2 ref = p.geometry.to_curve_plane(p.ref.mesh.nodes[v]);
       // A node drifted too far from its reference position lets go (Tuning::Warm::slip).
@@ -139,15 +160,15 @@ int carry_to_moved_curves(const Problem& p, MeshState& s, Schedule& sched) {
         }
       }
     }
-    s.role[v] = NodeRole::Free;  // removed curve, or slipped
+    s.role[v] = rest_role(p.ref, p.options, v);  // removed curve, or slipped
     s.place[v] = {};
     released.push_back(v);
   }
   std::vector<std::pair<int, CurvePlace>> extra;
   for (auto [v, pl] : s.extra_places) {
     const auto it = by_id.find(old_curves[pl.curve].id);
-    if (it == by_id.end() || pl.point < 0 || s.role[v] != NodeRole::Pinned) continue;
-    if (carry_place(old_curves[pl.curve], p.curves[it->second], it->second, pl) && pl.point >= 0)
+    if (it == by_id.end() || pl.pin < 0 || s.role[v] != NodeRole::Pinned) continue;
+    if (carry_place(old_curves[pl.curve], p.curves[it->second], it->second, pl) && pl.pin >= 0)
       extra.push_back({v, pl});
   }
   s.extra_places = std::move(extra);

@@ -27,7 +27,7 @@ TEST(Coverage, AChainWithAMissingNodeHasOneGap) {
   for (int end : {0, 1}) {  // the ends are pinned points
     const int v = node(4, 4 * end, 2);
     run.state.role[v] = NodeRole::Pinned;
-    run.state.place[v].point = end;
+    run.state.place[v].pin = end;
   }
   std::vector<CurveReport> r = curve_reports(run.problem, run.state);
   EXPECT_TRUE(r[0].gaps.empty());

@@ -15,7 +15,7 @@ namespace {
 // The node pinned at point q of curve c, or -1.
 int pinned_node(const MeshState& s, int c, int q) {
   for (int v = 0; v < s.num_nodes(); ++v)
-    if (s.role[v] == NodeRole::Pinned && s.place[v].curve == c && s.place[v].point == q) return v;
+    if (s.role[v] == NodeRole::Pinned && s.place[v].curve == c && s.place[v].pin == q) return v;
   return -1;
 }
 
@@ -53,5 +53,5 @@ TEST(PrescribedPoints, APointOfTwoCurvesIsOneNode) {
   ASSERT_EQ(run.state.extra_places.size(), 1u);  // ... but a second place of the same one
   EXPECT_EQ(run.state.extra_places[0].first, v);
   EXPECT_EQ(run.state.extra_places[0].second.curve, 1);
-  EXPECT_EQ(run.state.extra_places[0].second.point, 1);
+  EXPECT_EQ(run.state.extra_places[0].second.pin, 1);
 }

@@ -26,18 +26,21 @@ double distance_to_curve(const Curve& c, const Vec2& p) {
   return best;
 }
 
-bool on_a_curve(NodeRole r) {
-  return r == NodeRole::OnCurve || r == NodeRole::Pinned || r == NodeRole::Forced;
-}
-
 // Uniform in [-1, 1] from the raw 32-bit output: the same numbers on every
 // standard library (uniform_real_distribution is implementation-defined).
 double symmetric_unit(std::mt19937& g) {
   return 2.0 * (static_cast<double>(g()) / 4294967295.0) - 1.0;
 }
 
+// How close to its curve a node must be: on it, or for a boundary node where
+// a curve runs along or leaves the boundary, within the wall tolerance.
+double curve_tolerance(const ReferenceMesh& ref, int v) {
+  return ref.topo.is_boundary_node[v] ? Tuning{}.wall_tolerance * ref.node_size[v] : 1e-9;
+}
+
 void expect_curve_interpolated(const std::string& name, const Curve& curve, const CurveReport& r,
-                               const Mesh& mesh, const Topology& topo) {
+                               const Mesh& mesh, const ReferenceMesh& ref) {
+  const Topology& topo = ref.topo;
   EXPECT_EQ(r.coverage, 1.0) << name << ": curve '" << r.id << "'";
   EXPECT_TRUE(r.gaps.empty()) << name << ": curve '" << r.id << "' has " << r.gaps.size()
                               << " gaps, the first from arc " << r.gaps.front().arc_from << " to "
@@ -46,13 +49,12 @@ void expect_curve_interpolated(const std::string& name, const Curve& curve, cons
   EXPECT_EQ(r.nodes_on_curve, static_cast<int>(r.nodes.size()));
   ASSERT_GE(r.nodes.size(), 2u) << name << ": curve '" << r.id << "'";
   for (int v : r.nodes)
-    EXPECT_LT(distance_to_curve(curve, mesh.xy(v)), 1e-9)
+    EXPECT_LT(distance_to_curve(curve, mesh.xy(v)), curve_tolerance(ref, v))
         << name << ": node " << v << " listed on curve '" << r.id << "' is off it";
-  for (int p : curve.pinned) {
+  for (size_t p = 0; p < curve.pins.size(); ++p) {  // ends, corners, prescribed, meetings
     double best = std::numeric_limits<double>::infinity();
-    for (int v : r.nodes) best = std::min(best, (mesh.xy(v) - curve.points[p]).norm());
-    EXPECT_LT(best, 1e-9) << name << ": pinned point " << p << " of curve '" << r.id
-                          << "' is not a node";
+    for (int v : r.nodes) best = std::min(best, (mesh.xy(v) - curve.pins[p].x).norm());
+    EXPECT_LT(best, 1e-9) << name << ": pin " << p << " of curve '" << r.id << "' is not a node";
   }
   // Recount the chain: consecutive nodes joined by an edge that follows the curve.
   const size_t n = r.nodes.size(), links = curve.closed ? n : n - 1;
@@ -84,21 +86,24 @@ Figures expect_aligned(const std::string& name, const Mesh& input, const Aligner
   EXPECT_EQ(report.quality_after.inverted, 0) << name;
   EXPECT_NEAR(report.quality_after.min, qs.min, 1e-12) << name;
 
-  // Boundary nodes stay where they were (boundary sliding is off by default).
+  // Boundary nodes stay on the reference boundary, and where they were
+  // unless they slide (off by default) or take a curve's place on it.
   const Topology topo = build_topology(input);
-  if (!aligner.options().slide_boundary) {
-    for (int v = 0; v < input.num_nodes(); ++v) {
-      if (topo.is_boundary_node[v]) {
-        EXPECT_TRUE(out.nodes[v] == input.nodes[v]) << name << ": boundary node " << v << " moved";
-      }
-    }
+  const Boundary& boundary = aligner.reference_mesh().boundary;
+  for (int v = 0; v < input.num_nodes(); ++v) {
+    if (!topo.is_boundary_node[v]) continue;
+    const double size = aligner.reference_mesh().node_size[v];
+    EXPECT_LE(boundary.nearest(out.xy(v)).distance, 1e-9 * size)
+        << name << ": boundary node " << v << " is off the boundary";
+    if (!aligner.options().slide_boundary && state.role[v] != NodeRole::Pinned)
+      EXPECT_TRUE(out.nodes[v] == input.nodes[v]) << name << ": boundary node " << v << " moved";
   }
 
   // Every node with a curve role sits on its spline at its recorded place.
   EXPECT_EQ(state.curves.size(), report.curves.size()) << name;
   int on_curve = 0;
   for (int v = 0; v < out.num_nodes(); ++v) {
-    if (!on_a_curve(state.role[v])) continue;
+    if (!is_curve_role(state.role[v])) continue;
     ++on_curve;
     const CurvePlace& p = state.place[v];
     if (p.curve < 0 || p.curve >= static_cast<int>(state.curves.size()) || p.segment < 0 ||
@@ -108,14 +113,16 @@ Figures expect_aligned(const std::string& name, const Mesh& input, const Aligner
       continue;
     }
     const Curve& c = state.curves[p.curve];
-    EXPECT_LT((c.segments[p.segment].eval(p.t) - out.xy(v)).norm(), 1e-9)
+    const double tol = curve_tolerance(aligner.reference_mesh(), v);
+    EXPECT_LT((c.segments[p.segment].eval(p.t) - out.xy(v)).norm(), tol)
         << name << ": node " << v << " is off curve '" << c.id << "' at its place";
-    EXPECT_LT(distance_to_curve(c, out.xy(v)), 1e-9) << name << ": node " << v;
+    EXPECT_LT(distance_to_curve(c, out.xy(v)), tol) << name << ": node " << v;
   }
 
   fig.min_coverage = report.curves.empty() ? 0.0 : 1.0;
   for (size_t c = 0; c < report.curves.size() && c < state.curves.size(); ++c) {
-    expect_curve_interpolated(name, state.curves[c], report.curves[c], out, topo);
+    expect_curve_interpolated(name, state.curves[c], report.curves[c], out,
+                              aligner.reference_mesh());
     fig.min_coverage = std::min(fig.min_coverage, report.curves[c].coverage);
   }
   fig.min_quality = qs.min;

@@ -33,12 +33,13 @@ Mesh annulus_mesh(const Vec2& centre, double r0, double r1, int nr, int ns) {
   auto id = [ns](int i, int j) { return j * ns + (i % ns); };
   for (int j = 0; j < nr; ++j) {
     for (int i = 0; i < ns; ++i) {
+      // Counter-clockwise: outwards (j) then round (i) turns clockwise.
       if ((i + j) % 2 == 0) {
-        m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-        m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+        m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i + 1, j)});
+        m.triangles.push_back({id(i, j), id(i, j + 1), id(i + 1, j + 1)});
       } else {
-        m.triangles.push_back({id(i, j), id(i + 1, j), id(i, j + 1)});
-        m.triangles.push_back({id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+        m.triangles.push_back({id(i, j), id(i, j + 1), id(i + 1, j)});
+        m.triangles.push_back({id(i + 1, j), id(i, j + 1), id(i + 1, j + 1)});
       }
     }
   }

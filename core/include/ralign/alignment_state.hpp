@@ -18,19 +18,21 @@ enum class NodeRole : std::uint8_t {
   OnBoundary,  // boundary node that moves along its straight boundary line
   OnCurve,     // projected: moves along its curve
   Pinned,      // sits on an end, corner or prescribed point of a curve
-  Forced       // forced projection (section 4.3): held while its neighbours untangle
+  Forced,      // forced projection (section 4.3): held while its neighbours untangle
+  OnWall       // boundary node where a curve runs along the boundary: it interpolates it there
 };
 
 // The roles of a node that sits on a curve.
 inline bool is_curve_role(NodeRole r) {
-  return r == NodeRole::OnCurve || r == NodeRole::Pinned || r == NodeRole::Forced;
+  return r == NodeRole::OnCurve || r == NodeRole::Pinned || r == NodeRole::Forced ||
+         r == NodeRole::OnWall;
 }
 
 struct CurvePlace {
   int curve = -1;
   int segment = -1;
   double t = 0;
-  int point = -1;  // for Pinned: the curve point index it sits on
+  int pin = -1;  // for Pinned: the index in Curve::pins of the place it sits on
 };
 
 struct AlignmentState {

@@ -21,6 +21,7 @@ struct BoundaryPoint {
   double s = 0;
   Vec2 x = Vec2::Zero();
   double distance = 0;  // from the point it was found for
+  int node = -1;        // the node at the start of the boundary edge it is on
 };
 
 // A straight piece of a loop from arc s0 to s1 (s1 > s0, s unwrapped).

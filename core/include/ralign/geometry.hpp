@@ -58,6 +58,8 @@ class Geometry {
   // be aligned on this mesh (it leaves the mesh, or its lift is missing or
   // ambiguous).
   virtual void check_curves(const std::vector<Curve>& curves) const = 0;
+  // True for a plane mesh, whose boundary nodes may move along the boundary.
+  virtual bool is_plane() const = 0;
   // The tolerance of the sweep's "has moved" test for this geometry.
   virtual double move_tolerance(const AlignOptions& o) const = 0;
 

@@ -36,6 +36,12 @@ struct ReferenceMesh {
 // Mean length of the edges at each node.
 std::vector<double> node_sizes(const Mesh& mesh, const Topology& topo);
 
+// The role node v goes back to when it leaves a curve: free inside, fixed
+// or moving along its loop (options.slide_boundary, not a corner) on the
+// boundary of a plane mesh. (A surface's boundary and feature nodes are
+// fixed from the start and never join a curve.)
+NodeRole rest_role(const ReferenceMesh& ref, const AlignOptions& options, int v);
+
 // The cold start: reference positions; boundary nodes fixed, or with
 // options.slide_boundary moving along their loop (corners stay); on a
 // surface boundary and feature nodes (options.feature_angle) fixed.

@@ -27,6 +27,17 @@ struct CurveReport {
   std::vector<int> nodes;  // on-curve nodes in curve order
 };
 
+// A pinned point of a curve moved to where it touches something: the
+// domain boundary (a curve end on a wall) or another curve (a T, a shared
+// point), within a small distance relative to the element size there.
+struct CurveSnap {
+  std::string curve;  // the curve's id
+  int point = -1;     // the index of the point moved
+  Vec2 from{0, 0}, to{0, 0};
+  double distance = 0;
+  std::string onto;  // "boundary", or the id of the curve it meets
+};
+
 enum class AlignStatus {
   Aligned,     // every curve covered, no inverted triangle
   Incomplete,  // valid mesh (no inverted triangle) but some curve not fully covered
@@ -39,6 +50,8 @@ struct AlignReport {
   AlignStatus status = AlignStatus::Rejected;
   std::string message;  // why, when not Aligned
   std::vector<CurveReport> curves;
+  std::vector<CurveSnap> snaps;  // curve points moved onto the boundary or another curve
+  int meetings = 0;              // places where curves meet each other or the boundary
   QualitySummary quality_before, quality_after;
   int iterations = 0;            // projecting/smoothing sweeps, until nothing moves
   int iterations_to_cover = -1;  // sweeps until every curve was first covered (-1: never)

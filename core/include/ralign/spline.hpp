@@ -10,6 +10,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ralign/curve_spec.hpp"
@@ -37,6 +38,19 @@ struct CubicSegment {
   double closest_t(const Vec2& p) const;
 };
 
+// A place of a curve that a mesh node must take: one of its own pinned
+// points (an end, corner or prescribed point), or where another curve or
+// the domain boundary meets it (curve_network.hpp). On the boundary its
+// node is a boundary node, at arc boundary_s of loop boundary_loop.
+struct CurvePin {
+  int point = -1;  // the point index, or -1 for a meeting away from the curve's points
+  int segment = 0;
+  double t = 0;
+  Vec2 x = Vec2::Zero();  // where the node goes (for a meeting, shared by every curve there)
+  int boundary_loop = -1;
+  double boundary_s = 0;
+};
+
 // A curve ready for alignment. Segment i runs from points[i] to
 // points[(i + 1) % n]; an open curve with n points has n - 1 segments, a
 // closed one n. Curve order is (segment, t), wrapping for closed curves.
@@ -51,6 +65,12 @@ struct Curve {
   // Point indices that must become mesh nodes: the ends of an open curve,
   // corners and prescribed points (sorted, unique).
   std::vector<int> pinned;
+  // Every place that must be a node: first the pinned points in that
+  // order, then the meetings with other curves and the boundary.
+  std::vector<CurvePin> pins;
+  // Stretches (curve keys segment + t, from < to) where the curve runs along
+  // the domain boundary: boundary nodes interpolate them (curve_network.hpp).
+  std::vector<std::pair<double, double>> wall_runs;
 
   int num_segments() const { return static_cast<int>(segments.size()); }
   double length() const { return arc_start.back(); }

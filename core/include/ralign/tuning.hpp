@@ -64,6 +64,23 @@ struct Tuning {
     double min_eps_scale = 0.1;  // floor of the relaxed epsilon (and of a forced node's)
   } gaps;
 
+  // Where curves touch (curve_network.hpp). A pinned point (end, corner,
+  // prescribed) within boundary_snap element sizes of the domain boundary
+  // is moved onto it: a quarter of an element takes in the chord error of
+  // a curved wall's polygon (h^2 / 8R, a hundredth of an element on the
+  // Turek-Hron cylinder) and a point given just inside, and no node could
+  // take a place closer to the wall than that without a sliver. One within
+  // junction_snap element sizes of another curve (or of its pinned point)
+  // is moved onto it: the curves meet there (T, shared point, Y).
+  double boundary_snap = 0.25;
+  double junction_snap = 0.1;
+  // A curve runs along the boundary where it stays within wall_tolerance
+  // element sizes of it for at least wall_min_run element sizes; the
+  // boundary nodes there interpolate it, and the places where it leaves the
+  // boundary are pins.
+  double wall_tolerance = 0.1;
+  double wall_min_run = 0.5;
+
   // A pinned point (end, corner, prescribed) is taken by the best node
   // within this many element sizes of it: one and a half reaches every
   // node of the triangle around the point and its neighbours.
