@@ -37,8 +37,17 @@ endfunction()
 ralign_test_binary(ralign_core_tests core ralign::core)
 ralign_test_binary(ralign_io_tests io ralign::io ralign::core)
 ralign_test_binary(ralign_e2e_tests e2e ralign::io ralign::core nlohmann_json::nlohmann_json)
+# Debian's python3 carries grpcio, protobuf, numpy and dolfin; another python3
+# first on PATH may not.
+find_program(RALIGN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT RALIGN_PYTHON3)
+  find_program(RALIGN_PYTHON3 python3)
+endif()
 if(RALIGN_BUILD_SERVICE)
   add_subdirectory(service)
+  if(RALIGN_PYTHON3 AND RALIGN_PYTHON_DIR)
+    add_subdirectory(python)
+  endif()
 endif()
 
 # The installed package works for a downstream project (find_package(ralign)).

@@ -1,49 +1,45 @@
 #!/usr/bin/env python3
-"""Streams a pitching NACA0012 profile to ralign-server and checks every step.
+"""Steps a pitching NACA0012 profile through ralign-server with the Python module and checks
+every step.
 
 The paper's first application (section 5): a uniform plane mesh of 8364
 right triangles, and a NACA0012 profile pitching nose-up about its quarter
-chord from 0 to 30 degrees and back, one degree a step (61 steps). Each step
-is one frame of a Track stream (explicit coupling: frame k is window k).
+chord from 0 to 30 degrees and back, one degree a step (61 steps), explicit
+coupling: step k is window k (ralign.Client.advance with no window).
 
-Checks, for every step: status ALIGNED, no inverted triangle, and applying
-the step's displacements to the committed mesh reproduces the positions the
-server reports (1e-12 relative); at the end, the applied mesh equals the
-server's (GetMesh). Exit status 0 when all hold, 1 otherwise, 2 for bad
-usage, 77 when grpcio or protoc is missing.
+Checks, for every step: status ALIGNED and no inverted triangle; the solver's
+own copy of the mesh, moved by each step's displacement, is the step's
+positions; at the end it equals the server's mesh (GetMesh) to 1e-12. Exit 0
+when all hold, 1 otherwise, 2 for bad usage, 77 when grpcio is missing.
 
     track_pitching.py --server 127.0.0.1:50051 [--mesh grid.msh] [--frames pitching.jsonl]
     track_pitching.py --start-server build/server/ralign-server
 
 Without --mesh and --frames the script makes both itself (the same grid and
-motion as shared/bench/naca0012). Python stubs are generated at run time from
-proto/ with protoc and /usr/bin/grpc_python_plugin.
+motion as shared/bench/naca0012). The ralign module comes from PYTHONPATH
+(build/client/python), a pip install, or this checkout's build tree.
 """
 
 import argparse
-import json
 import math
 import os
-import shutil
-import signal
-import subprocess
 import sys
-import tempfile
+import time
+
+import numpy as np
 
 SKIP = 77
 HERE = os.path.dirname(os.path.abspath(__file__))
+BUILD_TREE = os.path.join(HERE, "..", "..", "build", "client", "python")
 
 
-def generate_stubs(proto_dir, protoc, plugin, out_dir):
-    """ralign/v1/ralign.proto -> ralign_pb2.py and ralign_pb2_grpc.py under out_dir."""
-    subprocess.run(
-        [protoc, f"--proto_path={proto_dir}", f"--python_out={out_dir}",
-         f"--grpc_python_out={out_dir}", f"--plugin=protoc-gen-grpc_python={plugin}",
-         os.path.join(proto_dir, "ralign", "v1", "ralign.proto")],
-        check=True)
-    sys.path.insert(0, out_dir)
-    from ralign.v1 import ralign_pb2, ralign_pb2_grpc  # noqa: E402 (generated just now)
-    return ralign_pb2, ralign_pb2_grpc
+def import_ralign():
+    try:
+        import ralign
+    except ImportError:
+        sys.path.insert(0, BUILD_TREE)
+        import ralign
+    return ralign
 
 
 def naca0012(points_per_side=18):
@@ -99,87 +95,32 @@ def plane_grid(nx=82, ny=51, h=0.025, x0=-0.5, y0=-0.6375):
     return xyz, tris
 
 
-def curve_set(pb, doc):
-    cs = pb.CurveSet()
-    for c in doc["curves"]:
-        cs.curves.add(id=c["id"], xy=[v for p in c["points"] for v in p],
-                      closed=c.get("closed", False), corners=c.get("corners", []),
-                      prescribed=c.get("prescribed", []))
-    return cs
-
-
-def relative_difference(a, b):
-    if len(a) != len(b):
-        return math.inf
-    scale = max([1.0] + [abs(v) for v in b])
-    return max([0.0] + [abs(x - y) for x, y in zip(a, b)]) / scale
-
-
-def start_server(binary):
-    proc = subprocess.Popen([binary, "--listen", "127.0.0.1:0", "--log-level", "warn"],
-                            stdout=subprocess.PIPE, text=True)
-    line = proc.stdout.readline()
-    if not line.startswith("listening on "):
-        proc.kill()
-        raise RuntimeError(f"{binary} did not print its address: {line!r}")
-    return proc, line.split()[-1]
-
-
-def track(pb, pb_grpc, address, mesh_path, docs):
-    import grpc
+def track(ralign, address, mesh, docs):
     failures = []
-    opts = [("grpc.max_send_message_length", 256 << 20),
-            ("grpc.max_receive_message_length", 256 << 20)]
-    with grpc.insecure_channel(address, options=opts) as channel:
-        stub = pb_grpc.AlignmentServiceStub(channel)
-        if mesh_path:
-            with open(mesh_path, "rb") as f:
-                request = pb.CreateSessionRequest(file=pb.MeshFile(
-                    content=f.read(), format=os.path.splitext(mesh_path)[1][1:],
-                    name=os.path.basename(mesh_path)))
-        else:
-            xyz, tris = plane_grid()
-            request = pb.CreateSessionRequest(mesh=pb.Mesh(node_xyz=xyz, triangles=tris))
-        created = stub.CreateSession(request, timeout=60)
-        sid = created.session_id
-        s = created.summary
-        print(f"session {sid}: {s.nodes} nodes, {s.triangles} triangles, "
-              f"quality min {s.min_quality:.3f} mean {s.mean_quality:.3f}")
-
-        base = list(stub.GetMesh(pb.GetMeshRequest(session_id=sid), timeout=60).reference_xyz)
-        pending = None
-
-        def frames():
-            for k, doc in enumerate(docs):
-                yield pb.Frame(session_id=sid if k == 0 else "", window=k,
-                               time=doc.get("time", 0.0), curves=curve_set(pb, doc),
-                               include_positions=True)
-
-        for k, r in enumerate(stub.Track(frames(), timeout=600)):
-            if pending is not None:  # window k committed window k-1's aligned result
-                base = pending
-                pending = None
-            applied = list(base)
-            for n, node in enumerate(r.moved_nodes):
-                for c in range(3):
-                    applied[3 * node + c] += r.displacement[3 * n + c]
-            status = pb.StepResult.Status.Name(r.status)
-            q = r.report.quality_after
-            print(f"step {k:2d}: {status:10s} {len(r.moved_nodes):5d} moved, quality min "
-                  f"{q.min:.3f} mean {q.mean:.3f}, {r.report.compute_seconds * 1e3:.0f} ms")
-            if r.status != pb.StepResult.ALIGNED:
-                failures.append(f"step {k}: {status} {r.message}")
+    with ralign.Client(address) as client:
+        info = client.open(mesh=mesh)
+        print(f"session {info.id}: {info.nodes} nodes, {info.triangles} triangles, "
+              f"quality min {info.min_quality:.3f} mean {info.mean_quality:.3f}")
+        mine = client.reference.copy()  # the solver's mesh, moved by the displacements
+        for k, doc in enumerate(docs):
+            start = time.perf_counter()
+            step = client.advance(doc, time=doc.get("time", 0.0))
+            seconds = time.perf_counter() - start
+            q = step.report.quality_after
+            print(f"step {k:2d}: {step.status.value:10s} {len(step.moved):5d} moved, quality min "
+                  f"{q.min:.3f} mean {q.mean:.3f}, {1e3 * seconds:.1f} ms "
+                  f"({1e3 * step.report.compute_seconds:.1f} ms compute)")
+            if not step.aligned:
+                failures.append(f"step {k}: {step.status.value} {step.message}")
+                continue
             if q.inverted:
                 failures.append(f"step {k}: {q.inverted} inverted triangles")
-            if relative_difference(applied, list(r.positions)) > 1e-12:
-                failures.append(f"step {k}: applied deltas differ from the positions")
-            if r.status == pb.StepResult.ALIGNED:
-                pending = applied
-        final = pending if pending is not None else base
-        current = list(stub.GetMesh(pb.GetMeshRequest(session_id=sid), timeout=60).current_xyz)
-        if relative_difference(final, current) > 1e-12:
-            failures.append("the applied mesh differs from the server's (GetMesh)")
-        stub.CloseSession(pb.CloseSessionRequest(session_id=sid), timeout=60)
+            mine += step.displacement
+            if np.abs(mine - step.positions).max() > 1e-12 * max(1.0, np.abs(mine).max()):
+                failures.append(f"step {k}: the displacements do not add up to the positions")
+        current = client.get_mesh().current
+        if np.abs(mine - current).max() > 1e-12 * max(1.0, np.abs(current).max()):
+            failures.append("the solver's mesh differs from the server's (GetMesh)")
     return failures
 
 
@@ -189,43 +130,33 @@ def main():
     where.add_argument("--server", help="address of a running ralign-server")
     where.add_argument("--start-server", metavar="BINARY",
                        help="start this ralign-server on a free loopback port, stop it at the end")
-    ap.add_argument("--mesh", help="reference mesh file, sent as bytes (default: generated)")
+    ap.add_argument("--mesh", help="reference mesh file, parsed by the server (default: generated)")
     ap.add_argument("--frames", help="curve documents, one a line (default: generated)")
-    ap.add_argument("--proto-dir", default=os.path.join(HERE, "..", "..", "proto"))
-    ap.add_argument("--protoc", default="protoc")
-    ap.add_argument("--plugin", default="/usr/bin/grpc_python_plugin")
     args = ap.parse_args()
 
     try:
-        import grpc  # noqa: F401
-    except ImportError:
-        print("skipped: python3 has no grpc module (Debian: python3-grpcio)")
-        return SKIP
-    if not shutil.which(args.protoc) or not os.path.exists(args.plugin):
-        print(f"skipped: need {args.protoc} and {args.plugin}")
+        ralign = import_ralign()
+    except ImportError as e:
+        print(f"skipped: {e} (Debian: python3-grpcio python3-protobuf; build client/python)")
         return SKIP
 
-    if args.frames:
-        with open(args.frames) as f:
-            docs = [json.loads(line) for line in f if line.strip()]
+    docs = ralign.read_frames(args.frames) if args.frames else pitching_frames()
+    if args.mesh:
+        mesh = args.mesh
     else:
-        docs = pitching_frames()
-
-    import grpc
+        xyz, tris = plane_grid()
+        mesh = (np.reshape(xyz, (-1, 3)), np.reshape(tris, (-1, 3)))
     failures = []
-    with tempfile.TemporaryDirectory(prefix="ralign_py_") as tmp:
-        pb, pb_grpc = generate_stubs(os.path.abspath(args.proto_dir), args.protoc, args.plugin, tmp)
-        server, address = start_server(args.start_server) if args.start_server else (None, args.server)
-        try:
-            failures += track(pb, pb_grpc, address, args.mesh, docs)
-        except grpc.RpcError as e:
-            failures.append(f"RPC failed: {e.code().name}: {e.details()}")
-        finally:
-            if server:
-                server.send_signal(signal.SIGTERM)
-                code = server.wait(timeout=30)
-                if code != 0:
-                    failures.append(f"ralign-server exited with status {code}")
+    server = ralign.LocalServer(args.start_server) if args.start_server else None
+    try:
+        failures += track(ralign, server.address if server else args.server, mesh, docs)
+    except ralign.ClientError as e:
+        failures.append(str(e))
+    finally:
+        if server:
+            code = server.stop()
+            if code != 0:
+                failures.append(f"ralign-server exited with status {code}")
     for f in failures:
         print("FAILED", f)
     print(f"{len(docs)} steps, {len(failures)} failures")

@@ -37,19 +37,3 @@ target_compile_definitions(ralign_service_tests PRIVATE
 add_dependencies(ralign_service_tests ralign-server ralign-client)
 gtest_discover_tests(ralign_service_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 300 LABELS service)
-
-# The Python example, against a server it starts itself. Debian's python3
-# carries grpcio and protobuf; another python3 first on PATH may not.
-find_program(RALIGN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
-if(NOT RALIGN_PYTHON3)
-  find_program(RALIGN_PYTHON3 python3)
-endif()
-if(RALIGN_PYTHON3)
-  add_test(NAME service.python_track_pitching
-    COMMAND ${RALIGN_PYTHON3} ${PROJECT_SOURCE_DIR}/examples/python/track_pitching.py
-      --start-server $<TARGET_FILE:ralign-server>
-      --proto-dir ${PROJECT_SOURCE_DIR}/proto)
-  # 77: grpcio or protoc missing.
-  set_tests_properties(service.python_track_pitching PROPERTIES
-    TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS service)
-endif()
