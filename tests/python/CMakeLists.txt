@@ -26,3 +26,5 @@ ralign_python_test(service.python_track_pitching
 set(fenics ${PROJECT_SOURCE_DIR}/examples/fenics)
 ralign_python_test(examples.fenics_interface_convergence ${fenics}/interface_convergence.py
   --levels 16 32 64 128 --check --start-server $<TARGET_FILE:ralign-server>)
+ralign_python_test(examples.fenics_moving_interface ${fenics}/moving_interface.py
+  --check --start-server $<TARGET_FILE:ralign-server>)
