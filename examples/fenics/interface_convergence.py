@@ -19,17 +19,19 @@ continuous across phi = 0 and so is k du/dn. Two interfaces:
 
 For each n the grid goes to ralign-server once through the Python module
 (ralign.Client): one step, the interface as a closed curve through points on
-phi = 0; the aligned nodes come back and the same solve runs on them. The L2
-error is integrated against the exact u (a UFL conditional on phi, so the true
-interface, not the mesh's) at quadrature degree 6.
+phi = 0; the aligned nodes come back and the same solve runs on them. Two
+errors: the L2 error ||u - u_h||, integrated against the exact u (a UFL
+conditional on phi, so the true interface counts, not the mesh's) at
+quadrature degree 6, and the error at the nodes ||I_h u - u_h|| (I_h: P1
+interpolation), the measure of the issue's table.
 
     interface_convergence.py [--levels 16 32 64 128] [--cases circle trefoil]
                              [--server HOST:PORT | --start-server BINARY]
                              [--check] [--json results.json]
 
---check: exit 1 unless, for every case, the aligned error falls at rate >= 1.8
-between every two levels run and is at least 20 times below the unaligned one
-at the finest level. Exit 77 when dolfin is missing.
+--check: exit 1 unless, for every case and both errors, the aligned error
+falls at rate >= 1.8 between every two levels run and is at least 20 times
+below the unaligned one at the finest level. Exit 77 when dolfin is missing.
 """
 
 import argparse

@@ -1,0 +1,95 @@
+#!/usr/bin/env python3
+"""One time step through the service from Python, as a solver sees it: ralign.Client.advance()
+against a real ralign-server on 127.0.0.1, the pitching NACA0012 (sharp trailing edge, one
+degree a step) on the paper's 8,364-triangle grid. The Python twin of ralign_bench_service.
+
+    bench/python_roundtrip.py [--server-binary build/server/ralign-server] [--steps 240]
+
+Prints, per step (median and 90th percentile): the round trip of Client.advance (curves to
+message, the Align call, the answer to dense numpy arrays and dataclasses), the server's
+compute time, and the bare Align call through the generated stub on the same frames (what
+gRPC Python itself costs), so that advance minus bare call is the module's own share.
+Needs the module on PYTHONPATH (build/client/python) or installed.
+"""
+
+import argparse
+import os
+import statistics
+import sys
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(REPO, "examples", "python"))
+import track_pitching  # noqa: E402  (the grid and the frames of the pitching case)
+
+
+def percentiles(seconds):
+    ms = 1e3 * np.array(seconds)
+    return f"median {np.median(ms):5.2f} ms, p90 {np.percentile(ms, 90):5.2f} ms"
+
+
+def module_steps(ralign, address, mesh, frames, steps):
+    times, compute, aligned = [], [], 0
+    with ralign.Client(address) as client:
+        client.open(mesh=mesh)
+        client.advance(frames[0])
+        for k in range(steps):
+            doc = frames[1 + k % (len(frames) - 1)]
+            start = time.perf_counter()
+            step = client.advance(doc)
+            times.append(time.perf_counter() - start)
+            compute.append(step.report.compute_seconds)
+            aligned += step.aligned
+    return times, compute, aligned
+
+
+def bare_steps(ralign, address, mesh, frames, steps):
+    """Align through the generated stub, messages made beforehand: no module in the loop."""
+    import grpc
+    from ralign.v1 import ralign_pb2 as pb
+    from ralign.v1 import ralign_pb2_grpc as pb_grpc
+    requests = [pb.AlignRequest(curves=ralign.curve_set(doc)) for doc in frames]
+    times = []
+    with grpc.insecure_channel(address) as channel:
+        stub = pb_grpc.AlignmentServiceStub(channel)
+        nodes, triangles = mesh
+        session = stub.CreateSession(pb.CreateSessionRequest(mesh=pb.Mesh(
+            node_xyz=nodes.ravel().tolist(), triangles=triangles.ravel().tolist()))).session_id
+        for window in range(steps + 1):
+            request = requests[0 if window == 0 else 1 + (window - 1) % (len(frames) - 1)]
+            request.session_id, request.window = session, window
+            start = time.perf_counter()
+            stub.Align(request, timeout=60)
+            if window:
+                times.append(time.perf_counter() - start)
+        stub.CloseSession(pb.CloseSessionRequest(session_id=session))
+    return times
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--server-binary", default=os.path.join(REPO, "build", "server", "ralign-server"))
+    ap.add_argument("--steps", type=int, default=240)
+    args = ap.parse_args()
+    ralign = track_pitching.import_ralign()
+    xyz, tris = track_pitching.plane_grid()
+    mesh = (np.reshape(xyz, (-1, 3)), np.reshape(tris, (-1, 3)))
+    frames = track_pitching.pitching_frames()
+    with ralign.LocalServer(args.server_binary) as server:
+        times, compute, aligned = module_steps(ralign, server.address, mesh, frames, args.steps)
+        bare = bare_steps(ralign, server.address, mesh, frames, args.steps)
+    print(f"NACA0012 pitching, {len(mesh[1])} triangles, {args.steps} steps on loopback, "
+          f"{aligned} aligned")
+    print(f"  Client.advance round trip  {percentiles(times)}")
+    print(f"  server compute             {percentiles(compute)}")
+    print(f"  bare Align (stub)          {percentiles(bare)}")
+    print(f"  the module's share         {1e3 * (statistics.median(times) - statistics.median(bare)):5.2f} ms "
+          "(median advance - median bare call)")
+    return 0 if aligned == args.steps else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
