@@ -7,14 +7,14 @@ degree a step) on the paper's 8,364-triangle grid. The Python twin of ralign_ben
 
 Prints, per step (median and 90th percentile): the round trip of Client.advance (curves to
 message, the Align call, the answer to dense numpy arrays and dataclasses), the server's
-compute time, and the bare Align call through the generated stub on the same frames (what
-gRPC Python itself costs), so that advance minus bare call is the module's own share.
+compute time, and the bare Align call through the generated stub on the same frames, in
+alternate blocks (what gRPC Python itself costs), so that advance minus bare call is the
+module's own share.
 Needs the module on PYTHONPATH (build/client/python) or installed.
 """
 
 import argparse
 import os
-import statistics
 import sys
 import time
 
@@ -31,42 +31,41 @@ def percentiles(seconds):
     return f"median {np.median(ms):5.2f} ms, p90 {np.percentile(ms, 90):5.2f} ms"
 
 
-def module_steps(ralign, address, mesh, frames, steps):
-    times, compute, aligned = [], [], 0
-    with ralign.Client(address) as client:
-        client.open(mesh=mesh)
-        client.advance(frames[0])
-        for k in range(steps):
-            doc = frames[1 + k % (len(frames) - 1)]
-            start = time.perf_counter()
-            step = client.advance(doc)
-            times.append(time.perf_counter() - start)
-            compute.append(step.report.compute_seconds)
-            aligned += step.aligned
-    return times, compute, aligned
-
-
-def bare_steps(ralign, address, mesh, frames, steps):
-    """Align through the generated stub, messages made beforehand: no module in the loop."""
+def alternating_blocks(ralign, address, mesh, frames, steps):
+    """The frames in blocks of 60 steps, alternately through Client.advance on one session and
+    as bare Align calls through the generated stub (messages made beforehand, no module in
+    the loop) on another, so that both see the same machine. (Alternating call by call
+    makes both slower: the server's caches then hold two sessions.)"""
     import grpc
     from ralign.v1 import ralign_pb2 as pb
     from ralign.v1 import ralign_pb2_grpc as pb_grpc
     requests = [pb.AlignRequest(curves=ralign.curve_set(doc)) for doc in frames]
-    times = []
-    with grpc.insecure_channel(address) as channel:
+    block = len(frames) - 1
+    times, bare, compute, aligned = [], [], [], 0
+    with ralign.Client(address) as client, grpc.insecure_channel(address) as channel:
         stub = pb_grpc.AlignmentServiceStub(channel)
         nodes, triangles = mesh
+        client.open(mesh=mesh)
+        client.advance(frames[0])
         session = stub.CreateSession(pb.CreateSessionRequest(mesh=pb.Mesh(
             node_xyz=nodes.ravel().tolist(), triangles=triangles.ravel().tolist()))).session_id
-        for window in range(steps + 1):
-            request = requests[0 if window == 0 else 1 + (window - 1) % (len(frames) - 1)]
-            request.session_id, request.window = session, window
-            start = time.perf_counter()
-            stub.Align(request, timeout=60)
-            if window:
+        requests[0].session_id, requests[0].window = session, 0
+        stub.Align(requests[0], timeout=60)
+        for first in range(0, steps, block):
+            for k in range(first, min(first + block, steps)):
+                start = time.perf_counter()
+                step = client.advance(frames[1 + k % block])
                 times.append(time.perf_counter() - start)
+                compute.append(step.report.compute_seconds)
+                aligned += step.aligned
+            for k in range(first, min(first + block, steps)):
+                request = requests[1 + k % block]
+                request.session_id, request.window = session, k + 1
+                start = time.perf_counter()
+                stub.Align(request, timeout=60)
+                bare.append(time.perf_counter() - start)
         stub.CloseSession(pb.CloseSessionRequest(session_id=session))
-    return times
+    return times, bare, compute, aligned
 
 
 def main():
@@ -79,14 +78,14 @@ def main():
     mesh = (np.reshape(xyz, (-1, 3)), np.reshape(tris, (-1, 3)))
     frames = track_pitching.pitching_frames()
     with ralign.LocalServer(args.server_binary) as server:
-        times, compute, aligned = module_steps(ralign, server.address, mesh, frames, args.steps)
-        bare = bare_steps(ralign, server.address, mesh, frames, args.steps)
+        times, bare, compute, aligned = alternating_blocks(ralign, server.address, mesh, frames,
+                                                          args.steps)
     print(f"NACA0012 pitching, {len(mesh[1])} triangles, {args.steps} steps on loopback, "
           f"{aligned} aligned")
     print(f"  Client.advance round trip  {percentiles(times)}")
     print(f"  server compute             {percentiles(compute)}")
     print(f"  bare Align (stub)          {percentiles(bare)}")
-    print(f"  the module's share         {1e3 * (statistics.median(times) - statistics.median(bare)):5.2f} ms "
+    print(f"  the module's share         {1e3 * (np.median(times) - np.median(bare)):5.2f} ms "
           "(median advance - median bare call)")
     return 0 if aligned == args.steps else 1
 

@@ -1,5 +1,6 @@
 """ralign.Client against the real ralign-server: sessions, steps, windows, refusals."""
 
+import json
 import os
 import tempfile
 import unittest
@@ -111,6 +112,18 @@ class StepTest(ServerTest):
             previous = step.positions
         np.testing.assert_allclose(reference + total, previous, atol=1e-12)
 
+    def test_a_steps_arrays_are_the_callers_own(self):
+        step = self.c.advance(circle())
+        kept = step.positions.copy()
+        step.positions[:] = 0      # the solver moves its own copy about
+        step.displacement[:] = 1
+        np.testing.assert_array_equal(self.c.get_mesh().current, kept)
+        following = self.c.advance(circle(cx=0.51))
+        np.testing.assert_array_equal(self.c.base, kept)
+        np.testing.assert_allclose(following.positions - kept, following.displacement, atol=1e-15)
+        with self.assertRaises(ValueError):
+            self.c.base[0, 0] = 1.0  # the client's state is read-only
+
     def test_on_curve_nodes_sit_on_the_curve(self):
         step = self.c.advance(circle(cx=0.52, cy=0.47, radius=0.31))
         self.assertAligned(step)
@@ -184,7 +197,6 @@ class StepTest(ServerTest):
         with tempfile.TemporaryDirectory() as tmp:
             path = os.path.join(tmp, "circle.json")
             with open(path, "w") as f:
-                import json
                 json.dump(doc, f)
             by_path = self.c.advance(path, window=0, iteration=0)
         by_dict = self.c.advance(doc, window=0, iteration=1)

@@ -129,6 +129,8 @@ class Client:
         try:
             if self._session_id:
                 self.close()
+        except ClientError:
+            pass  # best effort, as the C++ client's destructor: the server reaps idle sessions
         finally:
             self._channel.close()
         return False
@@ -150,7 +152,7 @@ class Client:
         if isinstance(mesh, (str, os.PathLike)):
             return self._open_file(os.fspath(mesh), format)
         nodes, triangles = _mesh_arrays(mesh)
-        self._reference, self._triangles = nodes, triangles
+        self._reference, self._triangles = _frozen(nodes), _frozen(triangles)
         return self._start(pb.CreateSessionRequest(mesh=_mesh_message(nodes, triangles)))
 
     def advance(self, curves, window=None, iteration=0, *, time=0.0):
@@ -171,7 +173,7 @@ class Client:
         curves = curve_set(curves)
         request = pb.AlignRequest(curves=curves, window=window, iteration=iteration, time=time)
         try:
-            result, positions = self._apply(window, self._align(request))
+            result, positions, moved, moves = self._apply(window, self._align(request))
         except grpc.RpcError as e:
             if e.code() != grpc.StatusCode.INVALID_ARGUMENT:
                 raise self._error(e, f"Align window {window}") from None
@@ -182,13 +184,19 @@ class Client:
             self._history.append((closed, self._pending_curves))
         status = results.status_of(result)
         if status is Status.ALIGNED:
-            self._mine.pending = positions
+            self._mine.pending = self._server.pending  # one read-only copy for both
             self._pending_curves = curves
-        displacement = positions - self._mine.committed
+        if self._mine.committed is self._server.committed:
+            # The usual case: the solver's base is the server's, so the server's list of
+            # moved nodes and their displacements are the whole answer.
+            displacement = np.zeros_like(positions)
+            displacement[moved] = moves
+        else:  # after a replay the server's base may differ from the solver's in the last bits
+            displacement = positions - self._mine.committed
+            moved = np.flatnonzero(np.any(displacement != 0, axis=1))
         return Step(window=window, iteration=iteration, time=result.time, status=status,
                     message=result.message, positions=positions, displacement=displacement,
-                    moved=np.flatnonzero(np.any(displacement != 0, axis=1)),
-                    report=results.step_report(result.report))
+                    moved=moved, report=results.step_report(result.report))
 
     def get_mesh(self):
         """The server's view of the session (GetMesh) as a SessionMesh."""
@@ -226,7 +234,7 @@ class Client:
 
     @property
     def base(self):
-        """The mesh at the start of the open window, (#nodes, 3)."""
+        """The mesh at the start of the open window, (#nodes, 3), read-only."""
         return self._mine.committed
 
     @property
@@ -312,8 +320,8 @@ class Client:
         except grpc.RpcError as e:
             raise self._error(e, "GetMesh") from None
         # A replay sends the mesh as arrays: the server's reading of the file.
-        self._reference = results.xyz_array(mesh.reference_xyz)
-        self._triangles = np.array(mesh.triangles, dtype=np.int64).reshape(-1, 3)
+        self._reference = _frozen(results.xyz_array(mesh.reference_xyz))
+        self._triangles = _frozen(np.array(mesh.triangles, dtype=np.int64).reshape(-1, 3))
         self._mine = _Window(self._reference)
         self._server = _Window(self._reference)
         return info
@@ -372,7 +380,7 @@ class Client:
         for window, curves in steps:
             request = pb.AlignRequest(session_id=self._session_id, window=window, curves=curves)
             try:
-                result, _ = self._apply(window, self._call("Align", request))
+                result = self._apply(window, self._call("Align", request))[0]
             except grpc.RpcError as e:
                 raise self._error(e, f"replaying window {window}") from None
             if result.status != pb.StepResult.ALIGNED:
@@ -382,23 +390,32 @@ class Client:
 
     def _apply(self, window, raw):
         """The server's mirror put through a result the server solved (a serialized
-        StepResult): the result and the positions it gives."""
+        StepResult): the result, the positions it gives, the moved nodes and their
+        displacements from the server's base."""
         result = pb.StepResult.FromString(raw)
         spans = wire.length_delimited(raw, (_MOVED_NODES, _DISPLACEMENT))
         moved = wire.int32s(raw, spans.get(_MOVED_NODES))
+        moves = wire.doubles(raw, spans.get(_DISPLACEMENT)).reshape(-1, 3)
         self._server.open(window)
         positions = self._server.committed.copy()
-        if len(moved):
-            positions[moved] += wire.doubles(raw, spans.get(_DISPLACEMENT)).reshape(-1, 3)
+        positions[moved] += moves
         if result.status == pb.StepResult.ALIGNED:
-            self._server.pending = positions
-        return result, positions
+            self._server.pending = _frozen(positions)
+        return result, positions, moved, moves
 
     def _refused(self, window, iteration, time, message):
         base = self._mine.committed.copy()
         return Step(window=window, iteration=iteration, time=time, status=Status.REJECTED,
                     message=message, positions=base, displacement=np.zeros_like(base),
                     moved=np.zeros(0, dtype=np.int64), report=StepReport())
+
+
+def _frozen(array):
+    """A read-only copy: the client's own state, which a caller's in-place edit of a step's
+    arrays must not reach."""
+    array = np.array(array)
+    array.flags.writeable = False
+    return array
 
 
 def _channel_credentials(tls):
