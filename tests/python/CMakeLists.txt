@@ -14,7 +14,7 @@ function(ralign_python_test name)
     TIMEOUT 600 SKIP_RETURN_CODE 77 LABELS python)
 endfunction()
 
-foreach(module client curves recovery security)
+foreach(module client curves wire recovery security)
   ralign_python_test(python.${module} run.py test_${module})
 endforeach()
 ralign_python_test(python.pip_install pip_install.py ${RALIGN_PYTHON_DIR})
