@@ -238,8 +238,9 @@ def solver_mesh_run(df, nodes, triangles, client):
             answer = client.advance(naca0012.curves(degrees), time=step * DT)
             mesh_times.append(time.perf_counter() - start)
             steps.append(answer)
-            problem.move(answer.positions, answer.displacement, DT)
         start = time.perf_counter()
+        if client:
+            problem.move(answer.positions, answer.displacement, DT)
         problem.set_body(naca0012.inside(problem.centroids(), degrees))
         problem.step(angular_velocity(step))
         solve_times.append(time.perf_counter() - start)
