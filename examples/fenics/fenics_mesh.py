@@ -1,7 +1,6 @@
 """What both FEniCS examples share: a ralign mesh (nodes, triangles) as a dolfin Mesh, a
 coefficient per cell, and the connection to ralign-server."""
 
-import argparse
 import contextlib
 import os
 import sys
@@ -56,13 +55,12 @@ def server_address(args):
         yield server.address
 
 
-def grid(n, x0=0.0, y0=0.0, width=1.0, height=1.0, ny=None):
-    """n x ny squares over [x0, x0 + width] x [y0, y0 + height], each split along its lower-left
-    to upper-right diagonal: nodes (#nodes, 2), triangles (#triangles, 3), counter-clockwise."""
-    ny = ny or n
-    x, y = np.meshgrid(np.linspace(x0, x0 + width, n + 1), np.linspace(y0, y0 + height, ny + 1))
+def grid(n):
+    """n x n squares over the unit square, each split along its lower-left to upper-right
+    diagonal: nodes (#nodes, 2), triangles (#triangles, 3), counter-clockwise."""
+    x, y = np.meshgrid(np.linspace(0, 1, n + 1), np.linspace(0, 1, n + 1))
     nodes = np.column_stack([x.ravel(), y.ravel()])
-    a = (np.arange(ny)[:, None] * (n + 1) + np.arange(n)[None, :]).ravel()
+    a = (np.arange(n)[:, None] * (n + 1) + np.arange(n)[None, :]).ravel()
     b, c, d = a + 1, a + n + 2, a + n + 1
     triangles = np.concatenate([np.column_stack([a, b, c]), np.column_stack([a, c, d])])
     return nodes, triangles

@@ -35,44 +35,55 @@ def _mesh(centre, radius, size, body):
     gmsh.initialize(["ralign"], readConfigFiles=False)
     try:
         gmsh.option.setNumber("General.Terminal", 0)
-        geo = gmsh.model.geo
-        cx, cy = centre
-        c = geo.addPoint(cx, cy, 0)
-        rim = [geo.addPoint(cx + radius * np.cos(a), cy + radius * np.sin(a), 0)
-               for a in (0, np.pi / 2, np.pi, 3 * np.pi / 2)]
-        arcs = [geo.addCircleArc(rim[i], c, rim[(i + 1) % 4]) for i in range(4)]
-        outer = geo.addCurveLoop(arcs)
-        if body is None:
-            surfaces = {"medium": geo.addPlaneSurface([outer])}
-        else:
-            polygon, size_near, spread = body
-            points = [geo.addPoint(x, y, 0) for x, y in polygon]
-            edges = [geo.addLine(points[i], points[(i + 1) % len(points)]) for i in range(len(points))]
-            loop = geo.addCurveLoop(edges)
-            surfaces = {"medium": geo.addPlaneSurface([outer, loop]), "body": geo.addPlaneSurface([loop])}
-        geo.synchronize()
+        surfaces, edges = _geometry(gmsh, centre, radius, None if body is None else body[0])
         if body is None:
             gmsh.option.setNumber("Mesh.MeshSizeMax", size)
             gmsh.option.setNumber("Mesh.MeshSizeMin", size)
         else:
-            distance = gmsh.model.mesh.field.add("Distance")
-            gmsh.model.mesh.field.setNumbers(distance, "CurvesList", edges)
-            gmsh.model.mesh.field.setNumber(distance, "NumPointsPerCurve", 20)
-            threshold = gmsh.model.mesh.field.add("Threshold")
-            gmsh.model.mesh.field.setNumber(threshold, "InField", distance)
-            gmsh.model.mesh.field.setNumber(threshold, "SizeMin", size_near)
-            gmsh.model.mesh.field.setNumber(threshold, "SizeMax", size)
-            gmsh.model.mesh.field.setNumber(threshold, "DistMin", 0.0)
-            gmsh.model.mesh.field.setNumber(threshold, "DistMax", spread)
-            gmsh.model.mesh.field.setAsBackgroundMesh(threshold)
-            gmsh.option.setNumber("Mesh.MeshSizeExtendFromBoundary", 0)
-            gmsh.option.setNumber("Mesh.MeshSizeFromPoints", 0)
-            gmsh.option.setNumber("Mesh.MeshSizeFromCurvature", 0)
+            _size_near(gmsh, edges, body[1], size, body[2])
         gmsh.option.setNumber("Mesh.Algorithm", 6)  # Frontal-Delaunay: near-equilateral triangles
         gmsh.model.mesh.generate(2)
         return _arrays(gmsh, surfaces)
     finally:
         gmsh.finalize()
+
+
+def _geometry(gmsh, centre, radius, polygon):
+    """The disk (four arcs) and, when given, the polygon inside it: {name: surface tag} and
+    the polygon's edges."""
+    geo = gmsh.model.geo
+    cx, cy = centre
+    c = geo.addPoint(cx, cy, 0)
+    rim = [geo.addPoint(cx + radius * np.cos(a), cy + radius * np.sin(a), 0)
+           for a in (0, np.pi / 2, np.pi, 3 * np.pi / 2)]
+    outer = geo.addCurveLoop([geo.addCircleArc(rim[i], c, rim[(i + 1) % 4]) for i in range(4)])
+    if polygon is None:
+        surfaces, edges = {"medium": geo.addPlaneSurface([outer])}, []
+        geo.synchronize()
+        return surfaces, edges
+    points = [geo.addPoint(x, y, 0) for x, y in polygon]
+    edges = [geo.addLine(points[i], points[(i + 1) % len(points)]) for i in range(len(points))]
+    loop = geo.addCurveLoop(edges)
+    surfaces = {"medium": geo.addPlaneSurface([outer, loop]), "body": geo.addPlaneSurface([loop])}
+    geo.synchronize()
+    return surfaces, edges
+
+
+def _size_near(gmsh, edges, size_near, size_far, spread):
+    """Element size size_near on the edges, growing linearly to size_far at distance spread."""
+    field = gmsh.model.mesh.field
+    distance = field.add("Distance")
+    field.setNumbers(distance, "CurvesList", edges)
+    field.setNumber(distance, "NumPointsPerCurve", 20)
+    threshold = field.add("Threshold")
+    field.setNumber(threshold, "InField", distance)
+    field.setNumber(threshold, "SizeMin", size_near)
+    field.setNumber(threshold, "SizeMax", size_far)
+    field.setNumber(threshold, "DistMin", 0.0)
+    field.setNumber(threshold, "DistMax", spread)
+    field.setAsBackgroundMesh(threshold)
+    for option in ("MeshSizeExtendFromBoundary", "MeshSizeFromPoints", "MeshSizeFromCurvature"):
+        gmsh.option.setNumber(f"Mesh.{option}", 0)
 
 
 def _arrays(gmsh, surfaces):

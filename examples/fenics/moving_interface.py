@@ -257,7 +257,7 @@ def print_series(ref, aligned, given, mesh_times, solve_times):
     print(f"\n{'step':>4} {'angle':>5}   {'body mean temperature':^32}   {'heat flux out of the body':^32}"
           f"   {'aligned, ms':^15}")
     print(f"{'':10}" + f" {'reference':>10} {'aligned':>10} {'as given':>10}" * 2 + f"   {'mesh':>7} {'solve':>7}")
-    for i in range(0, STEPS, 5 if STEPS > 12 else 1):
+    for i in range(0, STEPS, 5):
         step = i + 1
         print(f"{step:4d} {naca0012.pitch_angle(step):5d}"
               f" {ref.temperature[i]:10.5f} {aligned.temperature[i]:10.5f} {given.temperature[i]:10.5f}"
@@ -265,7 +265,8 @@ def print_series(ref, aligned, given, mesh_times, solve_times):
               f"   {1e3 * mesh_times[i]:7.1f} {1e3 * solve_times[i]:7.1f}")
 
 
-def summary(ref, aligned, given, mesh_times, solve_times, steps):
+def summary(ref, aligned, given):
+    """The errors of both runs against the reference, printed and returned."""
     figures = {}
     print("\nagainst the reference (error relative to the reference's largest value, over all steps):")
     for name, run in (("aligned", aligned), ("as given", given)):
@@ -278,6 +279,10 @@ def summary(ref, aligned, given, mesh_times, solve_times, steps):
               f"  heat flux: max {100 * f.max():.1f} %, mean {100 * f.mean():.1f} %;"
               f"  body area {area.min():.5f} to {area.max():.5f}")
     print(f"  reference body area {ref.area[0]:.5f}")
+    return figures
+
+
+def print_mesh_steps(steps, mesh_times, solve_times):
     q = [s.report.quality_after.min for s in steps]
     print(f"\nmesh steps: {sum(s.aligned for s in steps)} of {len(steps)} aligned, "
           f"{sum(s.report.fell_back_to_cold for s in steps)} kept a cold alignment, worst min quality "
@@ -286,7 +291,6 @@ def summary(ref, aligned, given, mesh_times, solve_times, steps):
           f"{1e3 * max(mesh_times):.1f} ms (server compute "
           f"{1e3 * statistics.median(s.report.compute_seconds for s in steps[1:]):.1f} ms), "
           f"solve {1e3 * statistics.median(solve_times):.1f} / {1e3 * max(solve_times):.1f} ms")
-    return figures
 
 
 def check(figures, steps):
@@ -340,7 +344,8 @@ def main():
     ref = reference(df, args.reference_size, args.reference_substeps)
 
     print_series(ref, aligned, given, mesh_times, solve_times)
-    figures = summary(ref, aligned, given, mesh_times, solve_times, steps)
+    figures = summary(ref, aligned, given)
+    print_mesh_steps(steps, mesh_times, solve_times)
     if args.csv:
         write_csv(args.csv, ref, aligned, given, mesh_times, solve_times)
     if args.check:
