@@ -170,8 +170,8 @@ class Client:
         self._require_session()
         if window is None:
             window = 0 if self._mine.window is None else self._mine.window + 1
-        curves = curve_set(curves)
-        request = pb.AlignRequest(curves=curves, window=window, iteration=iteration, time=time)
+        request = pb.AlignRequest(window=window, iteration=iteration, time=time)
+        curves = curve_set(curves, message=request.curves)
         try:
             result, positions, moved, moves = self._apply(window, self._align(request))
         except grpc.RpcError as e:

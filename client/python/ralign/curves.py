@@ -15,6 +15,7 @@ range, unique ids) are the server's: a step whose curves break them is
 REJECTED with the server's message, as in the C++ client.
 """
 
+import itertools
 import json
 import numbers
 import os
@@ -46,12 +47,12 @@ def read_frames(path):
             for number, line in enumerate(lines, start=1) if line.strip()]
 
 
-def curve_set(curves, source="curves"):
-    """A ralign.v1.CurveSet from any of the forms above."""
+def curve_set(curves, source="curves", message=None):
+    """A ralign.v1.CurveSet from any of the forms above (filled into message when given)."""
     if isinstance(curves, (str, os.PathLike)):
         source = str(curves)
         curves = load_curves(curves)
-    message = pb.CurveSet()
+    message = pb.CurveSet() if message is None else message
     if isinstance(curves, dict):
         if "curves" not in curves:
             raise CurveError(f'{source}: missing "curves"')
@@ -122,7 +123,8 @@ def _points_xy(points, where):
 
 def _has_bool(points):
     """True and False become numbers in numpy.asarray: look for them."""
-    return any(type(v) in (bool, np.bool_) for p in points for v in p)
+    types = set(map(type, itertools.chain.from_iterable(points)))
+    return bool in types or np.bool_ in types
 
 
 def _checked_points_xy(points, where):
