@@ -7,9 +7,9 @@ degree a step) on the paper's 8,364-triangle grid. The Python twin of ralign_ben
 
 Prints, per step (median and 90th percentile): the round trip of Client.advance (curves to
 message, the Align call, the answer to dense numpy arrays and dataclasses), the server's
-compute time, and the bare Align call through the generated stub on the same frames, in
-alternate blocks (what gRPC Python itself costs), so that advance minus bare call is the
-module's own share.
+compute time, the bare Align call through the generated stub on the same frames, in
+alternate blocks (what gRPC Python itself costs), and the module's own Python work (advance
+with the call answered from a recorded answer).
 Needs the module on PYTHONPATH (build/client/python) or installed.
 """
 
@@ -68,6 +68,27 @@ def alternating_blocks(ralign, address, mesh, frames, steps):
     return times, bare, compute, aligned
 
 
+def own_work(ralign, address, mesh, frames, repeat=200):
+    """Client.advance with its Align call answered from a recorded answer: the module's own
+    Python work a step (curves to message, answer to arrays and dataclasses). Reaches into
+    the client's method table, which only a benchmark should do."""
+    from ralign.v1 import ralign_pb2 as pb
+    with ralign.Client(address) as client:
+        client.open(mesh=mesh)
+        client.advance(frames[0])
+        answer = client._methods["Align"](
+            pb.AlignRequest(session_id=client.session_id, window=1, curves=ralign.curve_set(frames[1])),
+            timeout=60, metadata=())
+        client._methods["Align"] = lambda request, timeout, metadata: answer
+        times = []
+        for window in range(2, repeat + 2):
+            start = time.perf_counter()
+            client.advance(frames[1], window=window)
+            times.append(time.perf_counter() - start)
+        client._methods["Align"] = None
+    return times
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--server-binary", default=os.path.join(REPO, "build", "server", "ralign-server"))
@@ -80,6 +101,7 @@ def main():
     with ralign.LocalServer(args.server_binary) as server:
         times, bare, compute, aligned = alternating_blocks(ralign, server.address, mesh, frames,
                                                           args.steps)
+        own = own_work(ralign, server.address, mesh, frames)
     print(f"NACA0012 pitching, {len(mesh[1])} triangles, {args.steps} steps on loopback, "
           f"{aligned} aligned")
     print(f"  Client.advance round trip  {percentiles(times)}")
@@ -87,6 +109,7 @@ def main():
     print(f"  bare Align (stub)          {percentiles(bare)}")
     print(f"  the module's share         {1e3 * (np.median(times) - np.median(bare)):5.2f} ms "
           "(median advance - median bare call)")
+    print(f"  the module's own work      {percentiles(own)} (the call answered from a recording)")
     return 0 if aligned == args.steps else 1
 
 
