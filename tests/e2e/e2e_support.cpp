@@ -95,8 +95,9 @@ Figures expect_aligned(const std::string& name, const Mesh& input, const Aligner
     const double size = aligner.reference_mesh().node_size[v];
     EXPECT_LE(boundary.nearest(out.xy(v)).distance, 1e-9 * size)
         << name << ": boundary node " << v << " is off the boundary";
-    if (!aligner.options().slide_boundary && state.role[v] != NodeRole::Pinned)
+    if (!aligner.options().slide_boundary && state.role[v] != NodeRole::Pinned) {
       EXPECT_TRUE(out.nodes[v] == input.nodes[v]) << name << ": boundary node " << v << " moved";
+    }
   }
 
   // Every node with a curve role sits on its spline at its recorded place.
