@@ -30,6 +30,7 @@ ralign_add_library(core
   src/surface.cpp
   src/projecting_smoothing.cpp
   src/coverage.cpp
+  src/quality_warnings.cpp
   src/single_solve.cpp
   src/step_policy.cpp
   src/aligner.cpp

@@ -112,6 +112,13 @@ AlignOptions to_options(const v1::Options& o) {
     }
     a.surface_tolerance = o.surface_tolerance();
   }
+  if (o.min_quality() != 0) {
+    if (!(o.min_quality() > 0 && o.min_quality() < 1)) {
+      throw InputError("options.min_quality must be in [0, 1), got " +
+                       std::to_string(o.min_quality()));
+    }
+    a.min_quality = o.min_quality();
+  }
   a.slide_boundary = o.slide_boundary();
   return a;
 }
@@ -196,6 +203,26 @@ void fill_report(const AlignReport& r, v1::StepReport* out) {
   out->set_nodes_moved(r.nodes_moved);
   out->set_forced_projections(r.forced_projections);
   out->set_extractions(r.extractions);
+  for (const CurveSnap& s : r.snaps) {
+    v1::CurveSnap* ps = out->add_snaps();
+    ps->set_curve(s.curve);
+    ps->set_point(s.point);
+    ps->set_from_x(s.from.x());
+    ps->set_from_y(s.from.y());
+    ps->set_to_x(s.to.x());
+    ps->set_to_y(s.to.y());
+    ps->set_distance(s.distance);
+    ps->set_onto(s.onto);
+  }
+  out->set_meetings(r.meetings);
+  for (const QualityWarning& w : r.warnings) {
+    v1::QualityWarning* pw = out->add_warnings();
+    pw->set_triangle(w.triangle);
+    pw->set_quality(w.quality);
+    pw->set_x(w.where.x());
+    pw->set_y(w.where.y());
+    pw->set_why(w.why);
+  }
   out->set_warm_start(r.warm_start);
   out->set_fell_back_to_cold(r.fell_back_to_cold);
   out->set_compute_seconds(r.seconds);

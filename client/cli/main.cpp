@@ -117,6 +117,9 @@ nlohmann::json step_json(std::size_t index, const ralign::CurveDocument& frame,
                       {"pinned_total", c.pinned_total},
                       {"gaps", gaps}});
   }
+  nlohmann::json warnings = nlohmann::json::array();
+  for (const ralign::QualityWarning& w : r.warnings)
+    warnings.push_back({{"triangle", w.triangle}, {"quality", w.quality}, {"why", w.why}});
   return {{"index", index},
           {"step", frame.step},
           {"time", frame.time},
@@ -127,6 +130,9 @@ nlohmann::json step_json(std::size_t index, const ralign::CurveDocument& frame,
           {"iterations", r.iterations},
           {"forced_projections", r.forced_projections},
           {"extractions", r.extractions},
+          {"meetings", r.meetings},
+          {"snaps", r.snaps.size()},
+          {"warnings", warnings},
           {"warm_start", r.warm_start},
           {"fell_back_to_cold", r.fell_back_to_cold},
           {"compute_seconds", r.seconds},

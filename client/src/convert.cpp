@@ -49,6 +49,7 @@ void to_proto(const AlignOptions& o, v1::Options* out) {
   out->set_tolerance(o.tolerance);
   out->set_feature_angle(o.feature_angle);
   out->set_surface_tolerance(o.surface_tolerance);
+  out->set_min_quality(o.min_quality);
 }
 
 AlignStatus to_status(v1::StepResult::Status status) {
@@ -94,6 +95,12 @@ AlignReport to_report(const v1::StepReport& r, v1::StepResult::Status status,
   a.nodes_moved = r.nodes_moved();
   a.forced_projections = r.forced_projections();
   a.extractions = r.extractions();
+  for (const v1::CurveSnap& s : r.snaps())
+    a.snaps.push_back({s.curve(), s.point(), Vec2(s.from_x(), s.from_y()), Vec2(s.to_x(), s.to_y()),
+                       s.distance(), s.onto()});
+  a.meetings = r.meetings();
+  for (const v1::QualityWarning& w : r.warnings())
+    a.warnings.push_back({w.triangle(), w.quality(), Vec2(w.x(), w.y()), w.why()});
   a.warm_start = r.warm_start();
   a.fell_back_to_cold = r.fell_back_to_cold();
   a.seconds = r.compute_seconds();

@@ -27,7 +27,11 @@ void add_alignment_options(CLI::App* cmd, ralign::AlignOptions& o) {
       ->check(CLI::IsMember({1, 2}))
       ->capture_default_str();
   cmd->add_flag("--slide-boundary", o.slide_boundary,
-                "Let boundary nodes slide along straight boundary edges");
+                "Let boundary nodes slide along the boundary (corners stay)");
+  cmd->add_option("--min-quality", o.min_quality,
+                  "A result below this minimum quality is not aligned (exit 1)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
 }
 
 void add_align(CLI::App& app, ralign::cli::AlignArgs& a) {

@@ -36,6 +36,28 @@ nlohmann::json curve_json(const CurveReport& c) {
           {"nodes", c.nodes}};
 }
 
+nlohmann::json snaps_json(const std::vector<CurveSnap>& snaps) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const CurveSnap& s : snaps)
+    out.push_back({{"curve", s.curve},
+                   {"point", s.point},
+                   {"from", {s.from.x(), s.from.y()}},
+                   {"to", {s.to.x(), s.to.y()}},
+                   {"distance", s.distance},
+                   {"onto", s.onto}});
+  return out;
+}
+
+nlohmann::json warnings_json(const std::vector<QualityWarning>& warnings) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const QualityWarning& w : warnings)
+    out.push_back({{"triangle", w.triangle},
+                   {"quality", w.quality},
+                   {"where", {w.where.x(), w.where.y()}},
+                   {"why", w.why}});
+  return out;
+}
+
 nlohmann::json report_json(const AlignReport& r) {
   nlohmann::json curves = nlohmann::json::array();
   for (const CurveReport& c : r.curves) curves.push_back(curve_json(c));
@@ -48,6 +70,9 @@ nlohmann::json report_json(const AlignReport& r) {
           {"iterations_to_cover", r.iterations_to_cover},
           {"forced_projections", r.forced_projections},
           {"extractions", r.extractions},
+          {"snaps", snaps_json(r.snaps)},
+          {"meetings", r.meetings},
+          {"warnings", warnings_json(r.warnings)},
           {"nodes_moved", r.nodes_moved},
           {"warm_start", r.warm_start},
           {"fell_back_to_cold", r.fell_back_to_cold},
@@ -59,6 +84,7 @@ nlohmann::json options_json(const AlignOptions& o) {
           {"epsilon", o.epsilon},
           {"max_iterations", o.max_iterations},
           {"slide_boundary", o.slide_boundary},
+          {"min_quality", o.min_quality},
           {"tolerance", o.tolerance}};
 }
 

@@ -4,7 +4,9 @@
 //   curve    {id, length, coverage, nodes_on_curve, pinned_met, pinned_total,
 //             gaps: [{arc_from, arc_to, from: [x,y], to: [x,y], from_node, to_node}], nodes}
 //   report   {status, message, curves, quality_before, quality_after, iterations,
-//             forced_projections, extractions, nodes_moved, warm_start, fell_back_to_cold, seconds}
+//             forced_projections, extractions, snaps: [{curve, point, from, to, distance, onto}],
+//             meetings, warnings: [{triangle, quality, where: [x,y], why}], nodes_moved,
+//             warm_start, fell_back_to_cold, seconds}
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -48,6 +48,12 @@ std::string align_summary(const AlignReport& r) {
   s << "iterations: " << r.iterations << " (curves covered after " << r.iterations_to_cover
     << "), forced projections " << r.forced_projections << ", nodes moved " << r.nodes_moved
     << '\n';
+  for (const CurveSnap& c : r.snaps)
+    s << "curve '" << c.curve << "' point " << c.point << " moved onto " << c.onto << " by "
+      << c.distance << ", to (" << c.to.x() << ", " << c.to.y() << ")\n";
+  for (const QualityWarning& w : r.warnings)
+    s << "warning: triangle " << w.triangle << " has quality " << fixed(w.quality, 3) << " at ("
+      << w.where.x() << ", " << w.where.y() << ")" << (w.why.empty() ? "" : ", " + w.why) << '\n';
   s << "time: " << fixed(r.seconds * 1e3, 1) << " ms\n";
   return s.str();
 }

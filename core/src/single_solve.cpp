@@ -6,6 +6,7 @@
 #include "ralign/coverage.hpp"
 #include "ralign/problem.hpp"
 #include "ralign/projecting_smoothing.hpp"
+#include "ralign/quality_warnings.hpp"
 #include "ralign/sweep.hpp"
 #include "ralign/wall_nodes.hpp"
 #include "ralign/warm_start.hpp"
@@ -55,7 +56,20 @@ AlignmentState to_state(const Problem& p, MeshState&& s, std::vector<Curve>&& cu
   return out;
 }
 
-void set_status(AlignReport& r) {
+std::string describe_warnings(const std::vector<QualityWarning>& w) {
+  std::ostringstream s;
+  for (const QualityWarning& q : w) {
+    s << "triangle " << q.triangle << " has quality " << q.quality << " at (" << q.where.x() << ", "
+      << q.where.y() << ")";
+    if (!q.why.empty()) s << ", " << q.why;
+    s << "; ";
+  }
+  return s.str();
+}
+
+// Aligned only with every curve covered, nothing inverted and the minimum
+// quality at the floor or above; an aligned result with slivers says so.
+void set_status(AlignReport& r, double min_quality) {
   if (r.quality_after.inverted > 0) {
     r.status = AlignStatus::Rejected;
     r.message = "no untangled mesh could be reached (" + std::to_string(r.quality_after.inverted) +
@@ -63,8 +77,13 @@ void set_status(AlignReport& r) {
   } else if (!fully_covered(r.curves)) {
     r.status = AlignStatus::Incomplete;
     r.message = describe_gaps(r.curves);
+  } else if (r.quality_after.min < min_quality) {
+    r.status = AlignStatus::Incomplete;
+    r.message = "minimum quality " + std::to_string(r.quality_after.min) + " is below the floor " +
+                std::to_string(min_quality) + ": " + describe_warnings(r.warnings);
   } else {
     r.status = AlignStatus::Aligned;
+    if (!r.warnings.empty()) r.message = "aligned, with slivers: " + describe_warnings(r.warnings);
   }
 }
 
@@ -97,13 +116,14 @@ Alignment solve_from(const ReferenceMesh& ref, const AlignOptions& options,
   r.curves = curve_reports(p, s);
   std::vector<double> q = qualities_of(p, s, start.triangle_quality);
   r.quality_after = summarize_quality(q);
+  r.warnings = quality_warnings(p, s, q, r.quality_after.min, options.min_quality);
   const std::vector<int> touched = s.touched_nodes;  // the only nodes that can have moved
   out.state = to_state(p, std::move(s), std::move(curves));
   out.state.quality = r.quality_after;
   out.state.has_quality = true;
   out.state.triangle_quality = std::move(q);
   for (int v : touched) r.nodes_moved += out.state.positions[v] != start.positions[v];
-  set_status(r);
+  set_status(r, options.min_quality);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

@@ -279,3 +279,36 @@ TEST_F(RalignCommand, TrackRefusesAMalformedStreamNamingTheLine) {
 
 }  // namespace
 }  // namespace ralign::e2e
+
+namespace ralign::e2e {
+namespace {
+
+// Two prescribed points a twentieth of an element apart (on the 30 x 30
+// grid): aligned, with slivers the report names; --min-quality turns that
+// into exit 1 with the message.
+CurveSpec close_pair() {
+  CurveSpec c;
+  c.id = "pair";
+  c.points = {{0.3, 0.3}, {0.5, 0.52}, {0.5017, 0.52}, {0.7, 0.7}};
+  c.prescribed = {1, 2};
+  return c;
+}
+
+}  // namespace
+
+TEST_F(RalignCommand, SliversAreWarnedOfAndAQualityFloorFailsTheRun) {
+  write_curves("pair.json", {close_pair()});
+  RunResult r = run("align --mesh grid.msh --curves pair.json --out out.vtu --report report.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("warning: triangle"), std::string::npos) << r.out;
+  const nlohmann::json report = nlohmann::json::parse(read_text(dir_ / "report.json"));
+  ASSERT_FALSE(report["warnings"].empty());
+  EXPECT_NE(report["warnings"][0]["why"].get<std::string>().find("prescribed point"),
+            std::string::npos);
+
+  r = run("align --mesh grid.msh --curves pair.json --out out.vtu --min-quality 0.3");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("below the floor"), std::string::npos) << r.out;
+}
+
+}  // namespace ralign::e2e

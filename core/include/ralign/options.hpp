@@ -17,6 +17,9 @@ struct AlignOptions {
   // surface_tolerance keeps the mean quality from dropping.
   double tolerance = 3e-2;
   double surface_tolerance = 3e-3;
+  // A result whose minimum quality is below this is not aligned (Incomplete,
+  // the message names the worst triangles); 0 = no floor.
+  double min_quality = 0;
   Tuning tuning;  // the constants set by measurement (not in the CLI or the protocol)
 };
 

@@ -38,6 +38,15 @@ struct CurveSnap {
   std::string onto;  // "boundary", or the id of the curve it meets
 };
 
+// A triangle left far below the mesh's own quality (a sliver), with where
+// it is and, when known, why (what it sits next to).
+struct QualityWarning {
+  int triangle = -1;
+  double quality = 0;
+  Vec2 where{0, 0};  // its centroid
+  std::string why;
+};
+
 enum class AlignStatus {
   Aligned,     // every curve covered, no inverted triangle
   Incomplete,  // valid mesh (no inverted triangle) but some curve not fully covered
@@ -52,6 +61,9 @@ struct AlignReport {
   std::vector<CurveReport> curves;
   std::vector<CurveSnap> snaps;  // curve points moved onto the boundary or another curve
   int meetings = 0;              // places where curves meet each other or the boundary
+  // The worst triangles below Tuning::sliver_fraction of the reference
+  // mesh's minimum quality (or below AlignOptions::min_quality), worst first.
+  std::vector<QualityWarning> warnings;
   QualitySummary quality_before, quality_after;
   int iterations = 0;            // projecting/smoothing sweeps, until nothing moves
   int iterations_to_cover = -1;  // sweeps until every curve was first covered (-1: never)

@@ -118,6 +118,14 @@ struct Tuning {
     int max_band = 12;
   } warm;
 
+  // A triangle below sliver_fraction of the reference mesh's minimum
+  // quality is a sliver the report warns of (at most max_warnings of them,
+  // the worst). A quarter leaves the NACA0012's unavoidable 0.39 at its
+  // trailing edge (the grid is 0.866 everywhere) unwarned, and catches a
+  // 0.027 in a mesh that starts above 0.7.
+  double sliver_fraction = 0.25;
+  int max_warnings = 5;
+
   // The time-stepping policy: a warm step that aligns but ends below this
   // fraction of the minimum quality it started from is compared with a cold
   // alignment and the better kept (pitching NACA0012: 2 of 60 steps, worst

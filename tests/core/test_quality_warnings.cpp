@@ -1,0 +1,55 @@
+// No silent slivers: an aligned result far below the mesh's own quality
+// says so, and a quality floor turns it into an incomplete one.
+#include <gtest/gtest.h>
+
+#include "hand_run.hpp"
+#include "ralign/aligner.hpp"
+#include "ralign/demo_cases.hpp"
+
+using namespace ralign;
+using namespace ralign::test;
+
+namespace {
+
+// Two prescribed points a twentieth of an element apart: the edge between
+// their nodes is that short, and its triangles slivers.
+CurveSpec close_pair() {
+  CurveSpec c = open_curve("pair", {{0.3, 0.3}, {0.5, 0.52}, {0.5025, 0.52}, {0.7, 0.7}});
+  c.prescribed = {1, 2};
+  return c;
+}
+
+}  // namespace
+
+TEST(QualityWarnings, ASliverIsNamedWithWhereAndWhy) {
+  Aligner al(triangulated_grid(20, 20, 0, 1, 0, 1));
+  const AlignReport r = al.align({close_pair()});
+  ASSERT_EQ(r.status, AlignStatus::Aligned) << r.message;
+  ASSERT_FALSE(r.warnings.empty());
+  const QualityWarning& w = r.warnings.front();
+  EXPECT_EQ(w.quality, r.quality_after.min);  // the worst first
+  EXPECT_LT(w.quality, 0.25 * 0.866);
+  EXPECT_LT((w.where - Vec2(0.501, 0.52)).norm(), 0.05);
+  EXPECT_NE(w.why.find("curve 'pair''s prescribed point"), std::string::npos) << w.why;
+  EXPECT_NE(r.message.find("sliver"), std::string::npos) << r.message;
+  for (size_t k = 1; k < r.warnings.size(); ++k)
+    EXPECT_LE(r.warnings[k - 1].quality, r.warnings[k].quality);
+}
+
+TEST(QualityWarnings, AQualityFloorMakesItIncompleteAndCommitsNothing) {
+  AlignOptions o;
+  o.min_quality = 0.3;
+  Aligner al(triangulated_grid(20, 20, 0, 1, 0, 1), o);
+  const AlignReport r = al.align({close_pair()});
+  EXPECT_EQ(r.status, AlignStatus::Incomplete);
+  EXPECT_NE(r.message.find("below the floor 0.3"), std::string::npos) << r.message;
+  EXPECT_FALSE(al.state().aligned);  // nothing committed
+}
+
+TEST(QualityWarnings, AGoodAlignmentHasNone) {
+  Aligner al(triangulated_grid(30, 30, 0, 1, 0, 1));
+  const AlignReport r = al.align({circle("c", {0.5, 0.5}, 0.27, 24)});
+  ASSERT_EQ(r.status, AlignStatus::Aligned);
+  EXPECT_TRUE(r.warnings.empty());
+  EXPECT_TRUE(r.message.empty());
+}
