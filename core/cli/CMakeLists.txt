@@ -11,11 +11,18 @@ add_executable(ralign
   output_fields.cpp
   text_summary.cpp
   alignment_outputs.cpp
+  touch_demo.cpp
 )
 target_link_libraries(ralign PRIVATE
   ralign::cases ralign::core ralign::io CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 
+# The meshes of the demo's Turek-Hron and junction cases (examples/meshes).
+target_compile_definitions(ralign PRIVATE
+  RALIGN_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/ralign"
+  RALIGN_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/meshes")
 install(TARGETS ralign RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/examples/meshes/turek_hron.msh
+  ${PROJECT_SOURCE_DIR}/examples/meshes/square.msh DESTINATION ${CMAKE_INSTALL_DATADIR}/ralign)
 
 # The end-to-end tests run this binary: building them builds it too. The test
 # target is defined later (tests/), hence the deferred call at the end of the

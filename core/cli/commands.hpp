@@ -36,11 +36,14 @@ struct QualityArgs {
 struct DemoArgs {
   std::string out_dir = "ralign-demo";
   bool surface = false;  // the surface demos (terrain, sphere) instead of NACA0012
+  std::string data_dir;  // where turek_hron.msh and square.msh are (else the installed/source ones)
 };
 
 int run_align(const AlignArgs& args);
 int run_track(const TrackArgs& args);
 int run_quality(const QualityArgs& args);
 int run_demo(const DemoArgs& args);
+// The demo's second part: the Turek-Hron flag and curve junctions.
+int run_touch_demo(const DemoArgs& args);
 
 }  // namespace ralign::cli

@@ -122,7 +122,8 @@ int run_demo(const DemoArgs& args) {
     }
   }
   std::printf("\nwrote naca0012_aoa{0,30}[_sharp].{vtu,json,svg} in %s\n", args.out_dir.c_str());
-  return all_aligned ? 0 : 1;
+  const int touching = run_touch_demo(args);
+  return all_aligned && touching == 0 ? 0 : 1;
 }
 
 }  // namespace ralign::cli

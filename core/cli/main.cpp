@@ -69,6 +69,8 @@ void add_demo(CLI::App& app, ralign::cli::DemoArgs& a) {
   cmd->add_option("--out-dir", a.out_dir, "Output folder")->capture_default_str();
   cmd->add_flag("--surface", a.surface,
                 "Curves on surfaces instead: a terrain with contour curves, a sphere cap");
+  cmd->add_option("--data-dir", a.data_dir,
+                  "Where turek_hron.msh and square.msh are (default: installed, or the sources')");
 }
 
 void set_up_logging(const std::string& level) {

@@ -312,3 +312,27 @@ TEST_F(RalignCommand, SliversAreWarnedOfAndAQualityFloorFailsTheRun) {
 }
 
 }  // namespace ralign::e2e
+
+namespace ralign::e2e {
+
+// ralign track on the project's Turek-Hron mesh: the flag's FSI2-like swing
+// as a .jsonl stream, 41 steps, every one aligned (exit 0) and none with a
+// sliver warning in the JSON report.
+TEST_F(RalignCommand, TrackTheTurekHronFlag) {
+  std::vector<std::vector<CurveSpec>> frames;
+  for (int k = 0; k <= 40; ++k) frames.push_back({turek_hron_flag(turek_hron_deflection(k))});
+  write_frames("flag.jsonl", frames);
+  const std::string mesh = std::string(RALIGN_SOURCE_DIR) + "/examples/meshes/turek_hron.msh";
+  const RunResult r = run("track --mesh " + quote(mesh) +
+                          " --frames flag.jsonl --out-dir steps --report steps.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("41 of 41 steps aligned"), std::string::npos) << r.out;
+  const nlohmann::json report = nlohmann::json::parse(read_text(dir_ / "steps.json"));
+  ASSERT_EQ(report["steps"].size(), 41u);
+  for (const nlohmann::json& s : report["steps"]) {
+    EXPECT_TRUE(s["warnings"].empty()) << s["index"];
+    EXPECT_GE(s["quality_after"]["min"].get<double>(), 0.3) << s["index"];
+  }
+}
+
+}  // namespace ralign::e2e

@@ -81,6 +81,27 @@ CurveSpec naca0012_curve(double aoa_deg, bool sharp) {
   return c;
 }
 
+CurveSpec turek_hron_flag(double d, int n) {
+  const double root = 0.2 + std::sqrt(0.05 * 0.05 - 0.01 * 0.01), len = 0.6 - root;
+  auto centre = [&](double s) { return Vec2(root + len * s, 0.2 + d * s * s * (3 - s) / 2); };
+  auto normal = [&](double s) {
+    const double slope = d * 3 * s * (2 - s) / 2;  // dw/ds
+    return Vec2(-slope, len).normalized();
+  };
+  CurveSpec c;
+  c.id = "flag";
+  for (int i = 0; i <= n; ++i)
+    c.points.push_back(centre(double(i) / n) - 0.01 * normal(double(i) / n));
+  for (int i = n; i >= 0; --i)
+    c.points.push_back(centre(double(i) / n) + 0.01 * normal(double(i) / n));
+  c.corners = {n, n + 1};
+  return c;
+}
+
+double turek_hron_deflection(int step, double amplitude, int period) {
+  return amplitude * std::sin(2 * M_PI * step / period);
+}
+
 double terrain_height(double x, double y) {
   auto hill = [](double x, double y, double cx, double cy, double h, double w) {
     return h * std::exp(-((x - cx) * (x - cx) + (y - cy) * (y - cy)) / w);

@@ -30,6 +30,18 @@ Mesh naca0012_grid();
 // with both edges prescribed (naca0012_smooth_aoaN.json).
 CurveSpec naca0012_curve(double angle_of_attack_degrees, bool sharp);
 
+// The Turek-Hron FSI benchmark (2006): a channel 2.5 x 0.41 with a cylinder
+// of radius 0.05 at (0.2, 0.2) (a hole in the mesh, examples/turek_hron)
+// and an elastic flag 0.35 x 0.02 on its downstream side. The flag's
+// outline with the tip deflected by d: its centreline bent like a
+// cantilever under a tip load, w(s) = d s^2 (3 - s) / 2 for s from root to
+// tip, the outline +-0.01 off it; one open curve from the root's lower
+// corner round the tip (two corners) back to the root's upper corner, both
+// ends on the cylinder (the true circle).
+CurveSpec turek_hron_flag(double tip_deflection, int points_per_side = 16);
+// The tip deflection of step k of an FSI2-like swing: amplitude * sin(2 pi k / period).
+double turek_hron_deflection(int step, double amplitude = 0.08, int period = 40);
+
 // Surface demos (section 4.4 and the paper's orographic application).
 // A terrain: the height field z = terrain_height(x, y) with two hills over
 // [0, 1]^2, n by n squares (n = 59: 6,962 triangles).
