@@ -1,18 +1,27 @@
 # ralign-server: the gRPC service over ralign::core. Thin: it translates
-# messages to core calls and back, and owns sessions, limits, logging and
-# errors.
+# messages to core calls and back, and owns sessions, limits, logging,
+# persistence and errors. Everything but main() is a static library, so that
+# tests/server can test the parts (the state encoding, the database) alone.
 find_package(gRPC CONFIG REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(OpenSSL REQUIRED)
 
-add_executable(ralign-server
-  main.cpp
+add_library(ralign_server_parts STATIC
   service.cpp
   session.cpp
   session_store.cpp
+  session_db.cpp
+  state_codec.cpp
+  memory_estimate.cpp
   convert.cpp
   security.cpp
 )
-target_link_libraries(ralign-server PRIVATE
+target_include_directories(ralign_server_parts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ralign_server_parts PUBLIC
   ralign::proto ralign::io ralign::core
-  gRPC::grpc++ gRPC::grpc++_reflection
-  spdlog::spdlog CLI11::CLI11)
+  gRPC::grpc++ spdlog::spdlog SQLite::SQLite3 OpenSSL::Crypto)
+
+add_executable(ralign-server main.cpp)
+target_link_libraries(ralign-server PRIVATE
+  ralign_server_parts gRPC::grpc++_reflection CLI11::CLI11)
 install(TARGETS ralign-server RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,5 +1,6 @@
 #include "convert.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -28,42 +29,60 @@ void fill_quality(const QualitySummary& q, v1::QualitySummary* out) {
   for (int c : q.histogram) out->add_histogram(c);
 }
 
-void append_xyz(const std::vector<Vec3>& p, google::protobuf::RepeatedField<double>* out) {
-  out->Reserve(static_cast<int>(3 * p.size()));
-  for (const Vec3& v : p) {
-    out->Add(v.x());
-    out->Add(v.y());
-    out->Add(v.z());
+void append_xyz(const Vec3* p, std::size_t n, google::protobuf::RepeatedField<double>* out) {
+  out->Reserve(out->size() + static_cast<int>(3 * n));
+  for (std::size_t i = 0; i < n; ++i) {
+    out->Add(p[i].x());
+    out->Add(p[i].y());
+    out->Add(p[i].z());
   }
+}
+
+void append_xyz(const std::vector<Vec3>& p, google::protobuf::RepeatedField<double>* out) {
+  append_xyz(p.data(), p.size(), out);
 }
 
 }  // namespace
 
-io::ReadResult to_mesh(const v1::Mesh& mesh) {
-  if (mesh.node_xyz_size() % 3 != 0) {
-    throw MeshError("mesh: node_xyz has " + std::to_string(mesh.node_xyz_size()) +
-                    " numbers, not 3 per node");
+namespace {
+
+// Node coordinates and triangle indices as a checked, oriented mesh; any
+// two containers with size() and operator[].
+template <class Xyz, class Tri>
+io::ReadResult arrays_to_mesh(const Xyz& xyz, const Tri& tri) {
+  const std::size_t nx = xyz.size(), nt = tri.size();
+  if (nx % 3 != 0) {
+    throw MeshError("mesh: node_xyz has " + std::to_string(nx) + " numbers, not 3 per node");
   }
-  if (mesh.triangles_size() % 3 != 0) {
-    throw MeshError("mesh: triangles has " + std::to_string(mesh.triangles_size()) +
-                    " indices, not 3 per triangle");
+  if (nt % 3 != 0) {
+    throw MeshError("mesh: triangles has " + std::to_string(nt) + " indices, not 3 per triangle");
   }
   io::ReadResult r;
-  r.mesh.nodes.resize(mesh.node_xyz_size() / 3);
+  r.mesh.nodes.resize(nx / 3);
   for (std::size_t i = 0; i < r.mesh.nodes.size(); ++i) {
-    const int k = static_cast<int>(3 * i);
-    r.mesh.nodes[i] = Vec3(mesh.node_xyz(k), mesh.node_xyz(k + 1), mesh.node_xyz(k + 2));
+    const std::size_t k = 3 * i;
+    r.mesh.nodes[i] = Vec3(xyz[k], xyz[k + 1], xyz[k + 2]);
   }
-  r.mesh.triangles.resize(mesh.triangles_size() / 3);
+  r.mesh.triangles.resize(nt / 3);
   for (std::size_t f = 0; f < r.mesh.triangles.size(); ++f) {
-    const int k = static_cast<int>(3 * f);
-    r.mesh.triangles[f] = {mesh.triangles(k), mesh.triangles(k + 1), mesh.triangles(k + 2)};
+    const std::size_t k = 3 * f;
+    r.mesh.triangles[f] = {tri[k], tri[k + 1], tri[k + 2]};
   }
   const auto issues = check_mesh(r.mesh);
   if (!issues.empty()) throw MeshError(issues_message(issues));
   r.flipped = orient_consistently(r.mesh);
   r.inverted = count_inverted(r.mesh);
   return r;
+}
+
+}  // namespace
+
+io::ReadResult to_mesh(const v1::Mesh& mesh) {
+  return arrays_to_mesh(mesh.node_xyz(), mesh.triangles());
+}
+
+io::ReadResult to_mesh(const std::vector<double>& node_xyz, const std::vector<int>& triangles) {
+  return arrays_to_mesh(node_xyz, triangles);
 }
 
 io::ReadResult to_mesh(const v1::MeshFile& file) {
@@ -221,7 +240,11 @@ void fill_step_result(const StepOutcome& outcome, const std::vector<Vec3>& refer
   out->set_status(to_proto(outcome.report.status));
   out->set_message(outcome.report.message);
   out->set_base(v1::StepResult::COMMITTED);
-  out->set_session_window(outcome.window);
+  out->set_session_window(outcome.after.window.value_or(-1));
+  out->set_base_window(outcome.base_window);
+  out->set_base_commit(outcome.base_commit);
+  out->set_committed(outcome.committed);
+  out->set_commit(outcome.after.commit);
   fill_report(outcome.report, out->mutable_report());
   const auto& p = outcome.positions;
   if (p.empty()) return;  // rejected: nothing moved
@@ -242,19 +265,126 @@ void fill_step_result(const StepOutcome& outcome, const std::vector<Vec3>& refer
   if (options.include_positions) append_xyz(p, out->mutable_positions());
 }
 
+namespace {
+
+// Everything of GetMeshResponse but the arrays.
+void fill_mesh_state(const MeshSnapshot& s, v1::GetMeshResponse* out) {
+  out->set_has_window(s.marks.window.has_value());
+  out->set_window(s.marks.window.value_or(-1));
+  out->set_has_pending(s.has_pending);
+  out->set_window_closed(s.marks.closed);
+  out->set_committed_window(s.marks.committed_window);
+  out->set_commit(s.marks.commit);
+  out->set_num_nodes(s.num_nodes);
+  out->set_num_triangles(s.num_triangles);
+}
+
+void append_triangles(const Triangle* t, std::size_t n,
+                      google::protobuf::RepeatedField<google::protobuf::int32>* out) {
+  out->Reserve(out->size() + static_cast<int>(3 * n));
+  for (std::size_t f = 0; f < n; ++f) out->Add(t[f].begin(), t[f].end());
+}
+
+}  // namespace
+
 void fill_mesh(const MeshSnapshot& s, v1::GetMeshResponse* out) {
   append_xyz(s.current, out->mutable_current_xyz());
   append_xyz(s.committed, out->mutable_committed_xyz());
   append_xyz(s.reference, out->mutable_reference_xyz());
-  out->mutable_triangles()->Reserve(static_cast<int>(3 * s.triangles.size()));
-  for (const Triangle& t : s.triangles) {
-    out->add_triangles(t[0]);
-    out->add_triangles(t[1]);
-    out->add_triangles(t[2]);
+  append_triangles(s.triangles.data(), s.triangles.size(), out->mutable_triangles());
+  fill_mesh_state(s, out);
+}
+
+ArraySelection to_selection(const v1::GetMeshRequest& request) {
+  if (!request.select_arrays()) return {};
+  ArraySelection a{false, false, false, false};
+  for (int k = 0; k < request.arrays_size(); ++k) {
+    switch (request.arrays(k)) {
+      case v1::CURRENT:
+        a.current = true;
+        break;
+      case v1::COMMITTED:
+        a.committed = true;
+        break;
+      case v1::REFERENCE:
+        a.reference = true;
+        break;
+      case v1::TRIANGLES:
+        a.triangles = true;
+        break;
+      default:
+        throw InputError("GetMeshRequest.arrays[" + std::to_string(k) + "]: unknown array " +
+                         std::to_string(request.arrays(k)));
+    }
   }
-  out->set_has_window(s.window.has_value());
-  out->set_window(s.window.value_or(-1));
-  out->set_has_pending(s.has_pending);
+  return a;
+}
+
+void send_mesh_parts(const MeshSnapshot& s, std::size_t max_bytes,
+                     const std::function<bool(const v1::GetMeshResponse&)>& send) {
+  v1::GetMeshResponse part;
+  fill_mesh_state(s, &part);
+  if (!send(part)) return;
+  // Whole nodes (3 doubles) and whole triangles (3 ints) a message.
+  const std::size_t nodes = std::max<std::size_t>(1, max_bytes / (3 * sizeof(double)));
+  const std::size_t triangles = std::max<std::size_t>(1, max_bytes / (3 * sizeof(int)));
+  using Field = google::protobuf::RepeatedField<double>* (v1::GetMeshResponse::*)();
+  const std::pair<const std::vector<Vec3>*, Field> arrays[] = {
+      {&s.current, &v1::GetMeshResponse::mutable_current_xyz},
+      {&s.committed, &v1::GetMeshResponse::mutable_committed_xyz},
+      {&s.reference, &v1::GetMeshResponse::mutable_reference_xyz}};
+  for (const auto& [xyz, field] : arrays) {
+    for (std::size_t at = 0; at < xyz->size(); at += nodes) {
+      part.Clear();
+      const std::size_t n = std::min(nodes, xyz->size() - at);
+      append_xyz(xyz->data() + at, n, (part.*field)());
+      if (!send(part)) return;
+    }
+  }
+  for (std::size_t at = 0; at < s.triangles.size(); at += triangles) {
+    part.Clear();
+    append_triangles(s.triangles.data() + at, std::min(triangles, s.triangles.size() - at),
+                     part.mutable_triangles());
+    if (!send(part)) return;
+  }
+}
+
+void MeshUpload::add(const v1::CreateSessionRequest& part) {
+  const std::string where = "CreateSessionStream message " + std::to_string(parts_);
+  if (parts_++ == 0) {
+    kind_ = part.source_case();
+    if (kind_ == v1::CreateSessionRequest::SOURCE_NOT_SET) {
+      throw InputError(where + ": the first message needs a mesh or a mesh file");
+    }
+    options_ = to_options(part.options());
+    if (kind_ == v1::CreateSessionRequest::kFile) {
+      file_.set_format(part.file().format());
+      file_.set_name(part.file().name());
+    }
+  } else if (part.has_options()) {
+    throw InputError(where + ": options go in the first message only");
+  }
+  if (part.source_case() != kind_ &&
+      part.source_case() != v1::CreateSessionRequest::SOURCE_NOT_SET) {
+    throw InputError(where + ": a " + (kind_ == v1::CreateSessionRequest::kMesh ? "mesh" : "file") +
+                     " upload's parts must all be of that kind");
+  }
+  if (part.has_mesh()) {
+    xyz_.insert(xyz_.end(), part.mesh().node_xyz().begin(), part.mesh().node_xyz().end());
+    triangles_.insert(triangles_.end(), part.mesh().triangles().begin(),
+                      part.mesh().triangles().end());
+  } else if (part.has_file()) {
+    file_.mutable_content()->append(part.file().content());
+  }
+}
+
+io::ReadResult MeshUpload::finish() {
+  if (parts_ == 0) throw InputError("CreateSessionStream: no message came");
+  if (kind_ == v1::CreateSessionRequest::kFile) return to_mesh(file_);
+  io::ReadResult r = to_mesh(xyz_, triangles_);
+  std::vector<double>().swap(xyz_);  // the mesh holds them now
+  std::vector<int>().swap(triangles_);
+  return r;
 }
 
 }  // namespace ralign::server

@@ -4,6 +4,8 @@
 // where.
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "ralign/curve_spec.hpp"
@@ -19,6 +21,7 @@ namespace ralign::server {
 // A mesh from arrays: sizes multiple of 3, checked (check_mesh) and
 // consistently oriented like a file reader does it.
 io::ReadResult to_mesh(const v1::Mesh& mesh);
+io::ReadResult to_mesh(const std::vector<double>& node_xyz, const std::vector<int>& triangles);
 // A mesh file's content parsed by ralign::io.
 io::ReadResult to_mesh(const v1::MeshFile& file);
 // Options with 0 = default; out-of-range values are an InputError.
@@ -41,5 +44,34 @@ struct ResultOptions {
 void fill_step_result(const StepOutcome& outcome, const std::vector<Vec3>& reference,
                       ResultOptions options, v1::StepResult* out);
 void fill_mesh(const MeshSnapshot& snapshot, v1::GetMeshResponse* out);
+
+// The arrays a GetMeshRequest asks for; InputError for an unknown one.
+ArraySelection to_selection(const v1::GetMeshRequest& request);
+// GetMeshStream's messages: the window state and sizes, then the arrays in
+// parts of at most `max_bytes` of numbers. Stops when `send` returns false.
+void send_mesh_parts(const MeshSnapshot& snapshot, std::size_t max_bytes,
+                     const std::function<bool(const v1::GetMeshResponse&)>& send);
+
+// The messages of a CreateSessionStream, put together.
+class MeshUpload {
+ public:
+  // The next message. The first says mesh or file and carries the options;
+  // InputError for a message of the other kind, or options after the first.
+  void add(const v1::CreateSessionRequest& part);
+  // Whole nodes and triangles received so far (mesh uploads), for limits.
+  long nodes() const { return static_cast<long>(xyz_.size() / 3); }
+  long triangles() const { return static_cast<long>(triangles_.size() / 3); }
+  const AlignOptions& options() const { return options_; }
+  // The mesh; InputError when no message came, MeshError for a bad mesh.
+  io::ReadResult finish();
+
+ private:
+  int parts_ = 0;
+  v1::CreateSessionRequest::SourceCase kind_ = v1::CreateSessionRequest::SOURCE_NOT_SET;
+  AlignOptions options_;
+  std::vector<double> xyz_;
+  std::vector<int> triangles_;
+  v1::MeshFile file_;
+};
 
 }  // namespace ralign::server

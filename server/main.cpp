@@ -3,10 +3,12 @@
 //
 //   ralign-server --listen 127.0.0.1:0   # prints "listening on 127.0.0.1:PORT"
 //
-// SIGTERM or SIGINT shuts it down gracefully: it refuses new steps, lets the
-// steps in flight finish and send their results (waiting up to
-// --shutdown-grace seconds, then cancelling the calls, though a solve already
-// running still completes), ends the streams and exits 0.
+// Sessions are kept in an SQLite database in --state-dir (session_db.hpp)
+// and restored on start, before the server listens. SIGTERM or SIGINT shuts
+// it down gracefully: it refuses new steps, lets the steps in flight finish
+// and send their results (waiting up to --shutdown-grace seconds, then
+// cancelling the calls, which stops their solves at the next sweep), ends
+// the streams and exits 0.
 //
 // Security (security.hpp): --tls-cert/--tls-key serve TLS, --tls-client-ca
 // requires client certificates signed by that CA; --token-file (or
@@ -22,6 +24,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -29,6 +32,7 @@
 #include "ralign/allocator.hpp"
 #include "security.hpp"
 #include "service.hpp"
+#include "session_db.hpp"
 #include "session_store.hpp"
 
 namespace {
@@ -36,15 +40,48 @@ namespace {
 struct Config {
   std::string listen = "127.0.0.1:50051";
   std::string log_level = "info";
+  std::string state_dir;
+  std::string state_sync = "normal";
   int max_sessions = 64;
   long max_nodes = 5'000'000;
+  long max_memory_mb = 0;
   int max_message_mb = 256;
   double idle_timeout = 3600;
+  double stream_timeout = 3600;
+  double keepalive_time = 60;
+  double keepalive_timeout = 20;
   double shutdown_grace = 10;
   ralign::server::TlsFiles tls;
   std::string token_file;
   std::string health_listen;
 };
+
+// The default --state-dir: $RALIGN_STATE_DIR, else $XDG_STATE_HOME/ralign,
+// else $HOME/.local/state/ralign (the container sets RALIGN_STATE_DIR to its
+// volume); "" when none is set.
+std::string default_state_dir() {
+  if (const char* d = std::getenv("RALIGN_STATE_DIR")) return d;
+  if (const char* x = std::getenv("XDG_STATE_HOME"); x && *x) return std::string(x) + "/ralign";
+  if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.local/state/ralign";
+  return {};
+}
+
+std::chrono::seconds whole_seconds(double s) { return std::chrono::seconds(static_cast<long>(s)); }
+
+// Keepalive: the server pings every connection that has been quiet for
+// keepalive_time and closes it when a ping goes unanswered for
+// keepalive_timeout, which cancels its calls, so a half-open Track stream
+// ends and lets go of its session. Clients may ping every 10 s.
+void set_keepalive(grpc::ServerBuilder& builder, const Config& c) {
+  builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_TIME_MS, static_cast<int>(c.keepalive_time * 1000));
+  builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_TIMEOUT_MS,
+                             static_cast<int>(c.keepalive_timeout * 1000));
+  builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_PERMIT_WITHOUT_CALLS, 1);
+  // Without this the server stops pinging a connection after two pings
+  // with no data between them: exactly a stream waiting for its next frame.
+  builder.AddChannelArgument(GRPC_ARG_HTTP2_MAX_PINGS_WITHOUT_DATA, 0);
+  builder.AddChannelArgument(GRPC_ARG_HTTP2_MIN_RECV_PING_INTERVAL_WITHOUT_DATA_MS, 10000);
+}
 
 // "host:port" with the port gRPC actually bound.
 std::string bound_address(const std::string& listen, int port) {
@@ -58,8 +95,22 @@ int serve(const Config& config, const sigset_t& signals) {
   Limits limits;
   limits.max_sessions = config.max_sessions;
   limits.max_nodes = config.max_nodes;
-  limits.idle_timeout = std::chrono::seconds(static_cast<long>(config.idle_timeout));
-  SessionStore store(limits);
+  limits.max_memory_bytes = config.max_memory_mb << 20;
+  limits.idle_timeout = whole_seconds(config.idle_timeout);
+  limits.stream_timeout = whole_seconds(config.stream_timeout);
+  std::unique_ptr<SessionDb> db;
+  if (!config.state_dir.empty()) {
+    db = std::make_unique<SessionDb>(config.state_dir, config.state_sync == "full");
+  }
+  SessionStore store(limits, db.get());
+  if (db) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const int restored = store.restore();
+    spdlog::info("state in {}: {} sessions restored in {:.3f} s", db->path(), restored,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  } else {
+    spdlog::warn("no --state-dir: sessions are lost when the server stops");
+  }
   const auto credentials = server_credentials(config.tls);
   Authenticator auth = Authenticator::from_config(config.token_file, config.tls.enabled());
   const bool tokens = auth.tokens_on();
@@ -76,6 +127,7 @@ int serve(const Config& config, const sigset_t& signals) {
     builder.AddListeningPort(config.health_listen, grpc::InsecureServerCredentials(), &health_port);
   }
   builder.RegisterService(&service);
+  set_keepalive(builder, config);
   const int max_bytes = config.max_message_mb * 1024 * 1024;
   builder.SetMaxReceiveMessageSize(max_bytes);
   builder.SetMaxSendMessageSize(max_bytes);
@@ -94,9 +146,13 @@ int serve(const Config& config, const sigset_t& signals) {
                config.tls.client_ca.empty() ? "" : ", client certificates required",
                tokens ? "required (" + std::to_string(token_count) + " accepted)" : "off");
   if (tokens && !config.tls.enabled()) spdlog::warn("bearer tokens travel in plaintext: use TLS");
-  spdlog::info("listening on {} (max {} sessions, {} nodes, {} MB messages, idle timeout {} s)",
-               address, config.max_sessions, config.max_nodes, config.max_message_mb,
-               config.idle_timeout);
+  spdlog::info(
+      "listening on {} (max {} sessions, {} nodes, {} MB memory, {} MB messages, idle timeout {} "
+      "s, stream timeout {} s, keepalive {} s / {} s)",
+      address, config.max_sessions, config.max_nodes,
+      config.max_memory_mb ? std::to_string(config.max_memory_mb) : "unlimited",
+      config.max_message_mb, config.idle_timeout, config.stream_timeout, config.keepalive_time,
+      config.keepalive_timeout);
   store.start_reaper();
 
   int signal = 0;
@@ -119,16 +175,32 @@ int serve(const Config& config, const sigset_t& signals) {
 int main(int argc, char** argv) {
   ralign::keep_step_buffers_on_heap();  // steps on large meshes without a page fault a page
   Config config;
+  config.state_dir = default_state_dir();
   CLI::App app{"ralign-server: moving-mesh alignment (projecting/smoothing) over gRPC"};
   app.add_option("--listen", config.listen, "address to listen on; port 0 picks a free port")
       ->capture_default_str();
   app.add_option("--log-level", config.log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
       ->capture_default_str();
+  app.add_option("--state-dir", config.state_dir,
+                 "directory of the session database, restored on start ('' = no persistence; "
+                 "default $RALIGN_STATE_DIR, else $XDG_STATE_HOME/ralign or "
+                 "~/.local/state/ralign)")
+      ->capture_default_str();
+  app.add_option("--state-sync", config.state_sync,
+                 "normal: a commit survives the process being killed; full: also a power loss "
+                 "(an fsync a commit)")
+      ->check(CLI::IsMember({"normal", "full"}))
+      ->capture_default_str();
   app.add_option("--max-sessions", config.max_sessions, "sessions held at once (0 = unlimited)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--max-nodes", config.max_nodes, "nodes of one mesh (0 = unlimited)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--max-memory-mb", config.max_memory_mb,
+                 "memory of the server and its sessions (estimated from their meshes), in MiB; "
+                 "a session that would pass it is refused (0 = unlimited)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--max-message-mb", config.max_message_mb,
@@ -138,6 +210,18 @@ int main(int argc, char** argv) {
   app.add_option("--idle-timeout", config.idle_timeout,
                  "close sessions unused for this many seconds (0 = never)")
       ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--stream-timeout", config.stream_timeout,
+                 "end a Track stream that sends no frame for this many seconds (0 = never)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--keepalive-time", config.keepalive_time,
+                 "ping a connection quiet for this many seconds")
+      ->check(CLI::Range(0.001, 86400.0))
+      ->capture_default_str();
+  app.add_option("--keepalive-timeout", config.keepalive_timeout,
+                 "close a connection whose ping is not answered in this many seconds")
+      ->check(CLI::Range(0.001, 86400.0))
       ->capture_default_str();
   app.add_option("--shutdown-grace", config.shutdown_grace,
                  "seconds calls in flight get to finish on SIGTERM/SIGINT")

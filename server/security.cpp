@@ -1,5 +1,6 @@
 #include "security.hpp"
 
+#include <openssl/evp.h>
 #include <spdlog/spdlog.h>
 
 #include <cstdlib>
@@ -80,8 +81,25 @@ std::shared_ptr<grpc::ServerCredentials> server_credentials(const TlsFiles& tls)
   return grpc::SslServerCredentials(options);
 }
 
+std::string owner_hash(const std::string& token) {
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int size = 0;
+  if (EVP_Digest(token.data(), token.size(), digest, &size, EVP_sha256(), nullptr) != 1) {
+    throw std::runtime_error("SHA-256 failed");
+  }
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (unsigned int i = 0; i < size; ++i) {
+    out += hex[digest[i] >> 4];
+    out += hex[digest[i] & 15];
+  }
+  return out;
+}
+
 Authenticator::Authenticator(std::vector<std::string> tokens, bool require_tls)
-    : tokens_(std::move(tokens)), require_tls_(require_tls) {}
+    : tokens_(std::move(tokens)), require_tls_(require_tls) {
+  for (const std::string& t : tokens_) owners_.push_back(owner_hash(t));
+}
 
 Authenticator Authenticator::from_config(const std::string& token_file, bool require_tls) {
   std::vector<std::string> tokens;
@@ -99,7 +117,7 @@ Authenticator Authenticator::from_config(const std::string& token_file, bool req
   return Authenticator(std::move(tokens), require_tls);
 }
 
-std::string Authenticator::caller(const grpc::ServerContext& context) const {
+Caller Authenticator::caller(const grpc::ServerContext& context) const {
   if (require_tls_ && !over_tls(context)) {
     throw Unauthenticated("this port serves health checks only: use the TLS port");
   }
@@ -115,27 +133,7 @@ std::string Authenticator::caller(const grpc::ServerContext& context) const {
                   presented.empty() ? "no" : "a wrong");
     throw Unauthenticated(presented.empty() ? "missing bearer token" : "invalid bearer token");
   }
-  return "token-" + std::to_string(match);
-}
-
-void SessionOwners::claim(const std::shared_ptr<Session>& session, const std::string& caller) {
-  std::lock_guard lock(mutex_);
-  for (auto it = owners_.begin(); it != owners_.end();) {
-    const auto s = it->second.session.lock();
-    it = (!s || s->closed()) ? owners_.erase(it) : std::next(it);
-  }
-  owners_[session->id()] = Owner{caller, session};
-}
-
-bool SessionOwners::owns(const std::string& id, const std::string& caller) const {
-  std::lock_guard lock(mutex_);
-  const auto it = owners_.find(id);
-  return it != owners_.end() && it->second.caller == caller;
-}
-
-void SessionOwners::release(const std::string& id) {
-  std::lock_guard lock(mutex_);
-  owners_.erase(id);
+  return {"token-" + std::to_string(match), owners_[match - 1]};
 }
 
 }  // namespace ralign::server

@@ -7,9 +7,11 @@
 //                       AlignmentService call, checked in constant time;
 //                       UNAUTHENTICATED when missing or wrong. Tokens come
 //                       from --token-file or $RALIGN_TOKEN and are never logged.
-//   SessionOwners       with tokens on, a session is visible only to the
-//                       token that created it: another token gets NOT_FOUND,
-//                       exactly as for a session that does not exist.
+//   Caller::owner       with tokens on, a session is visible only to the
+//                       token that created it (Session::owner, a SHA-256 of
+//                       the token, which is what the session database keeps):
+//                       another token gets NOT_FOUND, exactly as for a session
+//                       that does not exist.
 //
 // The health and reflection services stay open (probes send no token), and
 // so does a plaintext --health-listen port, on which the Authenticator
@@ -19,13 +21,9 @@
 #include <grpcpp/grpcpp.h>
 
 #include <memory>
-#include <mutex>
 #include <stdexcept>
 #include <string>
-#include <unordered_map>
 #include <vector>
-
-#include "session.hpp"
 
 namespace ralign::server {
 
@@ -45,6 +43,16 @@ struct Unauthenticated : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Who calls.
+struct Caller {
+  std::string name;   // for logs: "token-N", N the token's line (1-based); "" with tokens off
+  std::string owner;  // owner_hash of the token; "" with tokens off
+};
+
+// What a session stores as its owner: SHA-256 of the token, in hex. The
+// token cannot be read back from it (as long as tokens are long and random).
+std::string owner_hash(const std::string& token);
+
 class Authenticator {
  public:
   Authenticator() = default;  // tokens off, plaintext allowed: every caller is ""
@@ -59,34 +67,15 @@ class Authenticator {
   bool tokens_on() const { return !tokens_.empty(); }
   std::size_t token_count() const { return tokens_.size(); }
 
-  // Who calls: "" with tokens off, else "token-N", N the token's place in
-  // the list (1-based): a name for logs and ownership that does not reveal
-  // the token. Every token is compared, in time independent of their
-  // content. Throws Unauthenticated for a missing or wrong token, and for a
-  // plaintext connection when TLS is required.
-  std::string caller(const grpc::ServerContext& context) const;
+  // Who calls: Caller{} with tokens off. Every token is compared, in time
+  // independent of their content. Throws Unauthenticated for a missing or
+  // wrong token, and for a plaintext connection when TLS is required.
+  Caller caller(const grpc::ServerContext& context) const;
 
  private:
   std::vector<std::string> tokens_;
+  std::vector<std::string> owners_;  // owner_hash of each token
   bool require_tls_ = false;
-};
-
-// Which caller created which session. Entries of sessions that are gone
-// (closed, or reaped when idle) are dropped at the next claim.
-class SessionOwners {
- public:
-  void claim(const std::shared_ptr<Session>& session, const std::string& caller);
-  // True when `caller` created the session `id`.
-  bool owns(const std::string& id, const std::string& caller) const;
-  void release(const std::string& id);
-
- private:
-  struct Owner {
-    std::string caller;
-    std::weak_ptr<Session> session;
-  };
-  mutable std::mutex mutex_;
-  std::unordered_map<std::string, Owner> owners_;
 };
 
 }  // namespace ralign::server

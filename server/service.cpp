@@ -17,6 +17,9 @@ namespace {
 // Thrown when a step is asked for while the server drains.
 struct ShuttingDown {};
 
+// Largest run of numbers in one GetMeshStream message.
+constexpr std::size_t kMeshPartBytes = 1 << 20;
+
 // Runs a handler body and maps what it throws to a status.
 template <class Body>
 grpc::Status guarded(const char* rpc, Body&& body) {
@@ -34,6 +37,11 @@ grpc::Status guarded(const char* rpc, Body&& body) {
   } catch (const InputError& e) {
     spdlog::debug("{}: {}", rpc, e.what());
     return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, e.what());
+  } catch (const Cancelled& e) {
+    spdlog::debug("{}: {}", rpc, e.what());
+    return grpc::Status(grpc::StatusCode::CANCELLED, std::string(e.what()) +
+                                                         ": the call's deadline passed or it was "
+                                                         "cancelled; the session is unchanged");
   } catch (const std::bad_alloc&) {
     spdlog::error("{}: out of memory", rpc);
     return grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED, "out of memory");
@@ -46,10 +54,19 @@ grpc::Status guarded(const char* rpc, Body&& body) {
   }
 }
 
+// True once the caller no longer wants the answer: the call is cancelled
+// (which a passed deadline also does) or its deadline has passed.
+StopCheck stop_check(const grpc::ServerContext& context) {
+  return [&context] {
+    return context.IsCancelled() || std::chrono::system_clock::now() > context.deadline();
+  };
+}
+
 // Holds the one Track stream a session may have.
 class StreamLease {
  public:
-  explicit StreamLease(Session& s) : session_(s), held_(s.begin_stream()) {}
+  StreamLease(Session& s, grpc::ServerContext& context)
+      : session_(s), held_(s.begin_stream([&context] { context.TryCancel(); })) {}
   ~StreamLease() {
     if (held_) session_.end_stream();
   }
@@ -82,53 +99,80 @@ class StepInFlight {
 
 namespace {
 
-StepRequest to_step(long window, int iteration, const v1::CurveSet& curves) {
-  return StepRequest{window, iteration, to_curves(curves)};
+StepRequest to_step(long window, int iteration, bool converged, const v1::CurveSet& curves) {
+  return StepRequest{window, iteration, converged, to_curves(curves)};
 }
 
 void log_step(const Session& s, const StepOutcome& o, long window, int iteration) {
-  spdlog::debug("session {} window {} iteration {}: {} in {:.3f} s ({} sweeps)", s.id(), window,
-                iteration, to_string(o.report.status), o.report.seconds, o.report.iterations);
+  spdlog::debug("session {} window {} iteration {}: {}{} in {:.3f} s ({} sweeps)", s.id(), window,
+                iteration, to_string(o.report.status), o.committed ? ", committed" : "",
+                o.report.seconds, o.report.iterations);
 }
 
 }  // namespace
 
-std::shared_ptr<Session> Service::session_of(const std::string& caller, const std::string& id) {
+std::shared_ptr<Session> Service::session_of(const Caller& caller, const std::string& id) {
   auto session = store_.get(id);
   // Another token's session looks exactly like one that does not exist.
-  if (auth_.tokens_on() && !owners_.owns(id, caller)) {
+  if (auth_.tokens_on() && session->owner() != caller.owner) {
     throw SessionNotFound("no session '" + id + "'");
   }
   return session;
+}
+
+void Service::open_session(io::ReadResult read, const AlignOptions& options, const Caller& caller,
+                           v1::CreateSessionResponse* response) {
+  store_.check_room(read.mesh.num_nodes(), read.mesh.num_triangles());
+  fill_summary(read, response->mutable_summary());
+  auto session = store_.create(std::move(read.mesh), options, caller.owner);
+  response->set_session_id(session->id());
+  response->set_memory_estimate_bytes(session->memory_estimate());
+  spdlog::info("session {} created{}: {} nodes, {} triangles, about {} MiB ({} sessions)",
+               session->id(), caller.name.empty() ? "" : " by " + caller.name,
+               response->summary().nodes(), response->summary().triangles(),
+               session->memory_estimate() >> 20, store_.size());
 }
 
 grpc::Status Service::CreateSession(grpc::ServerContext* context,
                                     const v1::CreateSessionRequest* request,
                                     v1::CreateSessionResponse* response) {
   return guarded("CreateSession", [&] {
-    const std::string caller = auth_.caller(*context);
+    const Caller caller = auth_.caller(*context);
     StepInFlight in_flight(*this);
     const AlignOptions options = to_options(request->options());
     io::ReadResult read;
     switch (request->source_case()) {
       case v1::CreateSessionRequest::kMesh:
-        store_.check_room(request->mesh().node_xyz_size() / 3);
+        store_.check_room(request->mesh().node_xyz_size() / 3,
+                          request->mesh().triangles_size() / 3);
         read = to_mesh(request->mesh());
         break;
       case v1::CreateSessionRequest::kFile:
-        store_.check_room(0);
+        store_.check_room(0, 0);
         read = to_mesh(request->file());
         break;
       default:
         throw InputError("CreateSession needs a mesh or a mesh file");
     }
-    fill_summary(read, response->mutable_summary());
-    auto session = store_.create(std::move(read.mesh), options);
-    response->set_session_id(session->id());
-    if (auth_.tokens_on()) owners_.claim(session, caller);
-    spdlog::info("session {} created{}: {} nodes, {} triangles ({} sessions)", session->id(),
-                 caller.empty() ? "" : " by " + caller, response->summary().nodes(),
-                 response->summary().triangles(), store_.size());
+    open_session(std::move(read), options, caller, response);
+    return grpc::Status::OK;
+  });
+}
+
+grpc::Status Service::CreateSessionStream(grpc::ServerContext* context,
+                                          grpc::ServerReader<v1::CreateSessionRequest>* reader,
+                                          v1::CreateSessionResponse* response) {
+  return guarded("CreateSessionStream", [&] {
+    const Caller caller = auth_.caller(*context);
+    StepInFlight in_flight(*this);
+    MeshUpload upload;
+    v1::CreateSessionRequest part;
+    while (reader->Read(&part)) {
+      upload.add(part);
+      store_.check_room(upload.nodes(), upload.triangles());  // refused as soon as it is too big
+    }
+    if (context->IsCancelled()) throw Cancelled("upload cancelled");
+    open_session(upload.finish(), upload.options(), caller, response);
     return grpc::Status::OK;
   });
 }
@@ -136,11 +180,12 @@ grpc::Status Service::CreateSession(grpc::ServerContext* context,
 grpc::Status Service::Align(grpc::ServerContext* context, const v1::AlignRequest* request,
                             v1::StepResult* response) {
   return guarded("Align", [&] {
-    const std::string caller = auth_.caller(*context);
+    const Caller caller = auth_.caller(*context);
     StepInFlight in_flight(*this);
     auto session = session_of(caller, request->session_id());
-    const StepOutcome outcome =
-        session->step(to_step(request->window(), request->iteration(), request->curves()));
+    const StepOutcome outcome = session->step(
+        to_step(request->window(), request->iteration(), request->converged(), request->curves()),
+        stop_check(*context));
     log_step(*session, outcome, request->window(), request->iteration());
     response->set_window(request->window());
     response->set_iteration(request->iteration());
@@ -154,17 +199,18 @@ grpc::Status Service::Align(grpc::ServerContext* context, const v1::AlignRequest
 grpc::Status Service::Track(grpc::ServerContext* context,
                             grpc::ServerReaderWriter<v1::StepResult, v1::Frame>* stream) {
   return guarded("Track", [&] {
-    const std::string caller = auth_.caller(*context);
+    const Caller caller = auth_.caller(*context);
     v1::Frame frame;
     if (!stream->Read(&frame)) return grpc::Status::OK;  // an empty stream
     if (frame.session_id().empty()) throw InputError("the first frame must name a session");
     auto session = session_of(caller, frame.session_id());
-    StreamLease lease(*session);
+    StreamLease lease(*session, *context);
     if (!lease.held()) {
       return grpc::Status(grpc::StatusCode::FAILED_PRECONDITION,
                           "session " + session->id() + " already has a Track stream");
     }
     spdlog::debug("session {}: Track stream from {}", session->id(), context->peer());
+    const StopCheck stop = stop_check(*context);
     do {
       if (session->closed()) {
         return grpc::Status(grpc::StatusCode::NOT_FOUND,
@@ -176,34 +222,45 @@ grpc::Status Service::Track(grpc::ServerContext* context,
       } catch (const ShuttingDown&) {
         break;
       }
-      if (!stream->Write(track_step(*session, frame))) break;  // the client is gone
+      session->stream_activity(true);
+      const v1::StepResult result = track_step(*session, frame, stop);
+      if (!stream->Write(result)) break;  // the client is gone
+      session->stream_activity(false);
     } while (stream->Read(&frame));
     if (draining_) throw ShuttingDown{};
+    if (context->IsCancelled()) throw Cancelled("Track stream cancelled");
     return grpc::Status::OK;
   });
 }
 
-v1::StepResult Service::track_step(Session& session, const v1::Frame& frame) {
+v1::StepResult Service::track_step(Session& session, const v1::Frame& frame,
+                                   const StopCheck& stop) {
   v1::StepResult result;
   result.set_window(frame.window());
   result.set_iteration(frame.iteration());
   result.set_time(frame.time());
   result.set_base(v1::StepResult::COMMITTED);
   const auto reject = [&](const std::string& why) {
+    const WindowState marks = session.marks();
     result.set_status(v1::StepResult::REJECTED);
     result.set_message(why);
-    result.set_session_window(session.window().value_or(-1));
+    result.set_session_window(marks.window.value_or(-1));
+    result.set_base_window(marks.committed_window);
+    result.set_base_commit(marks.commit);
+    result.set_commit(marks.commit);
   };
   if (!frame.session_id().empty() && frame.session_id() != session.id()) {
     reject("frame names session " + frame.session_id() + ", this stream is for " + session.id());
     return result;
   }
   try {
-    const StepOutcome outcome =
-        session.step(to_step(frame.window(), frame.iteration(), frame.curves()));
+    const StepOutcome outcome = session.step(
+        to_step(frame.window(), frame.iteration(), frame.converged(), frame.curves()), stop);
     log_step(session, outcome, frame.window(), frame.iteration());
     fill_step_result(outcome, session.reference_positions(),
                      {frame.include_positions(), frame.include_total()}, &result);
+  } catch (const Cancelled&) {
+    throw;  // the stream is over
   } catch (const InputError& e) {
     reject(e.what());
   } catch (const std::exception& e) {
@@ -226,7 +283,23 @@ bool Service::drain(std::chrono::milliseconds grace) {
 grpc::Status Service::GetMesh(grpc::ServerContext* context, const v1::GetMeshRequest* request,
                               v1::GetMeshResponse* response) {
   return guarded("GetMesh", [&] {
-    fill_mesh(session_of(auth_.caller(*context), request->session_id())->snapshot(), response);
+    const ArraySelection arrays = to_selection(*request);
+    fill_mesh(session_of(auth_.caller(*context), request->session_id())->snapshot(arrays),
+              response);
+    return grpc::Status::OK;
+  });
+}
+
+grpc::Status Service::GetMeshStream(grpc::ServerContext* context, const v1::GetMeshRequest* request,
+                                    grpc::ServerWriter<v1::GetMeshResponse>* writer) {
+  return guarded("GetMeshStream", [&] {
+    const ArraySelection arrays = to_selection(*request);
+    const MeshSnapshot snapshot =
+        session_of(auth_.caller(*context), request->session_id())->snapshot(arrays);
+    bool sent = true;
+    send_mesh_parts(snapshot, kMeshPartBytes,
+                    [&](const v1::GetMeshResponse& part) { return sent = writer->Write(part); });
+    if (!sent) throw Cancelled("GetMeshStream: the client went away");
     return grpc::Status::OK;
   });
 }
@@ -246,7 +319,6 @@ grpc::Status Service::CloseSession(grpc::ServerContext* context,
   return guarded("CloseSession", [&] {
     session_of(auth_.caller(*context), request->session_id());
     store_.close(request->session_id());
-    owners_.release(request->session_id());
     spdlog::info("session {} closed ({} sessions)", request->session_id(), store_.size());
     return grpc::Status::OK;
   });

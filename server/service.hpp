@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 
+#include "ralign/io/mesh_io.hpp"
 #include "ralign/v1/ralign.grpc.pb.h"
 #include "security.hpp"
 #include "session_store.hpp"
@@ -23,12 +24,17 @@ class Service final : public v1::AlignmentService::Service {
 
   grpc::Status CreateSession(grpc::ServerContext* context, const v1::CreateSessionRequest* request,
                              v1::CreateSessionResponse* response) override;
+  grpc::Status CreateSessionStream(grpc::ServerContext* context,
+                                   grpc::ServerReader<v1::CreateSessionRequest>* reader,
+                                   v1::CreateSessionResponse* response) override;
   grpc::Status Align(grpc::ServerContext* context, const v1::AlignRequest* request,
                      v1::StepResult* response) override;
   grpc::Status Track(grpc::ServerContext* context,
                      grpc::ServerReaderWriter<v1::StepResult, v1::Frame>* stream) override;
   grpc::Status GetMesh(grpc::ServerContext* context, const v1::GetMeshRequest* request,
                        v1::GetMeshResponse* response) override;
+  grpc::Status GetMeshStream(grpc::ServerContext* context, const v1::GetMeshRequest* request,
+                             grpc::ServerWriter<v1::GetMeshResponse>* writer) override;
   grpc::Status ResetSession(grpc::ServerContext* context, const v1::ResetSessionRequest* request,
                             v1::ResetSessionResponse* response) override;
   grpc::Status CloseSession(grpc::ServerContext* context, const v1::CloseSessionRequest* request,
@@ -42,14 +48,17 @@ class Service final : public v1::AlignmentService::Service {
 
  private:
   friend class StepInFlight;
-  // One frame of a Track stream; never throws: a bad frame is a REJECTED result.
-  v1::StepResult track_step(Session& session, const v1::Frame& frame);
+  // One frame of a Track stream: a bad frame is a REJECTED result; throws
+  // Cancelled only, when the stream is cancelled during the step.
+  v1::StepResult track_step(Session& session, const v1::Frame& frame, const StopCheck& stop);
   // The session `id` if `caller` may use it; SessionNotFound otherwise.
-  std::shared_ptr<Session> session_of(const std::string& caller, const std::string& id);
+  std::shared_ptr<Session> session_of(const Caller& caller, const std::string& id);
+  // Opens a session on a mesh read from a request, fills the response.
+  void open_session(io::ReadResult read, const AlignOptions& options, const Caller& caller,
+                    v1::CreateSessionResponse* response);
 
   SessionStore& store_;
   const Authenticator auth_;
-  SessionOwners owners_;  // with tokens on
   std::atomic<bool> draining_{false};
   std::atomic<int> steps_in_flight_{0};
 };

@@ -7,7 +7,23 @@
 #include <random>
 #include <vector>
 
+#include "memory_estimate.hpp"
+#include "ralign/allocator.hpp"
+
 namespace ralign::server {
+
+namespace {
+
+// Sessions estimated at this or more give their memory back when destroyed.
+constexpr long kTrimAfter = 32L << 20;
+
+std::string mib(long bytes) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.1f MiB", bytes / 1048576.0);
+  return s;
+}
+
+}  // namespace
 
 std::string random_session_id() {
   std::random_device rd;
@@ -20,33 +36,105 @@ std::string random_session_id() {
   return id;
 }
 
-SessionStore::SessionStore(Limits limits) : limits_(limits) {}
+SessionStore::SessionStore(Limits limits, SessionDb* db) : limits_(limits), db_(db) {}
 
 SessionStore::~SessionStore() { stop_reaper(); }
 
-void SessionStore::check_room(long num_nodes) const {
+void SessionStore::check_room(long num_nodes, long num_triangles) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  check_room_locked(num_nodes, estimate_session_bytes(num_nodes, num_triangles));
+}
+
+void SessionStore::check_room_locked(long num_nodes, long bytes) const {
   if (limits_.max_nodes > 0 && num_nodes > limits_.max_nodes) {
     throw LimitError("mesh has " + std::to_string(num_nodes) + " nodes, more than --max-nodes " +
                      std::to_string(limits_.max_nodes));
   }
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (limits_.max_sessions > 0 && static_cast<int>(sessions_.size()) >= limits_.max_sessions) {
-    throw LimitError("the server holds " + std::to_string(sessions_.size()) +
+  const int held = static_cast<int>(sessions_.size()) + sessions_reserved_;
+  if (limits_.max_sessions > 0 && held >= limits_.max_sessions) {
+    throw LimitError("the server holds " + std::to_string(held) +
                      " sessions, the --max-sessions limit");
+  }
+  const long used = server_base_bytes() + bytes_in_use_ + bytes_reserved_;
+  if (limits_.max_memory_bytes > 0 && used + bytes > limits_.max_memory_bytes) {
+    throw LimitError("a session on " + std::to_string(num_nodes) + " nodes needs about " +
+                     mib(bytes) + "; the server uses about " + mib(used) + " (" +
+                     std::to_string(sessions_.size()) + " sessions and " +
+                     mib(server_base_bytes()) + " of its own) of its --max-memory-mb " +
+                     std::to_string(limits_.max_memory_bytes >> 20) + " MiB");
   }
 }
 
-std::shared_ptr<Session> SessionStore::create(Mesh reference, AlignOptions options) {
-  check_room(reference.num_nodes());
-  // The Aligner builds its topology outside the store's lock.
-  auto session = std::make_shared<Session>(random_session_id(), std::move(reference), options);
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (limits_.max_sessions > 0 && static_cast<int>(sessions_.size()) >= limits_.max_sessions) {
-    throw LimitError("the server holds " + std::to_string(sessions_.size()) +
-                     " sessions, the --max-sessions limit");
+std::shared_ptr<Session> SessionStore::own(std::unique_ptr<Session> session) const {
+  const bool large = session->memory_estimate() >= kTrimAfter;
+  return std::shared_ptr<Session>(session.release(), [large](Session* s) {
+    delete s;
+    if (large) release_free_memory();
+  });
+}
+
+std::shared_ptr<Session> SessionStore::create(Mesh reference, AlignOptions options,
+                                              std::string owner) {
+  const long nodes = reference.num_nodes();
+  const long bytes = estimate_session_bytes(nodes, reference.num_triangles());
+  {  // Room is reserved while the Aligner is built outside the lock.
+    std::lock_guard<std::mutex> lock(mutex_);
+    check_room_locked(nodes, bytes);
+    bytes_reserved_ += bytes;
+    ++sessions_reserved_;
   }
+  const auto unreserve = [&] {
+    std::lock_guard<std::mutex> lock(mutex_);
+    bytes_reserved_ -= bytes;
+    --sessions_reserved_;
+  };
+  std::shared_ptr<Session> session;
+  try {
+    session = own(std::make_unique<Session>(random_session_id(), std::move(owner),
+                                            std::move(reference), options, db_, bytes));
+    if (db_) db_->insert(session->id(), session->owner(), session->reference(), options, {});
+  } catch (...) {
+    unreserve();
+    throw;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  bytes_reserved_ -= bytes;
+  --sessions_reserved_;
+  bytes_in_use_ += bytes;
   sessions_.emplace(session->id(), session);
   return session;
+}
+
+int SessionStore::restore() {
+  if (!db_) return 0;
+  int restored = 0;
+  db_->for_each(
+      [&](StoredSession&& s) {
+        const long bytes =
+            estimate_session_bytes(s.reference.num_nodes(), s.reference.num_triangles());
+        const std::string id = s.id;
+        try {
+          auto session = own(std::make_unique<Session>(
+              std::move(s.id), std::move(s.owner), std::move(s.reference), s.options, db_, bytes,
+              RestoredState{s.marks, std::move(s.committed)}));
+          std::lock_guard<std::mutex> lock(mutex_);
+          bytes_in_use_ += bytes;
+          sessions_.emplace(id, std::move(session));
+          ++restored;
+        } catch (const std::exception& e) {
+          spdlog::error("session {} in {} cannot be restored, left stored: {}", id, db_->path(),
+                        e.what());
+        }
+      },
+      [&](const std::string& id, const std::string& why) {
+        spdlog::error("session {} in {} cannot be read, left stored: {}", id, db_->path(), why);
+      });
+  if (limits_.max_memory_bytes > 0 &&
+      server_base_bytes() + bytes_in_use_ > limits_.max_memory_bytes) {
+    spdlog::warn("the restored sessions need about {}, more than --max-memory-mb {}",
+                 mib(server_base_bytes() + bytes_in_use_), limits_.max_memory_bytes >> 20);
+  }
+  return restored;
 }
 
 std::shared_ptr<Session> SessionStore::get(const std::string& id) const {
@@ -58,11 +146,24 @@ std::shared_ptr<Session> SessionStore::get(const std::string& id) const {
 }
 
 void SessionStore::close(const std::string& id) {
+  get(id);                        // SessionNotFound
+  if (db_) db_->remove(id);       // first: a session that cannot be deleted stays open
+  std::shared_ptr<Session> gone;  // destroyed (and its memory released) outside the lock
   std::lock_guard<std::mutex> lock(mutex_);
   auto it = sessions_.find(id);
   if (it == sessions_.end()) throw SessionNotFound("no session '" + id + "'");
-  it->second->mark_closed();
+  gone = std::move(it->second);
+  gone->mark_closed();
+  bytes_in_use_ -= gone->memory_estimate();
   sessions_.erase(it);
+}
+
+void SessionStore::forget(const std::string& id) {
+  try {
+    if (db_) db_->remove(id);
+  } catch (const std::exception& e) {
+    spdlog::error("session {}: {}", id, e.what());
+  }
 }
 
 std::size_t SessionStore::size() const {
@@ -70,39 +171,72 @@ std::size_t SessionStore::size() const {
   return sessions_.size();
 }
 
+long SessionStore::memory_in_use() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return bytes_in_use_;
+}
+
 int SessionStore::reap_idle() {
   if (limits_.idle_timeout.count() <= 0) return 0;
   const auto cutoff = std::chrono::steady_clock::now() - limits_.idle_timeout;
-  std::vector<std::string> reaped;
+  std::vector<std::shared_ptr<Session>> reaped;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     for (auto it = sessions_.begin(); it != sessions_.end();) {
       const Session& s = *it->second;
       if (!s.streaming() && s.last_used() < cutoff) {
         it->second->mark_closed();
-        reaped.push_back(it->first);
+        bytes_in_use_ -= s.memory_estimate();
+        reaped.push_back(std::move(it->second));
         it = sessions_.erase(it);
       } else {
         ++it;
       }
     }
   }
-  for (const auto& id : reaped) {
-    spdlog::info("session {} closed after {} s idle", id, limits_.idle_timeout.count());
+  for (const auto& s : reaped) {
+    forget(s->id());
+    spdlog::info("session {} closed after {} s idle", s->id(), limits_.idle_timeout.count());
   }
   return static_cast<int>(reaped.size());
 }
 
+int SessionStore::end_silent_streams() {
+  if (limits_.stream_timeout.count() <= 0) return 0;
+  const auto cutoff = std::chrono::steady_clock::now() - limits_.stream_timeout;
+  std::vector<std::shared_ptr<Session>> streaming;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& [id, s] : sessions_)
+      if (s->streaming()) streaming.push_back(s);
+  }
+  int ended = 0;
+  for (const auto& s : streaming) {
+    if (!s->cancel_silent_stream(cutoff)) continue;
+    ++ended;
+    spdlog::info("session {}: Track stream ended, no frame for {} s", s->id(),
+                 limits_.stream_timeout.count());
+  }
+  return ended;
+}
+
 void SessionStore::start_reaper() {
-  if (limits_.idle_timeout.count() <= 0 || reaper_.joinable()) return;
+  const auto shortest = [&] {
+    std::chrono::seconds t = limits_.idle_timeout;
+    if (t.count() <= 0 || (limits_.stream_timeout.count() > 0 && limits_.stream_timeout < t))
+      t = limits_.stream_timeout;
+    return t;
+  }();
+  if (shortest.count() <= 0 || reaper_.joinable()) return;
   // Look a few times a timeout, at least once a second.
   const auto period = std::clamp<std::chrono::milliseconds>(
-      std::chrono::duration_cast<std::chrono::milliseconds>(limits_.idle_timeout) / 4,
+      std::chrono::duration_cast<std::chrono::milliseconds>(shortest) / 4,
       std::chrono::milliseconds(50), std::chrono::milliseconds(1000));
   reaper_ = std::thread([this, period] {
     std::unique_lock<std::mutex> lock(reaper_mutex_);
     while (!reaper_wake_.wait_for(lock, period, [this] { return reaper_stop_; })) {
       lock.unlock();
+      end_silent_streams();
       reap_idle();
       lock.lock();
     }

@@ -1,5 +1,6 @@
-// The server's sessions by id, their limits, and the reaper that closes
-// sessions left idle.
+// The server's sessions by id, their limits (count, nodes, memory), the
+// session database behind them, and the reaper that closes sessions left
+// idle and ends Track streams left silent.
 #pragma once
 
 #include <chrono>
@@ -12,6 +13,7 @@
 #include <unordered_map>
 
 #include "session.hpp"
+#include "session_db.hpp"
 
 namespace ralign::server {
 
@@ -26,9 +28,11 @@ struct SessionNotFound : std::runtime_error {
 };
 
 struct Limits {
-  int max_sessions = 64;                    // 0 = unlimited
-  long max_nodes = 5'000'000;               // per mesh; 0 = unlimited
-  std::chrono::seconds idle_timeout{3600};  // 0 = never
+  int max_sessions = 64;                      // 0 = unlimited
+  long max_nodes = 5'000'000;                 // per mesh; 0 = unlimited
+  long max_memory_bytes = 0;                  // all sessions and the server; 0 = unlimited
+  std::chrono::seconds idle_timeout{3600};    // 0 = never
+  std::chrono::seconds stream_timeout{3600};  // a Track stream without a frame; 0 = never
 };
 
 // 128 bits from std::random_device as 32 hex digits.
@@ -36,31 +40,53 @@ std::string random_session_id();
 
 class SessionStore {
  public:
-  explicit SessionStore(Limits limits);
+  // `db` may be null: sessions live in memory only.
+  SessionStore(Limits limits, SessionDb* db = nullptr);
   ~SessionStore();  // stops the reaper
   SessionStore(const SessionStore&) = delete;
   SessionStore& operator=(const SessionStore&) = delete;
 
   const Limits& limits() const { return limits_; }
-  // Throws LimitError before building anything when a limit is reached.
-  void check_room(long num_nodes) const;
-  // Builds the session's Aligner (MeshError for a mesh the core refuses).
-  std::shared_ptr<Session> create(Mesh reference, AlignOptions options);
+  // Throws LimitError, giving the numbers, when a session on a mesh of this
+  // size would pass a limit. Cheap: callers check before building anything,
+  // and again as an upload grows.
+  void check_room(long num_nodes, long num_triangles) const;
+  // Builds the session's Aligner (MeshError for a mesh the core refuses),
+  // stores it in the database, then makes it visible.
+  std::shared_ptr<Session> create(Mesh reference, AlignOptions options, std::string owner = {});
+  // Every session of the database, before the server listens. Returns how
+  // many were restored; those that cannot be are logged and left stored.
+  int restore();
   // Throws SessionNotFound.
   std::shared_ptr<Session> get(const std::string& id) const;
   // Throws SessionNotFound.
   void close(const std::string& id);
   std::size_t size() const;
+  // The estimated bytes of the sessions held (memory_estimate.hpp).
+  long memory_in_use() const;
 
-  // Closes sessions unused for limits().idle_timeout (no-op when 0).
+  // Closes sessions unused for limits().idle_timeout and ends streams silent
+  // for limits().stream_timeout (no-op when both are 0).
   void start_reaper();
   void stop_reaper();
   int reap_idle();
+  int end_silent_streams();
 
  private:
+  // The session's shared pointer: its memory goes back to the system when a
+  // large one is destroyed.
+  std::shared_ptr<Session> own(std::unique_ptr<Session> session) const;
+  // Under mutex_: LimitError when one more session of `bytes` does not fit.
+  void check_room_locked(long num_nodes, long bytes) const;
+  void forget(const std::string& id);  // from the database, quietly
+
   const Limits limits_;
+  SessionDb* const db_;
   mutable std::mutex mutex_;
   std::unordered_map<std::string, std::shared_ptr<Session>> sessions_;
+  long bytes_in_use_ = 0;    // estimates of sessions_
+  long bytes_reserved_ = 0;  // sessions being built
+  int sessions_reserved_ = 0;
 
   std::mutex reaper_mutex_;
   std::condition_variable reaper_wake_;

@@ -38,6 +38,8 @@ ralign_test_binary(ralign_core_tests core ralign::core)
 ralign_test_binary(ralign_io_tests io ralign::io ralign::core)
 ralign_test_binary(ralign_e2e_tests e2e ralign::io ralign::core nlohmann_json::nlohmann_json)
 if(RALIGN_BUILD_SERVICE)
+  # The server's parts alone: the state encoding, the session database.
+  ralign_test_binary(ralign_server_tests server ralign_server_parts)
   add_subdirectory(service)
 endif()
 

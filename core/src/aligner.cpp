@@ -180,7 +180,8 @@ void Aligner::check_lift(const std::vector<Curve>& curves, const ReferenceSurfac
   }
 }
 
-Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start) const {
+Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start,
+                         const StopCheck& stop) const {
   std::vector<Curve> curves = build_curves(specs);
   const CurvePlane plane = common_plane(specs);
   std::unique_ptr<ReferenceSurface> surface;
@@ -191,7 +192,7 @@ Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start) const
     check_inside(curves);
   }
   const bool warm = start == Start::Warm && state_.aligned;
-  Alignment a = solve_from(warm ? state_ : reference_state_, curves, warm, surface.get());
+  Alignment a = solve_from(warm ? state_ : reference_state_, curves, warm, surface.get(), stop);
   if (!warm) return a;
   const bool failed = a.report.status != AlignStatus::Aligned;
   // A warm step that aligns but loses much of the quality it started with
@@ -201,7 +202,8 @@ Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start) const
       !failed && a.report.quality_after.min < kQualityGuard * a.report.quality_before.min;
   if (failed || dipped) {
     const double warm_seconds = a.report.seconds;
-    Alignment cold = solve_from(reference_state_, std::move(curves), false, surface.get());
+    poll_stop(&stop, "before a cold fall-back");
+    Alignment cold = solve_from(reference_state_, std::move(curves), false, surface.get(), stop);
     if (dipped && !(cold.report.status == AlignStatus::Aligned &&
                     cold.report.quality_after.min > a.report.quality_after.min)) {
       a.report.seconds += cold.report.seconds;
@@ -218,10 +220,11 @@ Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start) const
 }
 
 Alignment Aligner::solve_from(const AlignmentState& start, std::vector<Curve> curves, bool warm,
-                              const ReferenceSurface* surface) const {
+                              const ReferenceSurface* surface, const StopCheck& stop) const {
   const auto t0 = std::chrono::steady_clock::now();
   Workspace ws;
   init_workspace(ws, reference_, topology_, node_size_, options_, start, std::move(curves));
+  ws.stop = &stop;
   if (surface) {
     ws.surface = true;
     ws.options.tolerance = options_.surface_tolerance;
@@ -272,14 +275,14 @@ Alignment Aligner::solve_from(const AlignmentState& start, std::vector<Curve> cu
   return out;
 }
 
-AlignReport Aligner::align(const std::vector<CurveSpec>& curves) {
-  Alignment a = solve(curves, Start::Cold);
+AlignReport Aligner::align(const std::vector<CurveSpec>& curves, const StopCheck& stop) {
+  Alignment a = solve(curves, Start::Cold, stop);
   if (a.report.status == AlignStatus::Aligned) commit(std::move(a.state));
   return a.report;
 }
 
-AlignReport Aligner::advance(const std::vector<CurveSpec>& curves) {
-  Alignment a = solve(curves, Start::Warm);
+AlignReport Aligner::advance(const std::vector<CurveSpec>& curves, const StopCheck& stop) {
+  Alignment a = solve(curves, Start::Warm, stop);
   if (a.report.status == AlignStatus::Aligned) commit(std::move(a.state));
   return a.report;
 }

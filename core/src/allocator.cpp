@@ -15,4 +15,10 @@ void keep_step_buffers_on_heap() {
 #endif
 }
 
+void release_free_memory() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+}
+
 }  // namespace ralign

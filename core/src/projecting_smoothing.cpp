@@ -82,6 +82,7 @@ RunStats run_projecting_smoothing(Workspace& ws) {
   static const bool trace = std::getenv("RALIGN_TRACE") != nullptr;
   bool at_rest = false;  // covered, valid, nothing left to move
   for (int it = 1; it <= ws.options.max_iterations; ++it) {
+    poll_stop(ws.stop, "before a projecting/smoothing sweep");
     release_forced(ws);
     const SweepStats ss = sweep(ws);
     st.iterations = it;

@@ -115,8 +115,9 @@ def relative_difference(a, b):
     return max([0.0] + [abs(x - y) for x, y in zip(a, b)]) / scale
 
 
-def start_server(binary):
-    proc = subprocess.Popen([binary, "--listen", "127.0.0.1:0", "--log-level", "warn"],
+def start_server(binary, state_dir):
+    proc = subprocess.Popen([binary, "--listen", "127.0.0.1:0", "--log-level", "warn",
+                             "--state-dir", state_dir],
                             stdout=subprocess.PIPE, text=True)
     line = proc.stdout.readline()
     if not line.startswith("listening on "):
@@ -215,7 +216,9 @@ def main():
     failures = []
     with tempfile.TemporaryDirectory(prefix="ralign_py_") as tmp:
         pb, pb_grpc = generate_stubs(os.path.abspath(args.proto_dir), args.protoc, args.plugin, tmp)
-        server, address = start_server(args.start_server) if args.start_server else (None, args.server)
+        state_dir = os.path.join(tmp, "state")  # the server's sessions, gone with tmp
+        server, address = (start_server(args.start_server, state_dir) if args.start_server
+                           else (None, args.server))
         try:
             failures += track(pb, pb_grpc, address, args.mesh, docs)
         except grpc.RpcError as e:

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <type_traits>
 
 #include "ralign/aligner.hpp"
 #include "ralign/demo_cases.hpp"
@@ -91,6 +92,28 @@ TEST(Aligner, SolveIsPureAndIncompleteStepsDoNotCommit) {
   EXPECT_NE(r.status, AlignStatus::Aligned);
   EXPECT_FALSE(r.message.empty());
   EXPECT_EQ(al.state().positions, before.positions);
+}
+
+TEST(Aligner, AStopCheckCancelsBetweenSweepsAndNothingIsCommitted) {
+  static_assert(!std::is_base_of_v<InputError, Cancelled>, "a cancelled solve is not bad input");
+  Aligner al(triangulated_grid(30, 30, 0, 1, 0, 1));
+  expect_aligned(al, al.align({circle("c", Vec2(0.45, 0.5), 0.25, 24)}));
+  const AlignmentState before = al.state();
+  const std::vector<CurveSpec> moved = {circle("c", Vec2(0.55, 0.5), 0.25, 24)};
+
+  int polls = 0;
+  const StopCheck second_poll = [&] { return ++polls == 2; };
+  EXPECT_THROW(al.advance(moved, second_poll), Cancelled);
+  EXPECT_EQ(polls, 2);  // it stopped at the first poll that said so
+  EXPECT_EQ(al.state().positions, before.positions);
+  EXPECT_THROW(al.align(moved, [] { return true; }), Cancelled);
+  EXPECT_EQ(al.state().positions, before.positions);
+
+  // A check that never stops is polled before every sweep.
+  polls = 0;
+  const AlignReport r = al.advance(moved, [&] { return ++polls < 0; });
+  expect_aligned(al, r);
+  EXPECT_GE(polls, r.iterations);
 }
 
 TEST(Aligner, NacaPaperCase) {

@@ -6,8 +6,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <stdexcept>
 #include <thread>
@@ -47,8 +49,23 @@ int exit_code_of(int status) {
 
 }  // namespace
 
+TempDir::TempDir() {
+  std::string pattern = (std::filesystem::temp_directory_path() / "ralign-test-XXXXXX").string();
+  if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed for " + pattern);
+  path_ = pattern;
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);
+}
+
 ServerProcess::ServerProcess(std::vector<std::string> args, const std::string& listen) {
   std::vector<std::string> argv = {RALIGN_SERVER_BINARY, "--listen", listen, "--log-level", "warn"};
+  if (std::find(args.begin(), args.end(), "--state-dir") == args.end()) {
+    own_state_ = std::make_unique<TempDir>();
+    argv.insert(argv.end(), {"--state-dir", own_state_->path()});
+  }
   argv.insert(argv.end(), args.begin(), args.end());
   pid_ = spawn(argv, &stdout_fd_);
 

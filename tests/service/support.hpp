@@ -17,8 +17,24 @@
 
 namespace ralign::test {
 
+// A new, empty directory under the system's temporary directory, removed
+// with everything in it by the destructor.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
 // ralign-server started with `--listen 127.0.0.1:0 args...`; the constructor
-// returns once the server printed its port.
+// returns once the server printed its port. Unless args name a --state-dir,
+// the server gets a state directory of its own, removed with it, so that no
+// test sees another's sessions.
 class ServerProcess {
  public:
   explicit ServerProcess(std::vector<std::string> args = {},
@@ -40,6 +56,7 @@ class ServerProcess {
  private:
   int wait_for_exit(std::chrono::milliseconds timeout);
 
+  std::unique_ptr<TempDir> own_state_;
   pid_t pid_ = -1;
   int stdout_fd_ = -1;
   std::string address_;

@@ -4,7 +4,9 @@
 //
 // solve() is pure: it never changes the aligner. align() and advance() commit
 // the new state only when every curve is aligned, so a step that cannot be
-// aligned leaves the aligner as it was.
+// aligned leaves the aligner as it was. Each takes an optional StopCheck,
+// polled before every sweep and before a cold fall-back: when it returns
+// true the call throws Cancelled and nothing is committed.
 #pragma once
 
 #include <vector>
@@ -15,6 +17,7 @@
 #include "ralign/options.hpp"
 #include "ralign/point_location.hpp"
 #include "ralign/report.hpp"
+#include "ralign/stop_check.hpp"
 #include "ralign/surface.hpp"
 #include "ralign/topology.hpp"
 
@@ -36,11 +39,15 @@ class Aligner {
   // Cold: from the reference mesh. Warm: from the committed state, falling
   // back to cold when the warm start cannot reach a full alignment, or when
   // it ends below 0.85 of its starting minimum quality and cold does better.
-  // Throws CurveError for a malformed document or a curve leaving the mesh.
-  Alignment solve(const std::vector<CurveSpec>& curves, Start start) const;
+  // Throws CurveError for a malformed document or a curve leaving the mesh,
+  // Cancelled when `stop` says so.
+  Alignment solve(const std::vector<CurveSpec>& curves, Start start,
+                  const StopCheck& stop = {}) const;
 
-  AlignReport align(const std::vector<CurveSpec>& curves);    // solve(Cold) + commit if aligned
-  AlignReport advance(const std::vector<CurveSpec>& curves);  // solve(Warm) + commit if aligned
+  // solve(Cold) + commit if aligned.
+  AlignReport align(const std::vector<CurveSpec>& curves, const StopCheck& stop = {});
+  // solve(Warm) + commit if aligned.
+  AlignReport advance(const std::vector<CurveSpec>& curves, const StopCheck& stop = {});
 
   void commit(AlignmentState state);
   void reset();  // back to the reference mesh, no alignment
@@ -64,7 +71,7 @@ class Aligner {
   // True when the mesh is not in the plane z = 0 or the curves' plane is tilted.
   bool surface_mode(const CurvePlane& plane) const;
   Alignment solve_from(const AlignmentState& start, std::vector<Curve> curves, bool warm,
-                       const ReferenceSurface* surface) const;
+                       const ReferenceSurface* surface, const StopCheck& stop) const;
 
   Mesh reference_;
   Topology topology_;

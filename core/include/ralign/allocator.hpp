@@ -14,4 +14,12 @@ namespace ralign {
 // peak rather than following each step. No effect outside glibc.
 void keep_step_buffers_on_heap();
 
+// Gives the heap's free memory back to the system now (glibc's
+// malloc_trim, which ignores the trim threshold above): for a server once a
+// large session is gone, so that its memory does not stay resident until
+// the next step of another session happens to reuse it. It costs a walk
+// over the free blocks, and the next steps of the other sessions fault
+// their buffers in again, once. No effect outside glibc.
+void release_free_memory();
+
 }  // namespace ralign

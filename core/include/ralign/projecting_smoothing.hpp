@@ -18,6 +18,7 @@ struct RunStats {
   int inverted = 0;
 };
 
+// Throws Cancelled when ws.stop says so before a sweep.
 RunStats run_projecting_smoothing(Workspace& ws);
 
 }  // namespace ralign

@@ -10,6 +10,7 @@
 #include "ralign/objective.hpp"
 #include "ralign/options.hpp"
 #include "ralign/segment_index.hpp"
+#include "ralign/stop_check.hpp"
 #include "ralign/surface.hpp"
 #include "ralign/topology.hpp"
 
@@ -43,6 +44,7 @@ struct Workspace {
   std::vector<int> touched_nodes;
   std::vector<int> start_curve_nodes;     // on a curve when the run started
   const AlignmentState* start = nullptr;  // the state the run started from
+  const StopCheck* stop = nullptr;        // polled before every sweep; may be null
 
   // Surface mode (a mesh off the plane z = 0): nodes live on the reference
   // surface at pos3; pos holds their coordinates in the curves' plane P.

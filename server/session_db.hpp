@@ -1,0 +1,91 @@
+// The sessions of ralign-server on disk: one SQLite database in WAL mode,
+// DIR/sessions.sqlite3, one row a session.
+//
+//   created    id, owner (a hash of the caller's token, never the token),
+//              the reference mesh and the options (state_codec.hpp)
+//   committed  the committed state C and the window marks, every time C
+//              changes (a window closes with a pending iteration, a
+//              converged iteration, a reset): one transaction, so a crash
+//              leaves the previous C or the new one, never a mix
+//   window     the window marks alone when W moves without a commit
+//   closed     the row is deleted
+//
+// The pending iteration P is never written: a crash loses at most P. Each
+// write is a committed transaction before the call returns; in WAL mode
+// with synchronous=NORMAL that survives the process being killed (kill -9,
+// the OOM killer), and with synchronous=FULL (`sync_every_commit`) also
+// the machine losing power.
+//
+// One server a directory: the constructor takes an exclusive lock on
+// DIR/lock (flock, released when the process ends, however it ends) and
+// refuses a directory another server holds. Thread-safe (one connection
+// behind a mutex).
+#pragma once
+
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "ralign/alignment_state.hpp"
+#include "ralign/mesh.hpp"
+#include "ralign/options.hpp"
+#include "window_state.hpp"
+
+struct sqlite3;
+
+namespace ralign::server {
+
+// The database cannot be opened, read or written; the message names the
+// file and SQLite's reason.
+struct StorageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// A session as read back.
+struct StoredSession {
+  std::string id;
+  std::string owner;
+  Mesh reference;
+  AlignOptions options;
+  WindowState marks;
+  std::optional<AlignmentState> committed;  // none: the reference state
+};
+
+class SessionDb {
+ public:
+  // Creates DIR (mode 0700) and the database when missing. Throws
+  // StorageError.
+  SessionDb(const std::string& dir, bool sync_every_commit = false);
+  ~SessionDb();
+  SessionDb(const SessionDb&) = delete;
+  SessionDb& operator=(const SessionDb&) = delete;
+
+  const std::string& path() const { return path_; }
+
+  void insert(const std::string& id, const std::string& owner, const Mesh& reference,
+              const AlignOptions& options, const WindowState& marks);
+  // C changed: `committed` (nullptr: the reference state) and the marks.
+  void save_commit(const std::string& id, const WindowState& marks,
+                   const AlignmentState* committed);
+  // The marks alone.
+  void save_window(const std::string& id, const WindowState& marks);
+  void remove(const std::string& id);
+
+  // Every stored session, oldest first, one at a time. A row that cannot
+  // be decoded is passed to `skipped` with the reason and left in place.
+  void for_each(const std::function<void(StoredSession&&)>& restore,
+                const std::function<void(const std::string& id, const std::string& why)>& skipped);
+  long count();
+
+ private:
+  void exec(const char* sql);
+
+  std::string dir_, path_;
+  int lock_fd_ = -1;
+  sqlite3* db_ = nullptr;
+  std::mutex mutex_;
+};
+
+}  // namespace ralign::server

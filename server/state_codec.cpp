@@ -1,0 +1,249 @@
+#include "state_codec.hpp"
+
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
+
+namespace ralign::server {
+
+namespace {
+
+// Version of the formats below; a record of another version is refused.
+constexpr std::uint32_t kFormatVersion = 1;
+
+// Types stored as their bytes in one block: numbers, and fixed arrays of
+// numbers without padding.
+template <class T>
+constexpr bool kBlock = std::is_arithmetic_v<T> || std::is_same_v<T, Vec2> ||
+                        std::is_same_v<T, Vec3> || std::is_same_v<T, Triangle>;
+static_assert(sizeof(Vec2) == 2 * sizeof(double) && sizeof(Vec3) == 3 * sizeof(double) &&
+                  sizeof(Triangle) == 3 * sizeof(int),
+              "Vec2, Vec3 and Triangle must be plain arrays of numbers");
+
+class Writer {
+ public:
+  explicit Writer(std::string_view tag) {
+    put(std::string(tag));
+    put(kFormatVersion);
+  }
+  std::string take() { return std::move(out_); }
+
+  template <class T>
+  std::enable_if_t<kBlock<T>> put(const T& v) {
+    bytes(&v, sizeof v);
+  }
+  void put(bool v) { put(static_cast<std::uint8_t>(v)); }
+  void put(NodeRole r) { put(static_cast<std::uint8_t>(r)); }
+  void put(const std::string& s) {
+    put(static_cast<std::uint64_t>(s.size()));
+    bytes(s.data(), s.size());
+  }
+  template <class T, std::size_t N>
+  std::enable_if_t<!kBlock<std::array<T, N>>> put(const std::array<T, N>& a) {
+    for (const T& v : a) put(v);
+  }
+  template <class T>
+  void put(const std::vector<T>& v) {
+    put(static_cast<std::uint64_t>(v.size()));
+    if constexpr (kBlock<T>) {
+      bytes(v.data(), v.size() * sizeof(T));
+    } else {
+      for (const T& e : v) put(e);
+    }
+  }
+  template <class A, class B>
+  void put(const std::pair<A, B>& p) {
+    put(p.first);
+    put(p.second);
+  }
+  void put(const CurvePlace& p) {
+    const auto& [curve, segment, t, point] = p;
+    put(curve), put(segment), put(t), put(point);
+  }
+  void put(const CubicSegment& s) {
+    const auto& [a, b, c, d] = s;
+    put(a), put(b), put(c), put(d);
+  }
+  void put(const Curve& c) {
+    const auto& [id, closed, points, segments, arc_start, corners, prescribed, pinned] = c;
+    put(id), put(closed), put(points), put(segments), put(arc_start), put(corners), put(prescribed),
+        put(pinned);
+  }
+  void put(const QualitySummary& q) {
+    const auto& [count, inverted, min, mean, max, histogram] = q;
+    put(count), put(inverted), put(min), put(mean), put(max), put(histogram);
+  }
+
+ private:
+  void bytes(const void* p, std::size_t n) { out_.append(static_cast<const char*>(p), n); }
+  std::string out_;
+};
+
+class Reader {
+ public:
+  Reader(std::string_view bytes, std::string_view tag) : in_(bytes), tag_(tag) {
+    std::string got;
+    std::uint32_t version = 0;
+    get(got);
+    if (got != tag) fail("not a " + std::string(tag) + " record");
+    get(version);
+    if (version != kFormatVersion) {
+      fail("format version " + std::to_string(version) + ", this server reads version " +
+           std::to_string(kFormatVersion));
+    }
+  }
+  void done() const {
+    if (at_ != in_.size()) fail(std::to_string(in_.size() - at_) + " bytes left over");
+  }
+
+  template <class T>
+  std::enable_if_t<kBlock<T>> get(T& v) {
+    bytes(&v, sizeof v);
+  }
+  void get(bool& v) {
+    std::uint8_t b = 0;
+    get(b);
+    if (b > 1) fail("a flag is " + std::to_string(b));
+    v = b;
+  }
+  void get(NodeRole& r) {
+    std::uint8_t b = 0;
+    get(b);
+    if (b > static_cast<std::uint8_t>(NodeRole::Forced)) fail("node role " + std::to_string(b));
+    r = static_cast<NodeRole>(b);
+  }
+  void get(std::string& s) {
+    s.resize(count(1));
+    bytes(s.data(), s.size());
+  }
+  template <class T, std::size_t N>
+  std::enable_if_t<!kBlock<std::array<T, N>>> get(std::array<T, N>& a) {
+    for (T& v : a) get(v);
+  }
+  template <class T>
+  void get(std::vector<T>& v) {
+    v.resize(count(kBlock<T> ? sizeof(T) : 1));
+    if constexpr (kBlock<T>) {
+      bytes(v.data(), v.size() * sizeof(T));
+    } else {
+      for (T& e : v) get(e);
+    }
+  }
+  template <class A, class B>
+  void get(std::pair<A, B>& p) {
+    get(p.first);
+    get(p.second);
+  }
+  void get(CurvePlace& p) {
+    auto& [curve, segment, t, point] = p;
+    get(curve), get(segment), get(t), get(point);
+  }
+  void get(CubicSegment& s) {
+    auto& [a, b, c, d] = s;
+    get(a), get(b), get(c), get(d);
+  }
+  void get(Curve& c) {
+    auto& [id, closed, points, segments, arc_start, corners, prescribed, pinned] = c;
+    get(id), get(closed), get(points), get(segments), get(arc_start), get(corners), get(prescribed),
+        get(pinned);
+  }
+  void get(QualitySummary& q) {
+    auto& [count, inverted, min, mean, max, histogram] = q;
+    get(count), get(inverted), get(min), get(mean), get(max), get(histogram);
+  }
+
+ private:
+  // An element count, checked against the bytes left (each element takes
+  // at least `min_size` bytes), so a damaged count cannot ask for a huge
+  // allocation.
+  std::size_t count(std::size_t min_size) {
+    std::uint64_t n = 0;
+    get(n);
+    if (n > (in_.size() - at_) / min_size) {
+      fail("a count of " + std::to_string(n) + " at byte " + std::to_string(at_) +
+           " runs past the end");
+    }
+    return static_cast<std::size_t>(n);
+  }
+  void bytes(void* p, std::size_t n) {
+    if (n > in_.size() - at_) fail("truncated at byte " + std::to_string(at_));
+    if (n) std::memcpy(p, in_.data() + at_, n);
+    at_ += n;
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw CodecError("stored " + std::string(tag_) + ": " + what);
+  }
+
+  std::string_view in_;
+  std::string_view tag_;
+  std::size_t at_ = 0;
+};
+
+constexpr std::string_view kStateTag = "ralign.AlignmentState";
+constexpr std::string_view kMeshTag = "ralign.Mesh";
+constexpr std::string_view kOptionsTag = "ralign.AlignOptions";
+
+}  // namespace
+
+std::string encode_state(const AlignmentState& s) {
+  Writer w(kStateTag);
+  const auto& [positions, role, place, extra_places, curves, aligned, quality, has_quality,
+               triangle_quality] = s;
+  w.put(positions), w.put(role), w.put(place), w.put(extra_places), w.put(curves), w.put(aligned),
+      w.put(quality), w.put(has_quality), w.put(triangle_quality);
+  return w.take();
+}
+
+AlignmentState decode_state(std::string_view bytes) {
+  Reader r(bytes, kStateTag);
+  AlignmentState s;
+  auto& [positions, role, place, extra_places, curves, aligned, quality, has_quality,
+         triangle_quality] = s;
+  r.get(positions), r.get(role), r.get(place), r.get(extra_places), r.get(curves), r.get(aligned),
+      r.get(quality), r.get(has_quality), r.get(triangle_quality);
+  r.done();
+  if (role.size() != positions.size() || place.size() != positions.size()) {
+    throw CodecError("stored " + std::string(kStateTag) + ": " + std::to_string(positions.size()) +
+                     " positions but " + std::to_string(role.size()) + " roles and " +
+                     std::to_string(place.size()) + " places");
+  }
+  return s;
+}
+
+std::string encode_mesh(const Mesh& m) {
+  Writer w(kMeshTag);
+  const auto& [nodes, triangles] = m;
+  w.put(nodes), w.put(triangles);
+  return w.take();
+}
+
+Mesh decode_mesh(std::string_view bytes) {
+  Reader r(bytes, kMeshTag);
+  Mesh m;
+  auto& [nodes, triangles] = m;
+  r.get(nodes), r.get(triangles);
+  r.done();
+  return m;
+}
+
+std::string encode_options(const AlignOptions& o) {
+  Writer w(kOptionsTag);
+  const auto& [n, epsilon, max_iterations, slide_boundary, feature_angle, surface_tolerance,
+               tolerance] = o;
+  w.put(n), w.put(epsilon), w.put(max_iterations), w.put(slide_boundary), w.put(feature_angle),
+      w.put(surface_tolerance), w.put(tolerance);
+  return w.take();
+}
+
+AlignOptions decode_options(std::string_view bytes) {
+  Reader r(bytes, kOptionsTag);
+  AlignOptions o;
+  auto& [n, epsilon, max_iterations, slide_boundary, feature_angle, surface_tolerance, tolerance] =
+      o;
+  r.get(n), r.get(epsilon), r.get(max_iterations), r.get(slide_boundary), r.get(feature_angle),
+      r.get(surface_tolerance), r.get(tolerance);
+  r.done();
+  return o;
+}
+
+}  // namespace ralign::server

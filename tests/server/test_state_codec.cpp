@@ -1,0 +1,149 @@
+// The byte encoding of stored sessions (server/state_codec.hpp): a round
+// trip gives back every field bit for bit, and damaged records are refused.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "ralign/aligner.hpp"
+#include "ralign/demo_cases.hpp"
+#include "state_codec.hpp"
+
+namespace ralign::server {
+namespace {
+
+template <class T>
+bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+bool same_place(const CurvePlace& a, const CurvePlace& b) {
+  return a.curve == b.curve && a.segment == b.segment && same_bits(a.t, b.t) && a.point == b.point;
+}
+
+bool same_quality(const QualitySummary& a, const QualitySummary& b) {
+  return a.count == b.count && a.inverted == b.inverted && same_bits(a.min, b.min) &&
+         same_bits(a.mean, b.mean) && same_bits(a.max, b.max) && a.histogram == b.histogram;
+}
+
+void expect_same_curve(const Curve& a, const Curve& b) {
+  EXPECT_EQ(a.id, b.id);
+  EXPECT_EQ(a.closed, b.closed);
+  EXPECT_TRUE(same_bytes(a.points, b.points));
+  ASSERT_EQ(a.segments.size(), b.segments.size());
+  for (std::size_t i = 0; i < a.segments.size(); ++i) {
+    const auto &s = a.segments[i], &t = b.segments[i];
+    for (const auto& [u, v] : {std::pair(&s.a, &t.a), {&s.b, &t.b}, {&s.c, &t.c}, {&s.d, &t.d}})
+      EXPECT_EQ(std::memcmp(u->data(), v->data(), sizeof(Vec2)), 0) << a.id << " segment " << i;
+  }
+  EXPECT_TRUE(same_bytes(a.arc_start, b.arc_start));
+  EXPECT_EQ(a.corners, b.corners);
+  EXPECT_EQ(a.prescribed, b.prescribed);
+  EXPECT_EQ(a.pinned, b.pinned);
+}
+
+void expect_same_state(const AlignmentState& a, const AlignmentState& b) {
+  EXPECT_TRUE(same_bytes(a.positions, b.positions));
+  EXPECT_EQ(a.role, b.role);
+  ASSERT_EQ(a.place.size(), b.place.size());
+  for (std::size_t v = 0; v < a.place.size(); ++v) EXPECT_TRUE(same_place(a.place[v], b.place[v]));
+  ASSERT_EQ(a.extra_places.size(), b.extra_places.size());
+  for (std::size_t i = 0; i < a.extra_places.size(); ++i) {
+    EXPECT_EQ(a.extra_places[i].first, b.extra_places[i].first);
+    EXPECT_TRUE(same_place(a.extra_places[i].second, b.extra_places[i].second));
+  }
+  ASSERT_EQ(a.curves.size(), b.curves.size());
+  for (std::size_t c = 0; c < a.curves.size(); ++c) expect_same_curve(a.curves[c], b.curves[c]);
+  EXPECT_EQ(a.aligned, b.aligned);
+  EXPECT_TRUE(same_quality(a.quality, b.quality));
+  EXPECT_EQ(a.has_quality, b.has_quality);
+  EXPECT_TRUE(same_bytes(a.triangle_quality, b.triangle_quality));
+}
+
+// A state from a real alignment (two curves, corners, prescribed points),
+// with values no alignment makes added where they cannot hurt: the codec
+// must carry any bits.
+AlignmentState aligned_state() {
+  Aligner al(naca0012_grid());
+  CurveSpec box;
+  box.id = "box";
+  box.closed = true;
+  box.points = {Vec2(1.1, -0.4), Vec2(1.4, -0.4), Vec2(1.4, -0.1), Vec2(1.1, -0.1)};
+  box.corners = {0, 1, 2, 3};
+  box.prescribed = {2};
+  const AlignReport r = al.align({naca0012_curve(12, true), box});
+  EXPECT_EQ(r.status, AlignStatus::Aligned) << r.message;
+  AlignmentState s = al.state();
+  s.extra_places.push_back({17, CurvePlace{1, 2, 0.25, 3}});
+  s.triangle_quality[0] = -0.0;
+  s.triangle_quality[1] = std::numeric_limits<double>::denorm_min();
+  s.triangle_quality[2] = std::nan("0x5a5a");  // a NaN with a payload
+  s.quality.max = std::numeric_limits<double>::infinity();
+  return s;
+}
+
+TEST(StateCodec, ARoundTripGivesBackEveryFieldBitForBit) {
+  const AlignmentState s = aligned_state();
+  ASSERT_FALSE(s.curves.empty());
+  ASSERT_GT(std::count(s.role.begin(), s.role.end(), NodeRole::Pinned), 0);
+  const std::string bytes = encode_state(s);
+  const AlignmentState back = decode_state(bytes);
+  expect_same_state(s, back);
+  EXPECT_EQ(encode_state(back), bytes);  // and the encoding itself is stable
+}
+
+TEST(StateCodec, TheReferenceStateToo) {
+  const Aligner al(triangulated_grid(6, 5, 0, 1, 0, 1));
+  expect_same_state(al.state(), decode_state(encode_state(al.state())));
+}
+
+TEST(StateCodec, MeshAndOptionsRoundTrip) {
+  const Mesh m = naca0012_grid();
+  const Mesh back = decode_mesh(encode_mesh(m));
+  EXPECT_TRUE(same_bytes(m.nodes, back.nodes));
+  EXPECT_EQ(m.triangles, back.triangles);
+
+  AlignOptions o;
+  o.n = 2;
+  o.epsilon = 0.1 + 0.2;  // not a short decimal
+  o.max_iterations = 7;
+  o.slide_boundary = true;
+  o.feature_angle = 33.3;
+  o.surface_tolerance = 1e-5;
+  o.tolerance = 0.07;
+  EXPECT_EQ(encode_options(decode_options(encode_options(o))), encode_options(o));
+  const AlignOptions b = decode_options(encode_options(o));
+  EXPECT_EQ(b.n, 2);
+  EXPECT_TRUE(same_bits(b.epsilon, o.epsilon));
+  EXPECT_EQ(b.max_iterations, 7);
+  EXPECT_TRUE(b.slide_boundary);
+  EXPECT_TRUE(same_bits(b.feature_angle, 33.3));
+  EXPECT_TRUE(same_bits(b.surface_tolerance, 1e-5));
+  EXPECT_TRUE(same_bits(b.tolerance, 0.07));
+}
+
+TEST(StateCodec, DamagedRecordsAreRefusedSayingWhat) {
+  const std::string good = encode_state(aligned_state());
+  const auto refused = [](const std::string& bytes, const std::string& says) {
+    try {
+      decode_state(bytes);
+      ADD_FAILURE() << "accepted a damaged record (" << says << ")";
+    } catch (const CodecError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  };
+  refused(good.substr(0, good.size() / 2), "AlignmentState");
+  refused(good + "x", "left over");
+  refused(encode_mesh(naca0012_grid()), "not a ralign.AlignmentState record");
+  std::string other_version = good;
+  other_version[8 + std::string("ralign.AlignmentState").size()] ^= 0x7f;
+  refused(other_version, "format version");
+  EXPECT_THROW(decode_mesh(""), CodecError);
+  EXPECT_THROW(decode_options(encode_mesh(naca0012_grid())), CodecError);
+}
+
+}  // namespace
+}  // namespace ralign::server
