@@ -22,7 +22,7 @@ constexpr std::size_t kMeshPartBytes = 1 << 20;
 
 // Runs a handler body and maps what it throws to a status.
 template <class Body>
-grpc::Status guarded(const char* rpc, Body&& body) {
+grpc::Status guarded(const char* rpc, const grpc::ServerContext& context, Body&& body) {
   try {
     return body();
   } catch (const ShuttingDown&) {
@@ -37,11 +37,15 @@ grpc::Status guarded(const char* rpc, Body&& body) {
   } catch (const InputError& e) {
     spdlog::debug("{}: {}", rpc, e.what());
     return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, e.what());
+  } catch (const BaseMismatch& e) {
+    spdlog::debug("{}: {}", rpc, e.what());
+    return grpc::Status(grpc::StatusCode::ABORTED, e.what());
   } catch (const Cancelled& e) {
     spdlog::debug("{}: {}", rpc, e.what());
-    return grpc::Status(grpc::StatusCode::CANCELLED, std::string(e.what()) +
-                                                         ": the call's deadline passed or it was "
-                                                         "cancelled; the session is unchanged");
+    const bool late = std::chrono::system_clock::now() > context.deadline();
+    return grpc::Status(late ? grpc::StatusCode::DEADLINE_EXCEEDED : grpc::StatusCode::CANCELLED,
+                        std::string(e.what()) + (late ? ": the call's deadline passed" : "") +
+                            "; the session is unchanged");
   } catch (const std::bad_alloc&) {
     spdlog::error("{}: out of memory", rpc);
     return grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED, "out of memory");
@@ -99,8 +103,12 @@ class StepInFlight {
 
 namespace {
 
-StepRequest to_step(long window, int iteration, bool converged, const v1::CurveSet& curves) {
-  return StepRequest{window, iteration, converged, to_curves(curves)};
+// AlignRequest and Frame carry the same step.
+template <class Message>
+StepRequest to_step(const Message& m) {
+  StepRequest r{m.window(), m.iteration(), m.converged(), to_curves(m.curves()), std::nullopt};
+  if (m.has_expect_base_commit()) r.expect_base_commit = m.expect_base_commit();
+  return r;
 }
 
 void log_step(const Session& s, const StepOutcome& o, long window, int iteration) {
@@ -136,7 +144,7 @@ void Service::open_session(io::ReadResult read, const AlignOptions& options, con
 grpc::Status Service::CreateSession(grpc::ServerContext* context,
                                     const v1::CreateSessionRequest* request,
                                     v1::CreateSessionResponse* response) {
-  return guarded("CreateSession", [&] {
+  return guarded("CreateSession", *context, [&] {
     const Caller caller = auth_.caller(*context);
     StepInFlight in_flight(*this);
     const AlignOptions options = to_options(request->options());
@@ -162,7 +170,7 @@ grpc::Status Service::CreateSession(grpc::ServerContext* context,
 grpc::Status Service::CreateSessionStream(grpc::ServerContext* context,
                                           grpc::ServerReader<v1::CreateSessionRequest>* reader,
                                           v1::CreateSessionResponse* response) {
-  return guarded("CreateSessionStream", [&] {
+  return guarded("CreateSessionStream", *context, [&] {
     const Caller caller = auth_.caller(*context);
     StepInFlight in_flight(*this);
     MeshUpload upload;
@@ -179,13 +187,11 @@ grpc::Status Service::CreateSessionStream(grpc::ServerContext* context,
 
 grpc::Status Service::Align(grpc::ServerContext* context, const v1::AlignRequest* request,
                             v1::StepResult* response) {
-  return guarded("Align", [&] {
+  return guarded("Align", *context, [&] {
     const Caller caller = auth_.caller(*context);
     StepInFlight in_flight(*this);
     auto session = session_of(caller, request->session_id());
-    const StepOutcome outcome = session->step(
-        to_step(request->window(), request->iteration(), request->converged(), request->curves()),
-        stop_check(*context));
+    const StepOutcome outcome = session->step(to_step(*request), stop_check(*context));
     log_step(*session, outcome, request->window(), request->iteration());
     response->set_window(request->window());
     response->set_iteration(request->iteration());
@@ -198,7 +204,7 @@ grpc::Status Service::Align(grpc::ServerContext* context, const v1::AlignRequest
 
 grpc::Status Service::Track(grpc::ServerContext* context,
                             grpc::ServerReaderWriter<v1::StepResult, v1::Frame>* stream) {
-  return guarded("Track", [&] {
+  return guarded("Track", *context, [&] {
     const Caller caller = auth_.caller(*context);
     v1::Frame frame;
     if (!stream->Read(&frame)) return grpc::Status::OK;  // an empty stream
@@ -254,14 +260,15 @@ v1::StepResult Service::track_step(Session& session, const v1::Frame& frame,
     return result;
   }
   try {
-    const StepOutcome outcome = session.step(
-        to_step(frame.window(), frame.iteration(), frame.converged(), frame.curves()), stop);
+    const StepOutcome outcome = session.step(to_step(frame), stop);
     log_step(session, outcome, frame.window(), frame.iteration());
     fill_step_result(outcome, session.reference_positions(),
                      {frame.include_positions(), frame.include_total()}, &result);
   } catch (const Cancelled&) {
     throw;  // the stream is over
   } catch (const InputError& e) {
+    reject(e.what());
+  } catch (const BaseMismatch& e) {
     reject(e.what());
   } catch (const std::exception& e) {
     spdlog::error("Track: session {}: internal error: {}", session.id(), e.what());
@@ -282,7 +289,7 @@ bool Service::drain(std::chrono::milliseconds grace) {
 
 grpc::Status Service::GetMesh(grpc::ServerContext* context, const v1::GetMeshRequest* request,
                               v1::GetMeshResponse* response) {
-  return guarded("GetMesh", [&] {
+  return guarded("GetMesh", *context, [&] {
     const ArraySelection arrays = to_selection(*request);
     fill_mesh(session_of(auth_.caller(*context), request->session_id())->snapshot(arrays),
               response);
@@ -292,7 +299,7 @@ grpc::Status Service::GetMesh(grpc::ServerContext* context, const v1::GetMeshReq
 
 grpc::Status Service::GetMeshStream(grpc::ServerContext* context, const v1::GetMeshRequest* request,
                                     grpc::ServerWriter<v1::GetMeshResponse>* writer) {
-  return guarded("GetMeshStream", [&] {
+  return guarded("GetMeshStream", *context, [&] {
     const ArraySelection arrays = to_selection(*request);
     const MeshSnapshot snapshot =
         session_of(auth_.caller(*context), request->session_id())->snapshot(arrays);
@@ -307,7 +314,7 @@ grpc::Status Service::GetMeshStream(grpc::ServerContext* context, const v1::GetM
 grpc::Status Service::ResetSession(grpc::ServerContext* context,
                                    const v1::ResetSessionRequest* request,
                                    v1::ResetSessionResponse*) {
-  return guarded("ResetSession", [&] {
+  return guarded("ResetSession", *context, [&] {
     session_of(auth_.caller(*context), request->session_id())->reset();
     return grpc::Status::OK;
   });
@@ -316,7 +323,7 @@ grpc::Status Service::ResetSession(grpc::ServerContext* context,
 grpc::Status Service::CloseSession(grpc::ServerContext* context,
                                    const v1::CloseSessionRequest* request,
                                    v1::CloseSessionResponse*) {
-  return guarded("CloseSession", [&] {
+  return guarded("CloseSession", *context, [&] {
     session_of(auth_.caller(*context), request->session_id());
     store_.close(request->session_id());
     spdlog::info("session {} closed ({} sessions)", request->session_id(), store_.size());

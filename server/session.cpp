@@ -60,6 +60,12 @@ StepOutcome Session::step(const StepRequest& request, const StopCheck& stop) {
   // A greater window closes the open one: its pending iteration becomes C.
   // Undone unless the step gets as far as being kept.
   const bool opens = !marks_.window || request.window > *marks_.window;
+  const long base_commit = marks_.commit + (opens && pending_ ? 1 : 0);
+  if (request.expect_base_commit && *request.expect_base_commit != base_commit) {
+    throw BaseMismatch("window " + std::to_string(request.window) + " would start from commit " +
+                       std::to_string(base_commit) + ", the step expects commit " +
+                       std::to_string(*request.expect_base_commit) + "; nothing changed");
+  }
   WindowState next = marks_;
   std::optional<AlignmentState> undo;
   if (opens) {

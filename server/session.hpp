@@ -17,6 +17,7 @@
 #include <functional>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,13 @@ struct StepRequest {
   int iteration = 0;
   bool converged = false;  // the converged iteration of its window: commit it at once
   std::vector<CurveSpec> curves;
+  std::optional<long> expect_base_commit;  // refuse the step on any other base
+};
+
+// The step's base would not have the commit number the request expects
+// (ABORTED); nothing changed.
+struct BaseMismatch : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 // What a step did. Positions are empty when the report is Rejected.
@@ -88,9 +96,10 @@ class Session {
 
   // Runs one step (ralign.proto, "Time windows and iterations"). Throws
   // InputError for a refused window, malformed curves and curves the solver
-  // refuses (a curve leaving the mesh); Cancelled when `stop` says so before
-  // the step is done; StorageError when the database cannot be written. In
-  // every one of these cases the session is unchanged.
+  // refuses (a curve leaving the mesh); BaseMismatch for a base of another
+  // commit number than the request expects; Cancelled when `stop` says so
+  // before the step is done; StorageError when the database cannot be
+  // written. In every one of these cases the session is unchanged.
   StepOutcome step(const StepRequest& request, const StopCheck& stop = {});
   MeshSnapshot snapshot(ArraySelection arrays = {}) const;
   WindowState marks() const;

@@ -9,13 +9,19 @@
 // --token-file (default: $RALIGN_TOKEN) for servers that require a bearer token.
 //
 // track streams one curve document a line (explicit coupling: frame k is
-// window k), applies each step's displacements to its own copy of the mesh
-// and writes it as out/step_NNNN.vtu, in the input's node order.
+// window k, each step the converged iteration of its window, so it is
+// committed at once), applies each step's displacements to its own copy of
+// the mesh and writes it as out/step_NNNN.vtu, in the input's node order.
+// It prints "session ID" first. --session ID goes on with a session that
+// exists (after a restart of the client or of the server), from the server's
+// committed mesh; --from K and --to K run frames K.. K only; --keep-session
+// leaves the session open at the end.
 //
 // Exit codes: 0 every step aligned (health: SERVING), 1 some step not
 // aligned (health: not serving) or the server failed, 2 bad input or usage,
 // 3 server unreachable.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -61,6 +67,9 @@ struct TrackArgs {
   Transport transport;
   std::string server = "127.0.0.1:50051";
   std::string mesh, frames, out_dir, report;
+  std::string session;  // go on with this session
+  long first = 0, last = -1;
+  bool keep_session = false;
   long deadline_ms = 120000;
 };
 
@@ -176,19 +185,43 @@ int track(const TrackArgs& a) {
   }
   ralign::Client client(options);
   try {
-    client.open(read.mesh);
+    if (a.session.empty()) {
+      client.open(read.mesh);
+    } else {
+      client.attach(a.session);
+    }
   } catch (const ralign::ClientError& e) {
     return exit_for(e);
   }
+  std::cout << "session " << client.session_id() << std::endl;
+  struct KeepSession {  // however track ends, before the client closes the session
+    ralign::Client& client;
+    bool on;
+    ~KeepSession() {
+      if (on) client.detach();
+    }
+  } keep{client, a.keep_session};
 
   ralign::Mesh own = read.mesh;  // our copy, moved by the server's displacements
+  if (client.base().size() != 3 * own.nodes.size()) {
+    std::cerr << "ralign-client: session " << client.session_id() << " has "
+              << client.base().size() / 3 << " nodes, " << a.mesh << " " << own.nodes.size()
+              << "\n";
+    return kBadInput;
+  }
+  for (std::size_t i = 0; i < own.nodes.size(); ++i) {
+    own.nodes[i] =
+        ralign::Vec3(client.base()[3 * i], client.base()[3 * i + 1], client.base()[3 * i + 2]);
+  }
   std::vector<ralign::Vec3> base = own.nodes;
   nlohmann::json steps = nlohmann::json::array();
   bool all_aligned = true;
-  for (std::size_t k = 0; k < frames.size(); ++k) {
+  const std::size_t end =
+      a.last < 0 ? frames.size() : std::min(frames.size(), static_cast<std::size_t>(a.last) + 1);
+  for (std::size_t k = static_cast<std::size_t>(a.first); k < end; ++k) {
     ralign::Step s;
     try {
-      s = client.advance(frames[k].curves, static_cast<long>(k), 0);
+      s = client.advance(frames[k].curves, static_cast<long>(k), 0, true);
     } catch (const ralign::ClientError& e) {
       write_report(a, steps);
       return exit_for(e);
@@ -205,7 +238,7 @@ int track(const TrackArgs& a) {
       std::cerr << "ralign-client: " << e.what() << "\n";
       return kBadInput;
     }
-    if (s.aligned()) base = own.nodes;  // the next window starts here
+    if (s.committed) base = own.nodes;  // the next window starts here
     all_aligned = all_aligned && s.aligned();
     steps.push_back(step_json(k, frames[k], s));
     std::cout << name << ": " << status_name(s.status) << ", " << s.moved.size()
@@ -244,6 +277,13 @@ int main(int argc, char** argv) {
   track_cmd->add_option("--frames", t.frames, "curve documents, one a line")->required();
   track_cmd->add_option("--out-dir", t.out_dir, "where step_NNNN.vtu go")->required();
   track_cmd->add_option("--report", t.report, "per-step reports as JSON");
+  track_cmd->add_option("--session", t.session,
+                        "go on with this session (from its committed mesh) instead of opening one");
+  track_cmd->add_option("--from", t.first, "first frame to send (its index is its window)")
+      ->check(CLI::NonNegativeNumber);
+  track_cmd->add_option("--to", t.last, "last frame to send (default: the last one)")
+      ->check(CLI::NonNegativeNumber);
+  track_cmd->add_flag("--keep-session", t.keep_session, "leave the session open at the end");
   track_cmd->add_option("--deadline-ms", t.deadline_ms, "deadline of every call")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -19,14 +19,24 @@ namespace {
 
 using Clock = std::chrono::system_clock;
 
+// Numbers a CreateSessionStream message carries: 1 MiB.
+constexpr std::size_t kPartBytes = 1 << 20;
+
 std::shared_ptr<grpc::Channel> make_channel(const std::string& server, int max_message_mb,
-                                            const TlsOptions& tls) {
+                                            const TlsOptions& tls,
+                                            std::chrono::milliseconds keepalive = {}) {
   grpc::ChannelArguments args;
   const int bytes = max_message_mb * 1024 * 1024;
   args.SetMaxReceiveMessageSize(bytes);
   args.SetMaxSendMessageSize(bytes);
   // A recreated channel must not reuse the old one's (broken) connection.
   args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
+  if (keepalive.count() > 0) {
+    args.SetInt(GRPC_ARG_KEEPALIVE_TIME_MS, static_cast<int>(keepalive.count()));
+    args.SetInt(GRPC_ARG_KEEPALIVE_TIMEOUT_MS, 10000);
+    args.SetInt(GRPC_ARG_KEEPALIVE_PERMIT_WITHOUT_CALLS, 1);
+    args.SetInt(GRPC_ARG_HTTP2_MAX_PINGS_WITHOUT_DATA, 0);
+  }
   return grpc::CreateCustomChannel(server, client::channel_credentials(tls), args);
 }
 
@@ -34,23 +44,33 @@ std::shared_ptr<grpc::Channel> make_channel(const std::string& server, int max_m
   throw ClientError(s.error_code(), what + ": " + s.error_message());
 }
 
-// The window state of ralign.proto: the committed mesh (start of the open
-// window) and the pending (last aligned) iteration of the open window.
+// The window state of ralign.proto as the solver has been told it: the
+// committed mesh (start of the open window) and the pending (last aligned)
+// iteration of the open window.
 struct WindowState {
   std::optional<long> window;
   std::vector<double> committed;
   std::optional<std::vector<double>> pending;
 
   // A step for window w opens it when it is greater; the pending iteration
-  // becomes the committed mesh. True when it did commit one.
-  bool open(long w) {
-    if (window && w <= *window) return false;
+  // becomes the committed mesh.
+  void open(long w) {
+    if (window && w <= *window) return;
     window = w;
-    if (!pending) return false;
-    committed = std::move(*pending);
+    if (pending) committed = std::move(*pending);
     pending.reset();
-    return true;
   }
+};
+
+// The server's session as far as the client knows it: the window state
+// and its commit number.
+struct ServerState : WindowState {
+  long commit = 0;
+  // The request that made `pending`, to send again if the server loses it.
+  std::optional<v1::AlignRequest> pending_request;
+
+  // The commit number a step for window w starts from.
+  long base_for(long w) const { return commit + ((!window || w > *window) && pending ? 1 : 0); }
 };
 
 // base + the result's displacements (or its full positions when it has them).
@@ -63,6 +83,20 @@ std::vector<double> positions_of(const v1::StepResult& r, const std::vector<doub
     for (int c = 0; c < 3; ++c) p[i + c] += r.displacement(3 * k + c);
   }
   return p;
+}
+
+SessionMesh to_session_mesh(const v1::GetMeshResponse& r) {
+  SessionMesh mesh;
+  mesh.current = client::to_vector(r.current_xyz());
+  mesh.committed = client::to_vector(r.committed_xyz());
+  mesh.reference = client::to_vector(r.reference_xyz());
+  mesh.triangles = client::to_vector(r.triangles());
+  if (r.has_window()) mesh.window = r.window();
+  mesh.has_pending = r.has_pending();
+  mesh.window_closed = r.window_closed();
+  mesh.committed_window = r.committed_window();
+  mesh.commit = r.commit();
+  return mesh;
 }
 
 }  // namespace
@@ -117,20 +151,14 @@ struct Client::Impl {
   std::vector<double> reference;
   std::vector<int> triangles;
   WindowState mine;    // what the solver has been told
-  WindowState server;  // a mirror of the server's session
-  // The curves of every committed window (its last aligned iteration), for replay.
-  struct Committed {
-    long window;
-    std::vector<CurveSpec> curves;
-  };
-  std::vector<Committed> history;
-  std::vector<CurveSpec> pending_curves;  // of mine.pending
-  int reconnects = 0, replays = 0;
+  ServerState server;  // a mirror of the server's session
+  int reconnects = 0, resends = 0, recreations = 0;
 
   explicit Impl(ClientOptions o) : options(std::move(o)) { connect(); }
 
   void connect() {
-    channel = make_channel(options.server, options.max_message_mb, options.tls);
+    channel =
+        make_channel(options.server, options.max_message_mb, options.tls, options.keepalive_time);
     stub = v1::AlignmentService::NewStub(channel);
   }
 
@@ -157,17 +185,33 @@ struct Client::Impl {
     }
   }
 
+  // CreateSessionStream: the options and the mesh in parts of 1 MiB.
   SessionInfo create_session() {
-    v1::CreateSessionRequest request;
-    request.mutable_mesh()->mutable_node_xyz()->Add(reference.begin(), reference.end());
-    request.mutable_mesh()->mutable_triangles()->Add(triangles.begin(), triangles.end());
-    client::to_proto(options.align, request.mutable_options());
     v1::CreateSessionResponse response;
-    const grpc::Status s = call(
-        [&](grpc::ClientContext& ctx) { return stub->CreateSession(&ctx, request, &response); });
+    const grpc::Status s = call([&](grpc::ClientContext& ctx) {
+      auto writer = stub->CreateSessionStream(&ctx, &response);
+      v1::CreateSessionRequest part;
+      client::to_proto(options.align, part.mutable_options());
+      const std::size_t doubles = kPartBytes / sizeof(double), ints = kPartBytes / sizeof(int);
+      std::size_t x = 0, t = 0;
+      do {
+        v1::Mesh* m = part.mutable_mesh();  // the first part may be empty of numbers
+        const std::size_t nx = std::min(doubles, reference.size() - x);
+        m->mutable_node_xyz()->Add(reference.begin() + x, reference.begin() + x + nx);
+        x += nx;
+        const std::size_t nt = nx == 0 ? std::min(ints, triangles.size() - t) : 0;
+        m->mutable_triangles()->Add(triangles.begin() + t, triangles.begin() + t + nt);
+        t += nt;
+        if (!writer->Write(part)) break;  // the server stopped reading: Finish says why
+        part.Clear();
+      } while (x < reference.size() || t < triangles.size());
+      writer->WritesDone();
+      return writer->Finish();
+    });
     if (!s.ok()) fail(s, "CreateSession on " + options.server);
     session_id = response.session_id();
-    server = WindowState{std::nullopt, reference, std::nullopt};
+    server = ServerState{};
+    server.committed = reference;
     const v1::MeshSummary& m = response.summary();
     SessionInfo info;
     info.id = session_id;
@@ -181,48 +225,106 @@ struct Client::Impl {
     return info;
   }
 
-  // Puts the server's mirror through a result the server solved.
-  std::vector<double> apply(long window, const v1::StepResult& r) {
-    server.open(window);
-    std::vector<double> p = positions_of(r, server.committed);
-    if (r.status() == v1::StepResult::ALIGNED) server.pending = p;
-    return p;
+  // GetMeshStream, put together. An empty `arrays` with select: the
+  // window state alone.
+  grpc::Status fetch_mesh(v1::GetMeshResponse* out, bool select = false,
+                          std::initializer_list<v1::MeshArray> arrays = {}) {
+    v1::GetMeshRequest request;
+    request.set_session_id(session_id);
+    request.set_select_arrays(select);
+    for (v1::MeshArray a : arrays) request.add_arrays(a);
+    return call([&](grpc::ClientContext& ctx) {
+      out->Clear();
+      auto reader = stub->GetMeshStream(&ctx, request);
+      v1::GetMeshResponse part;
+      while (reader->Read(&part)) out->MergeFrom(part);
+      return reader->Finish();
+    });
   }
 
-  // A new session brought to the state the lost one had: every committed
-  // window again, then the open window's pending iteration.
-  void recover() {
+  // The mirror takes the server's word (after a resync or an attach).
+  void adopt(const v1::GetMeshResponse& m) {
+    server.window.reset();
+    if (m.has_window()) server.window = m.window();
+    server.committed = client::to_vector(m.committed_xyz());
+    server.pending.reset();
+    if (m.has_pending()) server.pending = client::to_vector(m.current_xyz());
+    server.pending_request.reset();
+    server.commit = m.commit();
+  }
+
+  // The server's session is not at the base the client expected (ABORTED):
+  // either it lost the pending iteration in a restart, which is sent again,
+  // or its state moved on, which the mirror takes.
+  void resync() {
+    v1::GetMeshResponse m;
+    const grpc::Status s = fetch_mesh(&m, true, {v1::COMMITTED, v1::CURRENT});
+    if (!s.ok()) fail(s, "GetMesh of session " + session_id);
+    const bool lost_pending = server.pending && server.pending_request && !m.has_pending() &&
+                              m.commit() == server.commit && m.has_window() &&
+                              server.window == m.window();
+    if (!lost_pending) {
+      adopt(m);
+      return;
+    }
+    v1::AlignRequest again = *server.pending_request;
+    again.set_session_id(session_id);
+    again.set_expect_base_commit(server.commit);
+    v1::StepResult r;
+    const grpc::Status sent =
+        call([&](grpc::ClientContext& ctx) { return stub->Align(&ctx, again, &r); });
+    if (!sent.ok() || r.status() != v1::StepResult::ALIGNED) {
+      adopt(m);  // the state as the server has it; the step goes on from there
+      return;
+    }
+    server.pending = positions_of(r, server.committed);
+    ++resends;
+  }
+
+  // A lost session opened anew: the server's base is the reference mesh.
+  void recreate() {
     create_session();
-    const auto replay_step = [&](long window, const std::vector<CurveSpec>& curves) {
-      v1::AlignRequest request;
-      request.set_session_id(session_id);
-      request.set_window(window);
-      request.set_include_positions(true);
-      client::to_proto(curves, request.mutable_curves());
-      v1::StepResult result;
-      const grpc::Status s =
-          call([&](grpc::ClientContext& ctx) { return stub->Align(&ctx, request, &result); });
-      if (!s.ok()) fail(s, "replaying window " + std::to_string(window));
-      if (result.status() != v1::StepResult::ALIGNED) {
-        throw ClientError(grpc::StatusCode::ABORTED, "replaying window " + std::to_string(window) +
-                                                         " did not align: " + result.message());
-      }
-      apply(window, result);
-    };
-    for (const Committed& c : history) replay_step(c.window, c.curves);
-    if (mine.pending) replay_step(*mine.window, pending_curves);
-    ++replays;
+    ++recreations;
   }
 
-  // Align, recreating a lost session once.
+  // Align against the base the mirror expects: resyncs once on ABORTED,
+  // recreates a lost session once.
   grpc::Status align(v1::AlignRequest& request, v1::StepResult* result) {
-    for (int round = 0;; ++round) {
+    bool resynced = false, recreated = false;
+    for (;;) {
       request.set_session_id(session_id);
+      request.set_expect_base_commit(server.base_for(request.window()));
       const grpc::Status s =
           call([&](grpc::ClientContext& ctx) { return stub->Align(&ctx, request, result); });
-      if (s.error_code() != grpc::StatusCode::NOT_FOUND || !options.replay || round > 0) return s;
-      recover();
+      if (s.error_code() == grpc::StatusCode::ABORTED && !resynced) {
+        resynced = true;
+        resync();
+      } else if (s.error_code() == grpc::StatusCode::NOT_FOUND && options.recreate_lost &&
+                 !recreated) {
+        recreated = true;
+        recreate();
+      } else {
+        return s;
+      }
     }
+  }
+
+  // Puts the server's mirror through a result the server solved.
+  std::vector<double> apply(const v1::AlignRequest& request, const v1::StepResult& r) {
+    const long w = request.window();
+    if (!server.window || w > *server.window) server.pending_request.reset();
+    server.open(w);
+    server.commit = r.commit();
+    std::vector<double> p = positions_of(r, server.committed);
+    if (r.committed()) {
+      server.committed = p;
+      server.pending.reset();
+      server.pending_request.reset();
+    } else if (r.status() == v1::StepResult::ALIGNED) {
+      server.pending = p;
+      server.pending_request = request;
+    }
+    return p;
   }
 
   void require_session() const {
@@ -253,7 +355,6 @@ SessionInfo Client::open(std::vector<double> xyz, std::vector<int> triangles) {
   impl_->reference = std::move(xyz);
   impl_->triangles = std::move(triangles);
   impl_->mine = WindowState{std::nullopt, impl_->reference, std::nullopt};
-  impl_->history.clear();
   return impl_->create_session();
 }
 
@@ -275,16 +376,34 @@ SessionInfo Client::open_file(const std::string& path) {
   return info;
 }
 
+void Client::attach(const std::string& session_id) {
+  Impl& m = *impl_;
+  if (!m.session_id.empty() && m.session_id != session_id) close();
+  m.session_id = session_id;
+  v1::GetMeshResponse mesh;
+  const grpc::Status s = m.fetch_mesh(&mesh);
+  if (!s.ok()) {
+    m.session_id.clear();
+    fail(s, "attaching to session " + session_id);
+  }
+  m.reference = client::to_vector(mesh.reference_xyz());
+  m.triangles = client::to_vector(mesh.triangles());
+  m.adopt(mesh);
+  m.mine = m.server;
+}
+
 Step Client::advance(const std::vector<CurveSpec>& curves) {
   return advance(curves, impl_->mine.window ? *impl_->mine.window + 1 : 0, 0);
 }
 
-Step Client::advance(const std::vector<CurveSpec>& curves, long window, int iteration) {
+Step Client::advance(const std::vector<CurveSpec>& curves, long window, int iteration,
+                     bool converged) {
   Impl& m = *impl_;
   m.require_session();
   v1::AlignRequest request;
   request.set_window(window);
   request.set_iteration(iteration);
+  request.set_converged(converged);
   client::to_proto(curves, request.mutable_curves());
   v1::StepResult result;
   const grpc::Status s = m.align(request, &result);
@@ -298,53 +417,50 @@ Step Client::advance(const std::vector<CurveSpec>& curves, long window, int iter
     step.report.message = step.message;
     step.positions = m.mine.committed;
     step.displacement.assign(step.positions.size(), 0.0);
+    step.base_window = -1;
+    step.base_commit = step.commit = m.server.commit;
     return step;
   }
   if (!s.ok()) fail(s, "Align window " + std::to_string(window));
 
-  std::vector<double> positions = m.apply(window, result);
-  const std::optional<long> closed = m.mine.window;
-  if (m.mine.open(window)) m.history.push_back({*closed, std::move(m.pending_curves)});
-  if (result.status() == v1::StepResult::ALIGNED) {
+  std::vector<double> positions = m.apply(request, result);
+  m.mine.open(window);
+  step.displacement.resize(positions.size());
+  for (std::size_t k = 0; k < positions.size(); ++k) {
+    step.displacement[k] = positions[k] - m.mine.committed[k];
+  }
+  if (result.committed()) {
+    m.mine.committed = positions;
+    m.mine.pending.reset();
+  } else if (result.status() == v1::StepResult::ALIGNED) {
     m.mine.pending = positions;
-    m.pending_curves = curves;
   }
   step.status = client::to_status(result.status());
   step.message = result.message();
   step.report = client::to_report(result.report(), result.status(), result.message());
   step.positions = std::move(positions);
-  step.displacement.resize(step.positions.size());
-  for (std::size_t k = 0; k < step.positions.size(); ++k) {
-    step.displacement[k] = step.positions[k] - m.mine.committed[k];
-  }
   for (std::size_t i = 0; 3 * i + 2 < step.displacement.size(); ++i) {
     const double* d = &step.displacement[3 * i];
     if (d[0] != 0 || d[1] != 0 || d[2] != 0) step.moved.push_back(static_cast<int>(i));
   }
+  step.base_window = result.base_window();
+  step.base_commit = result.base_commit();
+  step.committed = result.committed();
+  step.commit = result.commit();
   return step;
 }
 
 SessionMesh Client::current_mesh() {
   Impl& m = *impl_;
   m.require_session();
-  v1::GetMeshRequest request;
   v1::GetMeshResponse response;
-  grpc::Status s;
-  for (int round = 0;; ++round) {
-    request.set_session_id(m.session_id);
-    s = m.call([&](grpc::ClientContext& ctx) { return m.stub->GetMesh(&ctx, request, &response); });
-    if (s.error_code() != grpc::StatusCode::NOT_FOUND || !m.options.replay || round > 0) break;
-    m.recover();
+  grpc::Status s = m.fetch_mesh(&response);
+  if (s.error_code() == grpc::StatusCode::NOT_FOUND && m.options.recreate_lost) {
+    m.recreate();
+    s = m.fetch_mesh(&response);
   }
   if (!s.ok()) fail(s, "GetMesh");
-  SessionMesh mesh;
-  mesh.current = client::to_vector(response.current_xyz());
-  mesh.committed = client::to_vector(response.committed_xyz());
-  mesh.reference = client::to_vector(response.reference_xyz());
-  mesh.triangles = client::to_vector(response.triangles());
-  if (response.has_window()) mesh.window = response.window();
-  mesh.has_pending = response.has_pending();
-  return mesh;
+  return to_session_mesh(response);
 }
 
 void Client::reset() {
@@ -355,16 +471,18 @@ void Client::reset() {
   v1::ResetSessionResponse response;
   const grpc::Status s = m.call(
       [&](grpc::ClientContext& ctx) { return m.stub->ResetSession(&ctx, request, &response); });
+  const long commit = m.server.commit + 1;
   // A session the server lost is as good as reset: a new one starts there.
-  if (s.error_code() == grpc::StatusCode::NOT_FOUND && m.options.replay) {
-    m.create_session();
+  if (s.error_code() == grpc::StatusCode::NOT_FOUND && m.options.recreate_lost) {
+    m.recreate();
   } else if (!s.ok()) {
     fail(s, "ResetSession");
+  } else {
+    m.server = ServerState{};
+    m.server.committed = m.reference;
+    m.server.commit = commit;
   }
   m.mine = WindowState{std::nullopt, m.reference, std::nullopt};
-  m.server = m.mine;
-  m.history.clear();
-  m.pending_curves.clear();
 }
 
 void Client::close() {
@@ -379,6 +497,8 @@ void Client::close() {
   if (!s.ok() && s.error_code() != grpc::StatusCode::NOT_FOUND) fail(s, "CloseSession");
 }
 
+void Client::detach() { impl_->session_id.clear(); }
+
 const std::string& Client::session_id() const { return impl_->session_id; }
 const std::vector<double>& Client::base() const { return impl_->mine.committed; }
 const std::vector<double>& Client::reference() const { return impl_->reference; }
@@ -388,6 +508,7 @@ void Client::set_deadline(std::chrono::milliseconds deadline) {
   impl_->options.deadline = deadline;
 }
 int Client::reconnects() const { return impl_->reconnects; }
-int Client::replays() const { return impl_->replays; }
+int Client::resends() const { return impl_->resends; }
+int Client::recreations() const { return impl_->recreations; }
 
 }  // namespace ralign

@@ -140,10 +140,39 @@ TEST(ClientUnreachable, OpenThrowsUnreachable) {
   EXPECT_THROW(check_health(o.server, 1s), ClientError);
 }
 
-TEST(ClientRestart, ReconnectsAndReplaysALostSession) {
-  const Mesh mesh = grid_mesh(20);
+// A server on `port` (0: any) over `state_dir` ("" for none).
+std::unique_ptr<ServerProcess> server_on(int port, const std::string& state_dir) {
+  return std::make_unique<ServerProcess>(std::vector<std::string>{"--state-dir", state_dir},
+                                         "127.0.0.1:" + std::to_string(port));
+}
+
+// Restarts *server on its port after a moment, in a thread joined by the destructor.
+class Restart {
+ public:
+  Restart(std::unique_ptr<ServerProcess>& server, const std::string& state_dir)
+      : port_(server->port()), thread_([&server, state_dir, port = port_] {
+          std::this_thread::sleep_for(300ms);
+          server = server_on(port, state_dir);
+        }) {}
+  ~Restart() { join(); }
+  void join() {
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  int port_;
+  std::thread thread_;
+};
+
+std::vector<std::vector<CurveSpec>> moving_circle(int n) {
   std::vector<std::vector<CurveSpec>> frames;
-  for (int k = 0; k < 6; ++k) frames.push_back(circle(0.45 + 0.015 * k, 0.5));
+  for (int k = 0; k < n; ++k) frames.push_back(circle(0.45 + 0.015 * k, 0.5));
+  return frames;
+}
+
+TEST(ClientRestart, FindsItsSessionRestoredAndSendsTheLostIterationAgain) {
+  const Mesh mesh = grid_mesh(20);
+  const auto frames = moving_circle(6);
 
   // The run without interruption, for reference.
   std::vector<Step> expected;
@@ -156,39 +185,95 @@ TEST(ClientRestart, ReconnectsAndReplaysALostSession) {
     EXPECT_EQ(server.terminate(), 0);
   }
 
-  auto server = std::make_unique<ServerProcess>();
-  const int port = server->port();
+  TempDir state;
+  auto server = server_on(0, state.path());
   Client client(options_for(server->address()));
   client.open(mesh);
+  const std::string id = client.session_id();
   for (int k = 0; k < 3; ++k) ASSERT_TRUE(client.advance(frames[k]).aligned());
-  // An implicit iteration left pending in the open window is replayed too.
+  // An implicit iteration left pending in the open window: the crash loses it.
   ASSERT_TRUE(client.advance(frames[3], 3, 0).aligned());
 
-  // The server goes away with the session, and comes back on the same port
-  // a moment later: the next step finds no server, reconnects, finds no
-  // session, and replays.
-  EXPECT_EQ(server->terminate(), 0);
-  std::thread restart([&] {
-    std::this_thread::sleep_for(300ms);
-    server = std::make_unique<ServerProcess>(std::vector<std::string>{},
-                                             "127.0.0.1:" + std::to_string(port));
-  });
-  struct Joiner {
-    std::thread& t;
-    ~Joiner() {
-      if (t.joinable()) t.join();
-    }
-  } joiner{restart};
+  // kill -9, and the server is back on the same port and state a moment
+  // later: the next step finds no server, reconnects, finds the session
+  // with window 3 but without its pending iteration, sends that iteration
+  // again, then its own step.
+  server->kill_hard();
+  Restart restart(server, state.path());
   for (int k = 4; k < 6; ++k) {
     const Step s = client.advance(frames[k]);
-    if (k == 4 && restart.joinable()) restart.join();
+    if (k == 4) restart.join();
     ASSERT_TRUE(s.aligned()) << s.message;
-    EXPECT_LE(relative_difference(s.positions, expected[k].positions), 1e-12) << k;
-    EXPECT_LE(relative_difference(s.displacement, expected[k].displacement), 1e-12) << k;
+    EXPECT_EQ(s.positions, expected[k].positions) << k;
+    EXPECT_EQ(s.displacement, expected[k].displacement) << k;
+    EXPECT_EQ(s.commit, expected[k].commit) << k;
   }
+  EXPECT_EQ(client.session_id(), id);
   EXPECT_GE(client.reconnects(), 1);
-  EXPECT_EQ(client.replays(), 1);
-  EXPECT_LE(relative_difference(client.current_mesh().current, expected[5].positions), 1e-12);
+  EXPECT_EQ(client.resends(), 1);
+  EXPECT_EQ(client.recreations(), 0);
+  EXPECT_EQ(client.current_mesh().current, expected[5].positions);
+}
+
+TEST(ClientRestart, ASessionLostForGoodIsOpenedAnew) {
+  const Mesh mesh = grid_mesh(20);
+  const auto frames = moving_circle(4);
+  auto server = server_on(0, "");  // no state: a restart loses every session
+  Client client(options_for(server->address()));
+  client.open(mesh);
+  for (int k = 0; k < 2; ++k) ASSERT_TRUE(client.advance(frames[k]).aligned());
+  const std::string lost = client.session_id();
+  EXPECT_EQ(server->terminate(), 0);
+  Restart restart(server, "");
+  const Step s = client.advance(frames[2]);
+  restart.join();
+  const std::vector<double>& base = client.base();  // the solver's mesh at the start of window 2
+  ASSERT_TRUE(s.aligned()) << s.message;
+  EXPECT_NE(client.session_id(), lost);
+  EXPECT_EQ(client.recreations(), 1);
+  // The new session aligned from the reference mesh, and the displacement
+  // still leads from the solver's mesh to the positions.
+  EXPECT_EQ(s.base_window, -1);
+  ASSERT_EQ(s.displacement.size(), base.size());
+  for (std::size_t i = 0; i < base.size(); ++i) {
+    EXPECT_DOUBLE_EQ(base[i] + s.displacement[i], s.positions[i]) << i;
+  }
+  EXPECT_TRUE(client.advance(frames[3]).aligned());
+}
+
+TEST_F(ClientTest, AttachTakesOverASessionAndConvergedStepsCommit) {
+  const Mesh mesh = grid_mesh(20);
+  const auto frames = moving_circle(4);
+  std::string id;
+  std::vector<double> committed;
+  {
+    Client first(options_for(server_->address()));
+    first.open(mesh);
+    const Step s0 = first.advance(frames[0], 0, 0, true);
+    ASSERT_TRUE(s0.aligned());
+    EXPECT_TRUE(s0.committed);
+    EXPECT_EQ(first.base(), s0.positions);  // committed at once
+    EXPECT_EQ(s0.commit, 1);
+    id = first.session_id();
+    committed = s0.positions;
+    first.detach();  // a solver that stops and comes back from its checkpoint
+  }
+  Client again(options_for(server_->address()));
+  again.attach(id);
+  EXPECT_EQ(again.session_id(), id);
+  EXPECT_EQ(again.base(), committed);
+  EXPECT_EQ(again.reference(), xyz_of(mesh));
+  EXPECT_EQ(again.window(), 0);
+  const Step s1 = again.advance(frames[1], 1, 0, true);
+  ASSERT_TRUE(s1.aligned());
+  EXPECT_EQ(s1.base_window, 0);
+  EXPECT_EQ(s1.base_commit, 1);
+  for (std::size_t i = 0; i < committed.size(); ++i) {
+    EXPECT_EQ(committed[i] + s1.displacement[i], s1.positions[i]) << i;
+  }
+  // A closed window takes no more iterations.
+  EXPECT_EQ(again.advance(frames[2], 1, 1).status, AlignStatus::Rejected);
+  EXPECT_THROW(again.attach("00000000000000000000000000000000"), ClientError);
 }
 
 }  // namespace

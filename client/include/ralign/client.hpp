@@ -2,23 +2,33 @@
 //
 // A solver opens a session on its mesh, then calls advance() once a time
 // step (explicit coupling) or once an iteration of a time window (implicit
-// coupling, advance(curves, window, iteration)). Each call returns where
-// every node goes, in the solver's own node numbering, as dense #V x 3
-// arrays: positions and displacement from base(), the mesh at the start of
-// the step's window (see proto/ralign/v1/ralign.proto for the window rules).
-// A step for a new window first commits the previous window, so base()
-// changes during that call: with explicit coupling, base() after the call is
-// the previous step's aligned result and the displacement is the increment
-// from it.
+// coupling, advance(curves, window, iteration, converged)). Each call
+// returns where every node goes, in the solver's own node numbering, as
+// dense #V x 3 arrays: positions and displacement from the step's base, the
+// mesh at the start of the step's window (see proto/ralign/v1/ralign.proto
+// for the window rules). A step for a new window first commits the
+// previous window, so base() changes during that call: with explicit
+// coupling, base() after the call is the previous step's aligned result and
+// the displacement is the increment from it. A converged step is committed
+// at once: base() after it is its own positions.
 //
 // Transport: every step is one unary Align call, so each call has its own
-// deadline and can be retried on its own. A retried step is idempotent (the
-// server solves it again from the same base). When the connection is lost
-// (UNAVAILABLE) the client recreates its channel and retries; when the server
-// no longer knows the session (it restarted, or reaped it) the client creates
-// it again from its copy of the reference mesh and replays the curves of
-// every committed window, and of the open window's pending iteration, so
-// the new session reaches the same state.
+// deadline and can be retried on its own. The mesh goes up and comes back
+// in parts (CreateSessionStream, GetMeshStream), so a mesh of millions of
+// nodes needs no large message. Every step tells the server which base
+// (commit number) it expects, so a step never builds on a base the client
+// does not know. When the connection is lost (UNAVAILABLE) the client
+// recreates its channel and retries. When the server restarted, it finds
+// its session restored from the server's state directory; if the server
+// lost the open window's pending iteration (a crash loses at most that),
+// the client sends that one iteration again, so the session reaches the
+// state it had and the next steps give the same results. The client keeps
+// only that iteration's request, never the history. When the server no
+// longer knows the session at all (it ran without a state directory, or
+// reaped the session), the client opens a new one on its copy of the
+// reference mesh (ClientOptions::recreate_lost): the steps go on, aligned
+// from the reference mesh, and the displacements stay consistent with the
+// solver's own mesh.
 //
 // Not thread-safe: one Client a thread (Clients are cheap; sessions are
 // independent).
@@ -60,9 +70,14 @@ struct ClientOptions {
   // starts at retry_backoff and doubles.
   int retries = 3;
   std::chrono::milliseconds retry_backoff{200};
-  // Recreate a session the server has lost and replay its history.
-  bool replay = true;
-  // Largest message sent or received (a million-triangle mesh needs ~60 MiB).
+  // Open a new session when the server has lost one altogether (NOT_FOUND);
+  // off: such a call throws ClientError.
+  bool recreate_lost = true;
+  // Keepalive pings on a connection quiet this long, so that a dead server is
+  // noticed during a long solver step (0: none; servers accept one every 10 s).
+  std::chrono::milliseconds keepalive_time{std::chrono::seconds(30)};
+  // Largest message sent or received: a step's reply with include_positions
+  // holds 24 bytes a node; meshes go up and down in parts of 1 MiB.
   int max_message_mb = 256;
   // Solver options sent with CreateSession.
   AlignOptions align;
@@ -94,11 +109,20 @@ struct Step {
   int iteration = 0;
   AlignStatus status = AlignStatus::Rejected;
   std::string message;            // why, when not Aligned
-  std::vector<double> positions;  // where the nodes are (base() when Rejected)
-  std::vector<double>
-      displacement;        // positions - base() as of after the call (zeros when Rejected)
+  std::vector<double> positions;  // where the nodes are (the base when Rejected)
+  // positions - the step's base, the mesh at the start of its window (zeros
+  // when Rejected); the base is base() after the call, unless the step was
+  // committed (converged), when base() is the positions.
+  std::vector<double> displacement;
   std::vector<int> moved;  // nodes with a nonzero displacement, ascending
   AlignReport report;      // the server's report (empty if refused before solving)
+  // The server's base for the step: the window of the iteration it came
+  // from (-1: the reference mesh) and its commit number; whether the step
+  // was committed (converged), and the session's commit number after it.
+  long base_window = -1;
+  long base_commit = 0;
+  bool committed = false;
+  long commit = 0;
 
   bool aligned() const { return status == AlignStatus::Aligned; }
 };
@@ -111,6 +135,9 @@ struct SessionMesh {
   std::vector<int> triangles;
   std::optional<long> window;
   bool has_pending = false;
+  bool window_closed = false;  // a converged iteration committed `window`
+  long committed_window = -1;  // the window the committed state came from (-1: reference)
+  long commit = 0;             // its commit number
 };
 
 enum class Health { Serving, NotServing, Unknown };
@@ -148,16 +175,22 @@ class Client {
   SessionInfo open(const Mesh& mesh);
   // Reads the mesh with ralign::io (InputError for a bad file) and opens it.
   SessionInfo open_file(const std::string& path);
+  // Takes over a session that exists on the server (a solver restarted from
+  // its checkpoint, with the id it saved): its mesh, window and base come
+  // from the server. Throws ClientError (NOT_FOUND for an unknown session).
+  void attach(const std::string& session_id);
 
   // Explicit coupling: each call is a new window (the previous one + 1,
   // starting at 0), iteration 0.
   Step advance(const std::vector<CurveSpec>& curves);
   // Implicit coupling: every iteration of a window starts from base(); a
   // greater window first commits the last aligned iteration of the previous
-  // one. Curves the server refuses (malformed, leaving the mesh, a lower
-  // window) give a Rejected step, the session unchanged. Throws ClientError
-  // for anything else.
-  Step advance(const std::vector<CurveSpec>& curves, long window, int iteration);
+  // one; a converged iteration is committed at once, aligned or incomplete,
+  // and the window takes no more. Curves the server refuses (malformed,
+  // leaving the mesh, a lower or closed window) give a Rejected step, the
+  // session unchanged. Throws ClientError for anything else.
+  Step advance(const std::vector<CurveSpec>& curves, long window, int iteration,
+               bool converged = false);
 
   // The server's view (GetMesh).
   SessionMesh current_mesh();
@@ -165,6 +198,9 @@ class Client {
   void reset();
   // Closes the session (CloseSession). The destructor does it too, quietly.
   void close();
+  // Forgets the session without closing it: it stays on the server, for a
+  // later attach().
+  void detach();
 
   const std::string& session_id() const;
   // The mesh at the start of the open window (3 per node).
@@ -174,9 +210,11 @@ class Client {
   std::optional<long> window() const;
 
   void set_deadline(std::chrono::milliseconds deadline);
-  // How often the channel was recreated and a lost session replayed.
+  // How often the channel was recreated; a pending iteration the server had
+  // lost was sent again; a session the server had lost was opened anew.
   int reconnects() const;
-  int replays() const;
+  int resends() const;
+  int recreations() const;
 
  private:
   struct Impl;
