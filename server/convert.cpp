@@ -11,15 +11,6 @@ namespace ralign::server {
 
 namespace {
 
-std::string issues_message(const std::vector<MeshIssue>& issues) {
-  std::string m = "mesh: ";
-  for (std::size_t i = 0; i < issues.size(); ++i) {
-    if (i) m += "; ";
-    m += issues[i].message;
-  }
-  return m;
-}
-
 void fill_quality(const QualitySummary& q, v1::QualitySummary* out) {
   out->set_count(q.count);
   out->set_inverted(q.inverted);
@@ -46,8 +37,9 @@ void append_xyz(const std::vector<Vec3>& p, google::protobuf::RepeatedField<doub
 
 namespace {
 
-// Node coordinates and triangle indices as a checked, oriented mesh; any
-// two containers with size() and operator[].
+// Node coordinates and triangle indices as a mesh; any two containers with
+// size() and operator[]. The Aligner checks and orients it (once: on a mesh
+// of millions of triangles each pass takes seconds).
 template <class Xyz, class Tri>
 io::ReadResult arrays_to_mesh(const Xyz& xyz, const Tri& tri) {
   const std::size_t nx = xyz.size(), nt = tri.size();
@@ -68,10 +60,6 @@ io::ReadResult arrays_to_mesh(const Xyz& xyz, const Tri& tri) {
     const std::size_t k = 3 * f;
     r.mesh.triangles[f] = {tri[k], tri[k + 1], tri[k + 2]};
   }
-  const auto issues = check_mesh(r.mesh);
-  if (!issues.empty()) throw MeshError(issues_message(issues));
-  r.flipped = orient_consistently(r.mesh);
-  r.inverted = count_inverted(r.mesh);
   return r;
 }
 
@@ -176,15 +164,27 @@ std::vector<CurveSpec> to_curves(const v1::CurveSet& set) {
   return curves;
 }
 
-void fill_summary(const io::ReadResult& read, v1::MeshSummary* out) {
-  const QualitySummary q = summarize_quality(read.mesh);
-  out->set_nodes(read.mesh.num_nodes());
-  out->set_triangles(read.mesh.num_triangles());
+int count_flipped(const std::vector<Triangle>& given, const std::vector<Triangle>& oriented) {
+  int flipped = 0;
+  for (std::size_t f = 0; f < given.size() && f < oriented.size(); ++f) {
+    const Triangle &a = given[f], &b = oriented[f];
+    const bool same_turn = (a[0] == b[0] && a[1] == b[1]) || (a[0] == b[1] && a[1] == b[2]) ||
+                           (a[0] == b[2] && a[1] == b[0]);
+    flipped += !same_turn;
+  }
+  return flipped;
+}
+
+void fill_summary(const Mesh& oriented, int flipped, const std::vector<std::string>& warnings,
+                  v1::MeshSummary* out) {
+  const QualitySummary q = summarize_quality(oriented);
+  out->set_nodes(oriented.num_nodes());
+  out->set_triangles(oriented.num_triangles());
   out->set_inverted(q.inverted);
   out->set_min_quality(q.min);
   out->set_mean_quality(q.mean);
-  out->set_flipped(read.flipped);
-  for (const auto& w : read.warnings) out->add_warnings(w);
+  out->set_flipped(flipped);
+  for (const auto& w : warnings) out->add_warnings(w);
 }
 
 void fill_report(const AlignReport& r, v1::StepReport* out) {

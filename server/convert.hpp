@@ -18,8 +18,8 @@
 
 namespace ralign::server {
 
-// A mesh from arrays: sizes multiple of 3, checked (check_mesh) and
-// consistently oriented like a file reader does it.
+// A mesh from arrays: sizes multiple of 3. Not yet checked nor oriented:
+// the session's Aligner does both (MeshError for a bad mesh).
 io::ReadResult to_mesh(const v1::Mesh& mesh);
 io::ReadResult to_mesh(const std::vector<double>& node_xyz, const std::vector<int>& triangles);
 // A mesh file's content parsed by ralign::io.
@@ -30,7 +30,12 @@ AlignOptions to_options(const v1::Options& options);
 // the caller.
 std::vector<CurveSpec> to_curves(const v1::CurveSet& curves);
 
-void fill_summary(const io::ReadResult& read, v1::MeshSummary* out);
+// Triangles of `given` whose vertex order `oriented` reverses.
+int count_flipped(const std::vector<Triangle>& given, const std::vector<Triangle>& oriented);
+// The summary of a session's (checked, oriented) reference mesh; `flipped`
+// triangles were re-oriented by the reader or the Aligner.
+void fill_summary(const Mesh& oriented, int flipped, const std::vector<std::string>& warnings,
+                  v1::MeshSummary* out);
 void fill_report(const AlignReport& report, v1::StepReport* out);
 
 // What to put in a StepResult beyond status, report and displacements.

@@ -131,8 +131,12 @@ std::shared_ptr<Session> Service::session_of(const Caller& caller, const std::st
 void Service::open_session(io::ReadResult read, const AlignOptions& options, const Caller& caller,
                            v1::CreateSessionResponse* response) {
   store_.check_room(read.mesh.num_nodes(), read.mesh.num_triangles());
-  fill_summary(read, response->mutable_summary());
+  // The Aligner orients the mesh; the triangles as given tell how many it flipped.
+  const std::vector<Triangle> given = read.mesh.triangles;
   auto session = store_.create(std::move(read.mesh), options, caller.owner);
+  fill_summary(session->reference(),
+               read.flipped + count_flipped(given, session->reference().triangles), read.warnings,
+               response->mutable_summary());
   response->set_session_id(session->id());
   response->set_memory_estimate_bytes(session->memory_estimate());
   spdlog::info("session {} created{}: {} nodes, {} triangles, about {} MiB ({} sessions)",

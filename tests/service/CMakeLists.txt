@@ -26,8 +26,9 @@ add_executable(ralign_service_tests ${service_test_sources}
 target_include_directories(ralign_service_tests SYSTEM PRIVATE ${gen})
 # client/src/convert.hpp: curves and reports to and from messages.
 target_include_directories(ralign_service_tests PRIVATE ${PROJECT_SOURCE_DIR}/client/src)
+# ralign_server_parts: the memory estimate the admission test checks against.
 target_link_libraries(ralign_service_tests PRIVATE
-  ralign::client ralign::proto ralign::io ralign::core gRPC::grpc++
+  ralign::client ralign_server_parts ralign::proto ralign::io ralign::core gRPC::grpc++
   nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_definitions(ralign_service_tests PRIVATE
   RALIGN_SERVER_BINARY="$<TARGET_FILE:ralign-server>"

@@ -1,8 +1,11 @@
 #include "support.hpp"
 
+#include <arpa/inet.h>
 #include <fcntl.h>
+#include <netinet/in.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -133,6 +136,91 @@ void ServerProcess::kill_hard() {
   pid_ = -1;
 }
 
+TcpRelay::TcpRelay(int target_port) : target_port_(target_port) {
+  listen_fd_ = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof a;
+  if (listen_fd_ < 0 || bind(listen_fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
+      listen(listen_fd_, 8) != 0 ||
+      getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&a), &len) != 0) {
+    throw std::runtime_error("TcpRelay: cannot listen on 127.0.0.1");
+  }
+  port_ = ntohs(a.sin_port);
+  thread_ = std::thread([this] { run(); });
+}
+
+TcpRelay::~TcpRelay() {
+  stop_ = true;
+  thread_.join();
+  ::close(listen_fd_);
+}
+
+void TcpRelay::run() {
+  std::vector<std::pair<int, int>> pairs;  // (accepted, to the target)
+  const auto connect_target = [&] {
+    const int fd = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    sockaddr_in t{};
+    t.sin_family = AF_INET;
+    t.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    t.sin_port = htons(static_cast<uint16_t>(target_port_));
+    if (connect(fd, reinterpret_cast<sockaddr*>(&t), sizeof t) != 0) {
+      ::close(fd);
+      return -1;
+    }
+    return fd;
+  };
+  const auto pass = [](int from, int to) {  // false when `from` is done
+    char buf[65536];
+    const ssize_t n = read(from, buf, sizeof buf);
+    for (ssize_t sent = 0; n > 0 && sent < n;) {
+      const ssize_t w = write(to, buf + sent, static_cast<std::size_t>(n - sent));
+      if (w <= 0) return false;
+      sent += w;
+    }
+    return n > 0;
+  };
+  while (!stop_) {
+    std::vector<pollfd> fds = {{listen_fd_, POLLIN, 0}};
+    if (!frozen_) {
+      for (const auto& [a, b] : pairs) {
+        fds.push_back({a, POLLIN, 0});
+        fds.push_back({b, POLLIN, 0});
+      }
+    }
+    if (poll(fds.data(), fds.size(), 50) <= 0) continue;
+    if (fds[0].revents & POLLIN) {
+      const int a = accept4(listen_fd_, nullptr, nullptr, SOCK_CLOEXEC);
+      const int b = a < 0 ? -1 : connect_target();
+      if (b >= 0) {
+        pairs.emplace_back(a, b);
+      } else if (a >= 0) {
+        ::close(a);
+      }
+      continue;  // fds no longer matches pairs
+    }
+    for (std::size_t k = 1; k < fds.size(); ++k) {
+      if (!(fds[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      auto& [a, b] = pairs[(k - 1) / 2];
+      if (a < 0) continue;
+      const bool from_a = (k - 1) % 2 == 0;
+      if (!pass(from_a ? a : b, from_a ? b : a)) {
+        ::close(a);
+        ::close(b);
+        a = b = -1;
+      }
+    }
+    pairs.erase(
+        std::remove_if(pairs.begin(), pairs.end(), [](const auto& p) { return p.first < 0; }),
+        pairs.end());
+  }
+  for (const auto& [a, b] : pairs) {
+    ::close(a);
+    ::close(b);
+  }
+}
+
 ProcessResult run_process(const std::vector<std::string>& argv) {
   int fd = -1;
   const pid_t pid = spawn(argv, &fd);
@@ -160,6 +248,13 @@ Mesh grid_mesh(int n) {
     }
   }
   return m;
+}
+
+std::vector<CurveSpec> line(const std::string& id, double y) {
+  CurveSpec c;
+  c.id = id;
+  c.points = {Vec2(0.2, y), Vec2(0.8, y)};
+  return {c};
 }
 
 std::vector<CurveSpec> circle(double cx, double cy, double radius, int points,
@@ -215,19 +310,30 @@ std::string create_session(v1::AlignmentService::Stub& stub, const Mesh& mesh) {
   return response.session_id();
 }
 
-grpc::Status align(v1::AlignmentService::Stub& stub, const std::string& session,
-                   const std::vector<CurveSpec>& curves, long window, int iteration,
-                   v1::StepResult* result, bool include_positions, bool include_total) {
-  grpc::ClientContext ctx;
-  set_deadline(ctx);
+v1::AlignRequest align_request(const std::string& session, const std::vector<CurveSpec>& curves,
+                               long window, int iteration) {
   v1::AlignRequest request;
   request.set_session_id(session);
   *request.mutable_curves() = to_proto(curves);
   request.set_window(window);
   request.set_iteration(iteration);
+  return request;
+}
+
+grpc::Status send(v1::AlignmentService::Stub& stub, const v1::AlignRequest& request,
+                  v1::StepResult* result, std::chrono::milliseconds deadline) {
+  grpc::ClientContext ctx;
+  ctx.set_deadline(std::chrono::system_clock::now() + deadline);
+  return stub.Align(&ctx, request, result);
+}
+
+grpc::Status align(v1::AlignmentService::Stub& stub, const std::string& session,
+                   const std::vector<CurveSpec>& curves, long window, int iteration,
+                   v1::StepResult* result, bool include_positions, bool include_total) {
+  v1::AlignRequest request = align_request(session, curves, window, iteration);
   request.set_include_positions(include_positions);
   request.set_include_total(include_total);
-  return stub.Align(&ctx, request, result);
+  return send(stub, request, result);
 }
 
 ::testing::AssertionResult aligned(v1::AlignmentService::Stub& stub, const std::string& session,
@@ -294,6 +400,28 @@ v1::Frame frame(const std::string& session, long window, const std::vector<Curve
   f.set_include_positions(include_positions);
   *f.mutable_curves() = to_proto(curves);
   return f;
+}
+
+grpc::Status attach_stream(v1::AlignmentService::Stub& stub, const std::string& session,
+                           long window) {
+  TrackStream track(stub);
+  track->Write(frame(session, window, circle(0.5, 0.5)));
+  track->WritesDone();
+  v1::StepResult ignored;
+  while (track->Read(&ignored)) {
+  }
+  return track->Finish();
+}
+
+grpc::Status attach_when_free(v1::AlignmentService::Stub& stub, const std::string& session,
+                              long window) {
+  grpc::Status s;
+  for (int i = 0; i < 100; ++i) {
+    s = attach_stream(stub, session, window);
+    if (s.error_code() != grpc::StatusCode::FAILED_PRECONDITION) break;
+    std::this_thread::sleep_for(100ms);
+  }
+  return s;
 }
 
 TrackStream::TrackStream(v1::AlignmentService::Stub& stub) {

@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 #include <sys/types.h>
 
+#include <atomic>
 #include <chrono>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "ralign/curve_spec.hpp"
@@ -63,6 +65,29 @@ class ServerProcess {
   int port_ = 0;
 };
 
+// A TCP relay from a port of 127.0.0.1 to a port of 127.0.0.1 that can be
+// frozen: it then passes no byte either way but keeps its connections
+// open, as a network that drops everything silently does (a half-open
+// connection: neither end is told).
+class TcpRelay {
+ public:
+  explicit TcpRelay(int target_port);
+  ~TcpRelay();
+  TcpRelay(const TcpRelay&) = delete;
+  TcpRelay& operator=(const TcpRelay&) = delete;
+  std::string address() const { return "127.0.0.1:" + std::to_string(port_); }
+  void freeze() { frozen_ = true; }
+
+ private:
+  void run();
+
+  int target_port_;
+  int listen_fd_ = -1;
+  int port_ = 0;
+  std::atomic<bool> frozen_{false}, stop_{false};
+  std::thread thread_;
+};
+
 // Runs a program to its end; returns its exit code and its stdout.
 struct ProcessResult {
   int exit_code = -1;
@@ -74,6 +99,8 @@ ProcessResult run_process(const std::vector<std::string>& argv);
 // diagonal: (n+1)^2 nodes, 2 n^2 right triangles, node (i, j) at index
 // j (n+1) + i.
 Mesh grid_mesh(int n);
+// An open straight curve from (0.2, y) to (0.8, y).
+std::vector<CurveSpec> line(const std::string& id, double y);
 // A closed curve of `points` points on a circle.
 std::vector<CurveSpec> circle(double cx, double cy, double radius = 0.25, int points = 24,
                               const std::string& id = "circle");
@@ -88,6 +115,13 @@ void set_deadline(grpc::ClientContext& ctx, std::chrono::seconds s = std::chrono
 
 // CreateSession on a mesh; fails the test on error.
 std::string create_session(v1::AlignmentService::Stub& stub, const Mesh& mesh);
+// The request of one step; callers set the rest (converged, expect_base_commit, ...).
+v1::AlignRequest align_request(const std::string& session, const std::vector<CurveSpec>& curves,
+                               long window, int iteration);
+// One Align call with the test deadline, or the one given.
+grpc::Status send(v1::AlignmentService::Stub& stub, const v1::AlignRequest& request,
+                  v1::StepResult* result,
+                  std::chrono::milliseconds deadline = std::chrono::seconds(120));
 // One Align call.
 grpc::Status align(v1::AlignmentService::Stub& stub, const std::string& session,
                    const std::vector<CurveSpec>& curves, long window, int iteration,
@@ -109,6 +143,16 @@ grpc::Status close_session(v1::AlignmentService::Stub& stub, const std::string& 
 // leaving them out, as frames after the first may.
 v1::Frame frame(const std::string& session, long window, const std::vector<CurveSpec>& curves,
                 bool include_positions = false);
+
+// A Track stream of one frame (window `window`, a circle) on the session:
+// OK when the session took the stream, FAILED_PRECONDITION while another
+// stream holds it.
+grpc::Status attach_stream(v1::AlignmentService::Stub& stub, const std::string& session,
+                           long window);
+// attach_stream again while another stream holds the session, for up to
+// 10 s: the status of the first attempt that did not find it held.
+grpc::Status attach_when_free(v1::AlignmentService::Stub& stub, const std::string& session,
+                              long window);
 
 // A Track stream with the test deadline. It owns its context, which gRPC needs to outlive
 // the stream.

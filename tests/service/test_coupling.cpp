@@ -91,14 +91,6 @@ TEST_F(CouplingTest, IterationsOfAWindowShareTheirBase) {
       1e-12);
 }
 
-// An open straight curve.
-std::vector<CurveSpec> line(const std::string& id, double y) {
-  CurveSpec c;
-  c.id = id;
-  c.points = {Vec2(0.2, y), Vec2(0.8, y)};
-  return {c};
-}
-
 TEST_F(CouplingTest, AnIncompleteStepReturnsPositionsAndChangesNothing) {
   const Mesh mesh = grid_mesh(10);
   const std::string id = create_session(*stub_, mesh);
