@@ -10,9 +10,20 @@ add_executable(ralign_bench_surface surface_vs_plane.cpp)
 target_link_libraries(ralign_bench_surface PRIVATE ralign::core benchmark::benchmark)
 
 if(RALIGN_BUILD_SERVICE)
-  add_executable(ralign_bench_service service_roundtrip.cpp)
-  target_link_libraries(ralign_bench_service PRIVATE ralign::client ralign::core benchmark::benchmark)
-  target_compile_definitions(ralign_bench_service PRIVATE RALIGN_SERVER="$<TARGET_FILE:ralign-server>")
+  # Against the real ralign-server (bench_server.hpp starts it).
+  foreach(b IN ITEMS service:service_roundtrip restore:session_restore memory:session_memory)
+    string(REPLACE ":" ";" pair ${b})
+    list(GET pair 0 name)
+    list(GET pair 1 source)
+    add_executable(ralign_bench_${name} ${source}.cpp)
+    target_link_libraries(ralign_bench_${name} PRIVATE ralign::client ralign::core
+      benchmark::benchmark)
+    target_compile_definitions(ralign_bench_${name} PRIVATE
+      RALIGN_SERVER="$<TARGET_FILE:ralign-server>")
+    add_dependencies(ralign_bench_${name} ralign-server)
+  endforeach()
+  # The estimate the memory benchmark checks.
+  target_link_libraries(ralign_bench_memory PRIVATE ralign_server_parts)
 endif()
 
 add_executable(ralign_bench_large large_mesh_steps.cpp)

@@ -46,11 +46,16 @@ RUN apt-get update -qq \
 RUN groupadd --system --gid 10001 ralign \
  && useradd --system --uid 10001 --gid ralign --home-dir /nonexistent --no-create-home \
       --shell /usr/sbin/nologin ralign \
- && mkdir /out && chown ralign:ralign /out
+ && mkdir /out /var/lib/ralign && chown ralign:ralign /out /var/lib/ralign \
+ && chmod 0700 /var/lib/ralign
 COPY --from=build /opt/ralign/bin/ralign /opt/ralign/bin/ralign-server /opt/ralign/bin/ralign-client /usr/local/bin/
 COPY --from=build /opt/data /data
 USER 10001:10001
 WORKDIR /out
+# The server's sessions (an SQLite database, restored on start): map a
+# volume here to keep them across containers.
+ENV RALIGN_STATE_DIR=/var/lib/ralign
+VOLUME ["/var/lib/ralign"]
 EXPOSE 50051
 # The check runs inside the container, where the server listens on 0.0.0.0.
 # A TLS server adds a plaintext probe port (--health-listen 127.0.0.1:50052)

@@ -9,8 +9,10 @@
 #
 # The steps go to the named volume "out"; RALIGN_OUT=/some/dir (a path, not
 # a name) bind-mounts a host folder instead, which must be writable by the
-# image's user, uid 10001. The server is published on the host's loopback
-# only (RALIGN_PORT, default 50051).
+# image's user, uid 10001. The server keeps its sessions in the named volume
+# "state" (its --state-dir, /var/lib/ralign): a restarted or recreated server
+# container restores them ("down -v" removes it). The server is published on
+# the host's loopback only (RALIGN_PORT, default 50051).
 name: ralign
 
 services:
@@ -20,6 +22,8 @@ services:
       dockerfile: docker/Dockerfile
     image: ralign:latest
     command: ["--listen", "0.0.0.0:50051", "--log-level", "info"]
+    volumes:
+      - "state:/var/lib/ralign"
     ports:
       - "127.0.0.1:${RALIGN_PORT:-50051}:50051"
     healthcheck:
@@ -46,3 +50,4 @@ services:
 
 volumes:
   out:
+  state:

@@ -21,6 +21,10 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <csignal>
@@ -96,6 +100,7 @@ int serve(const Config& config, const sigset_t& signals) {
   limits.max_sessions = config.max_sessions;
   limits.max_nodes = config.max_nodes;
   limits.max_memory_bytes = config.max_memory_mb << 20;
+  limits.message_headroom_bytes = static_cast<long>(config.max_message_mb) << 20;
   limits.idle_timeout = whole_seconds(config.idle_timeout);
   limits.stream_timeout = whole_seconds(config.stream_timeout);
   std::unique_ptr<SessionDb> db;
@@ -170,10 +175,23 @@ int serve(const Config& config, const sigset_t& signals) {
   return 0;
 }
 
+// One malloc arena for every thread. A session's steps run on whichever gRPC
+// thread takes the call, and with glibc's default (8 arenas a core) every
+// thread's arena keeps the peak of the steps it ran: the resident size grew
+// to 1.7-2 times what one step needs (bench/session_memory.cpp), which no
+// memory estimate can follow. Steps allocate a few large blocks each, so
+// the one lock costs nothing measurable.
+void one_malloc_arena() {
+#if defined(__GLIBC__)
+  mallopt(M_ARENA_MAX, 1);
+#endif
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   ralign::keep_step_buffers_on_heap();  // steps on large meshes without a page fault a page
+  one_malloc_arena();
   Config config;
   config.state_dir = default_state_dir();
   CLI::App app{"ralign-server: moving-mesh alignment (projecting/smoothing) over gRPC"};

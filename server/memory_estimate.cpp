@@ -25,7 +25,7 @@ constexpr long kStepPerNode = 80 + 49 + 49 + 48 + 48 + 45 + 129;
 // encoded qualities (8), the quality summaries' work (8).
 constexpr long kStepPerTriangle = 32;
 // Small things a session holds whatever its size (curves, reports, maps).
-constexpr long kPerSession = 256 * 1024;
+constexpr long kPerSession = 512 * 1024;
 
 }  // namespace
 
@@ -34,6 +34,6 @@ long estimate_session_bytes(long nodes, long triangles) {
          (kRestPerTriangle + kStepPerTriangle) * triangles;
 }
 
-long server_base_bytes() { return 24L << 20; }
+long server_base_bytes() { return 32L << 20; }
 
 }  // namespace ralign::server

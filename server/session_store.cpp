@@ -55,12 +55,13 @@ void SessionStore::check_room_locked(long num_nodes, long bytes) const {
     throw LimitError("the server holds " + std::to_string(held) +
                      " sessions, the --max-sessions limit");
   }
-  const long used = server_base_bytes() + bytes_in_use_ + bytes_reserved_;
+  const long own = server_base_bytes() + limits_.message_headroom_bytes;
+  const long used = own + bytes_in_use_ + bytes_reserved_;
   if (limits_.max_memory_bytes > 0 && used + bytes > limits_.max_memory_bytes) {
     throw LimitError("a session on " + std::to_string(num_nodes) + " nodes needs about " +
                      mib(bytes) + "; the server uses about " + mib(used) + " (" +
-                     std::to_string(sessions_.size()) + " sessions and " +
-                     mib(server_base_bytes()) + " of its own) of its --max-memory-mb " +
+                     std::to_string(sessions_.size()) + " sessions, and " + mib(own) +
+                     " of its own and for a message in flight) of its --max-memory-mb " +
                      std::to_string(limits_.max_memory_bytes >> 20) + " MiB");
   }
 }
@@ -129,10 +130,11 @@ int SessionStore::restore() {
       [&](const std::string& id, const std::string& why) {
         spdlog::error("session {} in {} cannot be read, left stored: {}", id, db_->path(), why);
       });
-  if (limits_.max_memory_bytes > 0 &&
-      server_base_bytes() + bytes_in_use_ > limits_.max_memory_bytes) {
-    spdlog::warn("the restored sessions need about {}, more than --max-memory-mb {}",
-                 mib(server_base_bytes() + bytes_in_use_), limits_.max_memory_bytes >> 20);
+  const long used = server_base_bytes() + limits_.message_headroom_bytes + bytes_in_use_;
+  if (limits_.max_memory_bytes > 0 && used > limits_.max_memory_bytes) {
+    spdlog::warn(
+        "the restored sessions need about {} with the server, more than --max-memory-mb {}",
+        mib(used), limits_.max_memory_bytes >> 20);
   }
   return restored;
 }

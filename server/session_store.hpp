@@ -31,6 +31,7 @@ struct Limits {
   int max_sessions = 64;                      // 0 = unlimited
   long max_nodes = 5'000'000;                 // per mesh; 0 = unlimited
   long max_memory_bytes = 0;                  // all sessions and the server; 0 = unlimited
+  long message_headroom_bytes = 0;            // a message in flight, counted with the server
   std::chrono::seconds idle_timeout{3600};    // 0 = never
   std::chrono::seconds stream_timeout{3600};  // a Track stream without a frame; 0 = never
 };

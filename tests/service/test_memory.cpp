@@ -19,10 +19,12 @@ long big_bytes() {
 
 class MemoryLimitTest : public ServiceTest {
  protected:
-  // Room for the server and one and a half big sessions.
-  long limit_mb() const { return (server::server_base_bytes() + 3 * big_bytes() / 2) >> 20; }
+  // Room for the server, a message of 4 MiB and one and a half big sessions.
+  long limit_mb() const {
+    return (server::server_base_bytes() + (4 << 20) + 3 * big_bytes() / 2) >> 20;
+  }
   std::vector<std::string> server_args() const override {
-    return {"--max-memory-mb", std::to_string(limit_mb())};
+    return {"--max-memory-mb", std::to_string(limit_mb()), "--max-message-mb", "4"};
   }
 
   grpc::Status create(const Mesh& mesh, v1::CreateSessionResponse* response) {

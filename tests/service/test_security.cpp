@@ -320,6 +320,29 @@ TEST_F(SecurityTest, SessionOfOneTokenInvisibleToAnother) {
   EXPECT_EQ(a.get_mesh(mine).error_code(), grpc::StatusCode::NOT_FOUND);
 }
 
+TEST_F(SecurityTest, OwnersSurviveARestartAndNoTokenIsStored) {
+  TempDir state;
+  const std::vector<std::string> args = {"--token-file", (pki() / "tokens").string(), "--state-dir",
+                                         state.path()};
+  start(args);
+  std::string id;
+  ASSERT_TRUE(plaintext(address(), kTokenA).create(&id).ok());
+  server_->kill_hard();
+  start(args);
+  EXPECT_EQ(plaintext(address(), kTokenB).get_mesh(id).error_code(), grpc::StatusCode::NOT_FOUND);
+  EXPECT_TRUE(plaintext(address(), kTokenA).get_mesh(id).ok());
+  // The database keeps a hash of the owner's token, never the token.
+  EXPECT_EQ(server_->terminate(), 0);
+  bool found_session = false;
+  for (const auto& file : fs::directory_iterator(state.path())) {
+    std::ifstream in(file.path(), std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(bytes.find(kTokenA), std::string::npos) << file.path();
+    found_session = found_session || bytes.find(id) != std::string::npos;
+  }
+  EXPECT_TRUE(found_session) << "the session is not in " << state.path();
+}
+
 TEST_F(SecurityTest, TokenFromEnvironment) {
   setenv("RALIGN_TOKEN", kTokenB, 1);
   start({});
