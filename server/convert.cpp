@@ -261,6 +261,11 @@ void fill_step_result(const StepOutcome& outcome, const std::vector<Vec3>& refer
       out->add_total_displacement(t.y());
       out->add_total_displacement(t.z());
     }
+    if (options.include_moved_positions) {
+      out->add_moved_positions(p[i].x());
+      out->add_moved_positions(p[i].y());
+      out->add_moved_positions(p[i].z());
+    }
   }
   if (options.include_positions) append_xyz(p, out->mutable_positions());
 }

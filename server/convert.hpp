@@ -42,6 +42,7 @@ void fill_report(const AlignReport& report, v1::StepReport* out);
 struct ResultOptions {
   bool include_positions = false;
   bool include_total = false;
+  bool include_moved_positions = false;
 };
 
 // moved_nodes / displacement (from outcome.base), optionally
@@ -66,6 +67,8 @@ class MeshUpload {
   // Whole nodes and triangles received so far (mesh uploads), for limits.
   long nodes() const { return static_cast<long>(xyz_.size() / 3); }
   long triangles() const { return static_cast<long>(triangles_.size() / 3); }
+  // Bytes of a file upload received so far (0 for arrays).
+  long file_bytes() const { return static_cast<long>(file_.content().size()); }
   const AlignOptions& options() const { return options_; }
   // The mesh; InputError when no message came, MeshError for a bad mesh.
   io::ReadResult finish();

@@ -181,7 +181,9 @@ grpc::Status Service::CreateSessionStream(grpc::ServerContext* context,
     v1::CreateSessionRequest part;
     while (reader->Read(&part)) {
       upload.add(part);
-      store_.check_room(upload.nodes(), upload.triangles());  // refused as soon as it is too big
+      // Refused as soon as it is too big.
+      store_.check_room(upload.nodes(), upload.triangles());
+      if (upload.file_bytes() > 0) store_.check_file_room(upload.file_bytes());
     }
     if (context->IsCancelled()) throw Cancelled("upload cancelled");
     open_session(upload.finish(), upload.options(), caller, response);
@@ -201,7 +203,9 @@ grpc::Status Service::Align(grpc::ServerContext* context, const v1::AlignRequest
     response->set_iteration(request->iteration());
     response->set_time(request->time());
     fill_step_result(outcome, session->reference_positions(),
-                     {request->include_positions(), request->include_total()}, response);
+                     {request->include_positions(), request->include_total(),
+                      request->include_moved_positions()},
+                     response);
     return grpc::Status::OK;
   });
 }
@@ -266,8 +270,10 @@ v1::StepResult Service::track_step(Session& session, const v1::Frame& frame,
   try {
     const StepOutcome outcome = session.step(to_step(frame), stop);
     log_step(session, outcome, frame.window(), frame.iteration());
-    fill_step_result(outcome, session.reference_positions(),
-                     {frame.include_positions(), frame.include_total()}, &result);
+    fill_step_result(
+        outcome, session.reference_positions(),
+        {frame.include_positions(), frame.include_total(), frame.include_moved_positions()},
+        &result);
   } catch (const Cancelled&) {
     throw;  // the stream is over
   } catch (const InputError& e) {

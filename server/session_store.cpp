@@ -45,6 +45,16 @@ void SessionStore::check_room(long num_nodes, long num_triangles) const {
   check_room_locked(num_nodes, estimate_session_bytes(num_nodes, num_triangles));
 }
 
+void SessionStore::check_file_room(long bytes) const {
+  if (limits_.max_nodes > 0 && bytes > 256 * limits_.max_nodes) {
+    throw LimitError("a mesh file of " + std::to_string(bytes) +
+                     " bytes is larger than a mesh of --max-nodes " +
+                     std::to_string(limits_.max_nodes) + " needs");
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  check_room_locked(0, bytes);
+}
+
 void SessionStore::check_room_locked(long num_nodes, long bytes) const {
   if (limits_.max_nodes > 0 && num_nodes > limits_.max_nodes) {
     throw LimitError("mesh has " + std::to_string(num_nodes) + " nodes, more than --max-nodes " +

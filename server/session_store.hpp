@@ -52,6 +52,10 @@ class SessionStore {
   // size would pass a limit. Cheap: callers check before building anything,
   // and again as an upload grows.
   void check_room(long num_nodes, long num_triangles) const;
+  // The same for a mesh file of `bytes` not yet parsed: it must fit in the
+  // memory left, and hold no more than a mesh of --max-nodes needs (256
+  // bytes a node, more than any text format takes).
+  void check_file_room(long bytes) const;
   // Builds the session's Aligner (MeshError for a mesh the core refuses),
   // stores it in the database, then makes it visible.
   std::shared_ptr<Session> create(Mesh reference, AlignOptions options, std::string owner = {});

@@ -238,7 +238,15 @@ int track(const TrackArgs& a) {
       std::cerr << "ralign-client: " << e.what() << "\n";
       return kBadInput;
     }
-    if (s.committed) base = own.nodes;  // the next window starts here
+    // The next window starts at the committed positions themselves: base +
+    // displacement can be off by a rounding, which would add up over the
+    // windows (and a run resumed from the server's committed mesh would not
+    // write the same files).
+    if (s.committed) {
+      for (std::size_t i = 0; i < base.size(); ++i) {
+        base[i] = ralign::Vec3(s.positions[3 * i], s.positions[3 * i + 1], s.positions[3 * i + 2]);
+      }
+    }
     all_aligned = all_aligned && s.aligned();
     steps.push_back(step_json(k, frames[k], s));
     std::cout << name << ": " << status_name(s.status) << ", " << s.moved.size()

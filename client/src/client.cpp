@@ -73,14 +73,18 @@ struct ServerState : WindowState {
   long base_for(long w) const { return commit + ((!window || w > *window) && pending ? 1 : 0); }
 };
 
-// base + the result's displacements (or its full positions when it has them).
+// The result's positions: its full positions when it has them, else the
+// base with the moved nodes' positions (exact), or base + displacement.
 std::vector<double> positions_of(const v1::StepResult& r, const std::vector<double>& base) {
   if (r.positions_size() == static_cast<int>(base.size())) return client::to_vector(r.positions());
   std::vector<double> p = base;
+  const bool exact = r.moved_positions_size() == 3 * r.moved_nodes_size();
   for (int k = 0; k < r.moved_nodes_size(); ++k) {
     const std::size_t i = 3 * static_cast<std::size_t>(r.moved_nodes(k));
     if (i + 2 >= p.size()) continue;
-    for (int c = 0; c < 3; ++c) p[i + c] += r.displacement(3 * k + c);
+    for (int c = 0; c < 3; ++c) {
+      p[i + c] = exact ? r.moved_positions(3 * k + c) : p[i + c] + r.displacement(3 * k + c);
+    }
   }
   return p;
 }
@@ -404,6 +408,7 @@ Step Client::advance(const std::vector<CurveSpec>& curves, long window, int iter
   request.set_window(window);
   request.set_iteration(iteration);
   request.set_converged(converged);
+  request.set_include_moved_positions(true);  // the mirror holds the server's states to the bit
   client::to_proto(curves, request.mutable_curves());
   v1::StepResult result;
   const grpc::Status s = m.align(request, &result);

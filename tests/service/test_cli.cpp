@@ -94,6 +94,61 @@ TEST_F(CliTest, TrackWritesEveryStepAndItsReport) {
   }
 }
 
+// The bytes of a file.
+std::string contents(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+TEST_F(CliTest, TrackGoesOnWithItsSessionAfterTheServerIsKilled) {
+  TempDir dir("ralign_cli_resume");
+  // Around the origin, where a coordinate and its displacement differ most
+  // in size: base + displacement is not always the position to the bit.
+  Mesh mesh = grid_mesh(20);
+  for (Vec3& p : mesh.nodes) p -= Vec3(0.5, 0.5, 0);
+  io::write_mesh((dir.path / "grid.vtu").string(), mesh);
+  std::vector<CurveDocument> docs = moving_circle(16);
+  for (std::size_t k = 0; k < docs.size(); ++k) docs[k].curves = circle(-0.08 + 0.01 * k, 0.003);
+  write_frames(dir.path / "frames.jsonl", docs);
+  const auto track = [&](const std::string& server, const std::string& out,
+                         std::vector<std::string> more) {
+    std::vector<std::string> argv = {RALIGN_CLIENT_BINARY,
+                                     "track",
+                                     "--server",
+                                     server,
+                                     "--mesh",
+                                     (dir.path / "grid.vtu").string(),
+                                     "--frames",
+                                     (dir.path / "frames.jsonl").string(),
+                                     "--out-dir",
+                                     (dir.path / out).string()};
+    argv.insert(argv.end(), more.begin(), more.end());
+    return run_process(argv);
+  };
+  // The run without a kill ...
+  ASSERT_EQ(track(server_->address(), "full", {}).exit_code, 0);
+  // ... and one whose server dies after frame 7, and comes back on its state.
+  TempDir state("ralign_cli_resume_state");
+  const std::vector<std::string> args = {"--state-dir", state.path.string()};
+  auto server = std::make_unique<ServerProcess>(args);
+  const ProcessResult first = track(server->address(), "resumed", {"--to", "7", "--keep-session"});
+  ASSERT_EQ(first.exit_code, 0) << first.out;
+  ASSERT_EQ(first.out.rfind("session ", 0), 0u) << first.out;
+  const std::string id = first.out.substr(8, 32);
+  server->kill_hard();
+  server = std::make_unique<ServerProcess>(args);
+  const ProcessResult second =
+      track(server->address(), "resumed", {"--session", id, "--from", "8"});
+  ASSERT_EQ(second.exit_code, 0) << second.out;
+  for (int k = 0; k < 16; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "step_%04d.vtu", k);
+    const std::string full = contents(dir.path / "full" / name);
+    EXPECT_FALSE(full.empty()) << name;
+    EXPECT_EQ(contents(dir.path / "resumed" / name), full) << name << " differs";
+  }
+}
+
 TEST_F(CliTest, ExitCodes) {
   TempDir dir("ralign_cli_exit");
   io::write_mesh((dir.path / "grid.vtu").string(), grid_mesh(10));

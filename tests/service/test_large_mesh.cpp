@@ -2,6 +2,7 @@
 // and down (GetMeshStream) with gRPC's default 4 MiB message limit on both
 // ends, and GetMesh asking for some of the arrays only.
 #include "ralign/client.hpp"
+#include "ralign/io/mesh_io.hpp"
 #include "support.hpp"
 
 namespace ralign::test {
@@ -54,6 +55,46 @@ TEST_F(LargeMeshTest, TwoMillionNodesGoUpAndComeBackInParts) {
                 state.triangles_size(),
             0);
   EXPECT_EQ(state.commit(), 0);
+}
+
+using UploadTest = ServiceTest;
+
+TEST_F(UploadTest, AFileInPartsAndBadUploads) {
+  const Mesh mesh = grid_mesh(30);
+  const std::string obj = io::format_mesh(mesh, io::MeshFormat::Obj);
+  const auto upload = [&](const std::vector<v1::CreateSessionRequest>& parts,
+                          v1::CreateSessionResponse* response) {
+    grpc::ClientContext ctx;
+    set_deadline(ctx);
+    auto writer = stub_->CreateSessionStream(&ctx, response);
+    for (const auto& p : parts) writer->Write(p);
+    writer->WritesDone();
+    return writer->Finish();
+  };
+  // The file cut anywhere, in 7 parts; format and name in the first.
+  std::vector<v1::CreateSessionRequest> parts(7);
+  const std::size_t size = obj.size() / parts.size() + 1;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    parts[k].mutable_file()->set_content(obj.substr(k * size, size));
+  }
+  parts[0].mutable_file()->set_format("obj");
+  parts[0].mutable_options()->set_epsilon(0.25);
+  v1::CreateSessionResponse response;
+  const grpc::Status s = upload(parts, &response);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  EXPECT_EQ(response.summary().nodes(), mesh.num_nodes());
+  EXPECT_EQ(to_vector(get_mesh(*stub_, response.session_id()).reference_xyz()), xyz_of(mesh));
+
+  // Nothing, a first part of neither kind, kinds mixed, options late: refused.
+  v1::CreateSessionRequest arrays;
+  *arrays.mutable_mesh() = to_proto(grid_mesh(2));
+  v1::CreateSessionRequest options_only;
+  options_only.mutable_options()->set_n(2);
+  const std::vector<std::vector<v1::CreateSessionRequest>> bad = {
+      {}, {options_only}, {parts[0], arrays}, {arrays, options_only}};
+  for (const auto& b : bad) {
+    EXPECT_EQ(upload(b, &response).error_code(), grpc::StatusCode::INVALID_ARGUMENT) << b.size();
+  }
 }
 
 using FieldSelectionTest = ServiceTest;

@@ -13,7 +13,9 @@
 // at once: base() after it is its own positions.
 //
 // Transport: every step is one unary Align call, so each call has its own
-// deadline and can be retried on its own. The mesh goes up and comes back
+// deadline and can be retried on its own. Replies carry the moved nodes'
+// displacements and positions, so the client's positions are the server's
+// to the bit (base + displacement can be off by a rounding). The mesh goes up and comes back
 // in parts (CreateSessionStream, GetMeshStream), so a mesh of millions of
 // nodes needs no large message. Every step tells the server which base
 // (commit number) it expects, so a step never builds on a base the client
@@ -176,8 +178,9 @@ class Client {
   // Reads the mesh with ralign::io (InputError for a bad file) and opens it.
   SessionInfo open_file(const std::string& path);
   // Takes over a session that exists on the server (a solver restarted from
-  // its checkpoint, with the id it saved): its mesh, window and base come
-  // from the server. Throws ClientError (NOT_FOUND for an unknown session).
+  // its checkpoint, with the id it saved), closing the one this client had:
+  // its mesh, window and base come from the server. Throws ClientError
+  // (NOT_FOUND for an unknown session).
   void attach(const std::string& session_id);
 
   // Explicit coupling: each call is a new window (the previous one + 1,
