@@ -179,8 +179,10 @@ int serve(const Config& config, const sigset_t& signals) {
 // thread takes the call, and with glibc's default (8 arenas a core) every
 // thread's arena keeps the peak of the steps it ran: the resident size grew
 // to 1.7-2 times what one step needs (bench/session_memory.cpp), which no
-// memory estimate can follow. Steps allocate a few large blocks each, so
-// the one lock costs nothing measurable.
+// memory estimate can follow. The price is one lock for every thread's
+// allocations: a loopback step (ralign_bench_service) measured 2.8 ms
+// against 2.6 ms before, within this machine's noise; heavily concurrent
+// small calls may feel it more.
 void one_malloc_arena() {
 #if defined(__GLIBC__)
   mallopt(M_ARENA_MAX, 1);
