@@ -44,6 +44,8 @@ if(NOT RALIGN_PYTHON3)
   find_program(RALIGN_PYTHON3 python3)
 endif()
 if(RALIGN_BUILD_SERVICE)
+  # The server's parts alone: the state encoding, the session database.
+  ralign_test_binary(ralign_server_tests server ralign_server_parts ralign::cases)
   add_subdirectory(service)
   if(RALIGN_PYTHON3 AND RALIGN_PYTHON_DIR)
     add_subdirectory(python)

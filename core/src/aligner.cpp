@@ -34,7 +34,8 @@ void Aligner::set_options(const AlignOptions& o) {
   reference_state_ = reference_state(ref_, options_);  // roles follow slide_boundary, feature_angle
 }
 
-Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start) const {
+Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start,
+                         const StopCheck& stop) const {
   check_curves(specs);
   const std::unique_ptr<Geometry> geometry =
       make_geometry(ref_, common_plane(specs), options_.tuning);
@@ -44,7 +45,8 @@ Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start) const
   const bool warm = start == Start::Warm && state_.aligned;
   const SolveFrom solve = [&](Start from) {
     const bool w = from == Start::Warm;
-    return solve_from(ref_, options_, *geometry, curves, w ? state_ : reference_state_, w);
+    poll_stop(&stop, w ? "before a warm solve" : "before a cold solve");
+    return solve_from(ref_, options_, *geometry, curves, w ? state_ : reference_state_, w, stop);
   };
   Alignment a = solve_step(solve, warm ? Start::Warm : Start::Cold, options_.tuning);
   a.report.snaps = net.snaps;
@@ -52,14 +54,14 @@ Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start) const
   return a;
 }
 
-AlignReport Aligner::align(const std::vector<CurveSpec>& curves) {
-  Alignment a = solve(curves, Start::Cold);
+AlignReport Aligner::align(const std::vector<CurveSpec>& curves, const StopCheck& stop) {
+  Alignment a = solve(curves, Start::Cold, stop);
   if (a.report.status == AlignStatus::Aligned) commit(std::move(a.state));
   return a.report;
 }
 
-AlignReport Aligner::advance(const std::vector<CurveSpec>& curves) {
-  Alignment a = solve(curves, Start::Warm);
+AlignReport Aligner::advance(const std::vector<CurveSpec>& curves, const StopCheck& stop) {
+  Alignment a = solve(curves, Start::Warm, stop);
   if (a.report.status == AlignStatus::Aligned) commit(std::move(a.state));
   return a.report;
 }

@@ -61,6 +61,7 @@ RunStats run_projecting_smoothing(const Problem& p, MeshState& s, Schedule& sche
   static const bool trace = std::getenv("RALIGN_TRACE") != nullptr;
   bool at_rest = false;  // covered, valid, nothing left to move
   for (int it = 1; it <= p.options.max_iterations; ++it) {
+    poll_stop(p.stop, "between sweeps");
     release_forced(p, s, sched);
     const SweepStats ss = sweep(p, s, sched);
     st.iterations = it;

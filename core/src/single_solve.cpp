@@ -91,10 +91,11 @@ void set_status(AlignReport& r, double min_quality) {
 
 Alignment solve_from(const ReferenceMesh& ref, const AlignOptions& options,
                      const Geometry& geometry, std::vector<Curve> curves,
-                     const AlignmentState& start, bool warm) {
+                     const AlignmentState& start, bool warm, const StopCheck& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   const SegmentIndex index(curves);
-  const Problem p(ref, options, geometry, curves, index, start);
+  Problem p(ref, options, geometry, curves, index, start);
+  p.stop = &stop;
   MeshState s = mesh_state_from(start);
   geometry.load(s, start.positions);
   Schedule sched(ref.num_nodes());

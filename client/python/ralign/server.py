@@ -4,6 +4,7 @@ import os
 import shutil
 import signal
 import subprocess
+import tempfile
 
 
 def find_server(binary=None):
@@ -21,14 +22,21 @@ class LocalServer:
         with ralign.LocalServer() as server:
             client = ralign.Client(server.address)
 
-    args: further flags (e.g. ["--token-file", path]). stop() sends SIGTERM and
+    args: further flags (e.g. ["--token-file", path]). state_dir: where the
+    server keeps its sessions (--state-dir); None, the default, gives it a
+    fresh temporary folder, removed by stop(), so that servers started side
+    by side never share one; "" keeps nothing. stop() sends SIGTERM and
     returns the exit status (0 for a clean shutdown).
     """
 
-    def __init__(self, binary=None, args=(), listen="127.0.0.1:0", log_level="warn"):
+    def __init__(self, binary=None, args=(), listen="127.0.0.1:0", log_level="warn",
+                 state_dir=None):
         self.binary = find_server(binary)
+        self._tmp = tempfile.TemporaryDirectory(prefix="ralign-state-") if state_dir is None else None
+        self.state_dir = self._tmp.name if self._tmp else state_dir
         self.process = subprocess.Popen(
-            [self.binary, "--listen", listen, "--log-level", log_level, *args],
+            [self.binary, "--listen", listen, "--log-level", log_level,
+             "--state-dir", self.state_dir, *args],
             stdout=subprocess.PIPE, text=True)
         line = self.process.stdout.readline()
         if not line.startswith("listening on "):
@@ -55,4 +63,7 @@ class LocalServer:
                 self.process.kill()
                 self.process.wait()
         self.process.stdout.close()
+        if self._tmp:
+            self._tmp.cleanup()
+            self._tmp = None
         return self.process.returncode
