@@ -33,3 +33,8 @@ target_link_libraries(ralign_bench_large PRIVATE ralign::cases ralign::core benc
 # and after a change that must keep results (see case_digest.cpp).
 add_executable(ralign_case_digest case_digest.cpp)
 target_link_libraries(ralign_case_digest PRIVATE ralign::cases ralign::io ralign::core)
+
+add_executable(ralign_bench_turek_hron turek_hron.cpp)
+target_link_libraries(ralign_bench_turek_hron PRIVATE ralign::cases ralign::io ralign::core
+  benchmark::benchmark)
+target_compile_definitions(ralign_bench_turek_hron PRIVATE RALIGN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -248,7 +248,8 @@ class Connector {
   }
 
   bool near_wall(const Vec2& x) const {
-    return ref_.boundary.nearest(x).distance <= tol(x, tuning_.wall_tolerance);
+    const double d = ref_.boundary.nearest(x).distance;  // infinite away from every wall
+    return std::isfinite(d) && d <= tol(x, tuning_.wall_tolerance);
   }
 
   Vec2 at_key(const Curve& c, double key) const {

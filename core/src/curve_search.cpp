@@ -10,17 +10,35 @@ struct Sample {
   double t, value;
 };
 
-// Best sample among the admissible ones (sigma_m > epsilon): sampling the
-// cheap sigma first skips the objective where the node cannot go.
+// The triangles close around the node (an interior node): every outer
+// vertex b of one triangle is the vertex a of another.
+bool closed_star(const LocalMesh& local) {
+  for (int m = 0; m < local.size(); ++m) {
+    bool found = false;
+    for (int k = 0; k < local.size() && !found; ++k) found = local.a[k] == local.b[m];
+    if (!found) return false;
+  }
+  return local.size() > 0;
+}
+
+// Best sample among the admissible ones (sigma_m > epsilon), in one pass
+// a sample that stops at the first triangle below epsilon.
 Sample best_sample(const LocalMesh& local, const CubicSegment& seg, double lo, double hi, int n,
                    double delta, double eps, int samples, double& spacing) {
   spacing = (hi - lo) / std::max(1, samples - 1);
   Sample best{lo, std::numeric_limits<double>::infinity()};
+  // Where every sigma_m > 0 the node of a closed star is inside the star's
+  // polygon: samples outside the polygon's box are skipped without looking
+  // at a triangle.
+  const bool inside_only = eps >= 0 && closed_star(local);
+  Box2 star;
+  if (inside_only)
+    for (int m = 0; m < local.size(); ++m) star.extend(local.a[m]);
   for (int k = 0; k < samples; ++k) {
     const double t = samples == 1 ? lo : lo + k * spacing;
     const Vec2 x = seg.eval(t);
-    if (!(min_sigma(local, x) > eps)) continue;
-    const double v = objective_value(local, x, n, delta);
+    if (inside_only && !star.contains(x)) continue;
+    const double v = objective_value_if_above(local, x, n, delta, eps);
     if (v < best.value) best = {t, v};
   }
   return best;
@@ -31,11 +49,8 @@ Sample best_sample(const LocalMesh& local, const CubicSegment& seg, double lo, d
 // step that leaves them is cut back like one that does not descend.
 Sample refine(const LocalMesh& local, const CubicSegment& seg, Sample s, double a, double b, int n,
               double delta, double eps) {
-  const bool restricted = eps > -std::numeric_limits<double>::infinity();
   auto value_at = [&](double t) {
-    const Vec2 x = seg.eval(t);
-    if (restricted && !(min_sigma(local, x) > eps)) return std::numeric_limits<double>::infinity();
-    return objective_value(local, x, n, delta);
+    return objective_value_if_above(local, seg.eval(t), n, delta, eps);
   };
   for (int it = 0; it < 8; ++it) {
     const Vec2 x = seg.eval(s.t), d1 = seg.d1(s.t), d2 = seg.d2(s.t);

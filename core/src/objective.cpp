@@ -79,12 +79,12 @@ double choose_delta(double sigma_min, double scale, double fraction) {
 
 namespace {
 
-template <bool kRequireValid>
-double value_of(const LocalMesh& local, const Vec2& x, int n, double delta) {
+template <bool kRequireAbove>
+double value_of(const LocalMesh& local, const Vec2& x, int n, double delta, double floor = 0.0) {
   double phi = 0;
   for (int m = 0; m < local.size(); ++m) {
     const Triangle2 t = weighted_jacobian(local, m, x);
-    if (kRequireValid && !(t.sigma > 0.0)) return std::numeric_limits<double>::infinity();
+    if (kRequireAbove && !(t.sigma > floor)) return std::numeric_limits<double>::infinity();
     const double h = h_of(t.sigma, delta);
     if (h <= 0.0) return std::numeric_limits<double>::infinity();
     const double f = t.F / (2.0 * h);
@@ -101,6 +101,11 @@ double objective_value(const LocalMesh& local, const Vec2& x, int n, double delt
 
 double objective_value_if_valid(const LocalMesh& local, const Vec2& x, int n, double delta) {
   return value_of<true>(local, x, n, delta);
+}
+
+double objective_value_if_above(const LocalMesh& local, const Vec2& x, int n, double delta,
+                                double floor) {
+  return value_of<true>(local, x, n, delta, floor);
 }
 
 ObjectiveValue objective(const LocalMesh& local, const Vec2& x, int n, double delta) {

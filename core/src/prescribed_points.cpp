@@ -13,8 +13,9 @@ CurvePlace pin_place(const Curve& curve, int c, int q) {
 
 namespace {
 
-bool is_met(const MeshState& s, int c, int q) {
-  for (int v = 0; v < s.num_nodes(); ++v)
+// Pinned nodes are curve nodes: among the candidates, not the whole mesh.
+bool is_met(const MeshState& s, const std::vector<int>& pinned, int c, int q) {
+  for (int v : pinned)
     if (s.role[v] == NodeRole::Pinned && s.place[v].curve == c && s.place[v].pin == q) return true;
   for (const auto& [v, place] : s.extra_places)
     if (place.curve == c && place.pin == q) return true;
@@ -22,8 +23,8 @@ bool is_met(const MeshState& s, int c, int q) {
 }
 
 // A node already pinned at this very position (curves that meet there).
-int pinned_at(const Problem& p, const MeshState& s, const Vec2& x) {
-  for (int v = 0; v < s.num_nodes(); ++v)
+int pinned_at(const Problem& p, const MeshState& s, const std::vector<int>& pinned, const Vec2& x) {
+  for (int v : pinned)
     if (s.role[v] == NodeRole::Pinned && (s.pos[v] - x).norm() <= 1e-9 * p.size(v)) return v;
   return -1;
 }
@@ -89,13 +90,16 @@ int best_candidate(const Problem& p, const MeshState& s, int c, const CurvePin& 
 
 int pin_points(const Problem& p, MeshState& s, Schedule& sched) {
   int placed = 0;
+  std::vector<int> pinned;  // the pinned nodes, kept up to date below
+  for (int v : curve_node_candidates(p, s))
+    if (s.role[v] == NodeRole::Pinned) pinned.push_back(v);
   for (int c = 0; c < static_cast<int>(p.curves.size()); ++c) {
     const Curve& curve = p.curves[c];
     for (int q = 0; q < static_cast<int>(curve.pins.size()); ++q) {
-      if (is_met(s, c, q)) continue;
+      if (is_met(s, pinned, c, q)) continue;
       const CurvePin& pin = curve.pins[q];
       const CurvePlace place = pin_place(curve, c, q);
-      if (const int v = pinned_at(p, s, pin.x); v >= 0) {
+      if (const int v = pinned_at(p, s, pinned, pin.x); v >= 0) {
         s.extra_places.push_back({v, place});
         continue;
       }
@@ -105,6 +109,7 @@ int pin_points(const Problem& p, MeshState& s, Schedule& sched) {
       if (v < 0 || !p.geometry.place(s, v, pin.x)) continue;
       s.role[v] = NodeRole::Pinned;
       s.place[v] = place;
+      pinned.push_back(v);
       sched.activate_around(p.topo(), v);
       ++placed;
     }

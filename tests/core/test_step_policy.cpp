@@ -23,6 +23,7 @@ Alignment result(AlignStatus status, double min_before, double min_after, double
 // A solve that answers `warm` from the committed state and `cold` from the
 // reference, and records which it was asked for.
 struct FakeSolves {
+  FakeSolves(Alignment w, Alignment c) : warm(std::move(w)), cold(std::move(c)) {}
   Alignment warm, cold;
   std::vector<Start> calls;
   SolveFrom fn() {

@@ -68,6 +68,10 @@ double objective_value(const LocalMesh& local, const Vec2& x, int n, double delt
 // The same, but +infinity as soon as some sigma_m <= 0 even when delta > 0:
 // one pass for "keep the local mesh valid" and the value.
 double objective_value_if_valid(const LocalMesh& local, const Vec2& x, int n, double delta);
+// The same with sigma_m > floor required: one pass for "admissible" (section
+// 4.2, floor = epsilon) and the value, as the search along a curve needs.
+double objective_value_if_above(const LocalMesh& local, const Vec2& x, int n, double delta,
+                                double floor);
 // Value, analytic gradient and Hessian.
 ObjectiveValue objective(const LocalMesh& local, const Vec2& x, int n, double delta);
 

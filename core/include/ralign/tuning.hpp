@@ -26,7 +26,7 @@ struct Tuning {
   // The vertex mover (local_optimizer): a few Newton steps a visit.
   struct Move {
     int iterations = 3;            // Newton steps per visit (the sweep revisits)
-    double step_tolerance = 1e-6;  // stop below this step, relative to the local size
+    double step_tolerance = 1e-3;  // stop below this step, relative to the local size
   } move;
 
   // h(sigma) of the vertex mover, after the paper's ref. [9]: delta^2 =
