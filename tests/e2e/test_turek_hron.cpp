@@ -130,4 +130,42 @@ TEST(Junctions, TXAndYOnAnUnstructuredMesh) {
   }
 }
 
+// A network: wavy lines across the square, wall to wall, crossing each
+// other and a ring. Every crossing and every end on the walls is a node of
+// each curve there; with lines two elements apart near a crossing of three
+// curves the slivers are unavoidable, and the report names them.
+TEST(Junctions, ANetworkOfCrossingCurves) {
+  const Mesh mesh = read("square.msh");
+  for (int n : {2, 6}) {
+    std::vector<CurveSpec> curves;
+    for (int i = 1; i <= n; ++i) {
+      const double a = double(i) / (n + 1);
+      CurveSpec h, v;
+      h.id = "h" + std::to_string(i);
+      v.id = "v" + std::to_string(i);
+      for (int k = 0; k <= 8; ++k) {
+        const double s = k / 8.0;
+        h.points.push_back({s, a + 0.03 * std::sin(3 * s + i)});
+        v.points.push_back({a + 0.03 * std::sin(2 * s + i), s});
+      }
+      curves.push_back(h);
+      curves.push_back(v);
+    }
+    CurveSpec ring = circle("ring", {0.5, 0.5}, 0.33, 24, 0.1);
+    curves.push_back(ring);
+    Aligner al(mesh);
+    const AlignReport r = al.align(curves);
+    const Figures f = expect_aligned(std::to_string(2 * n + 1) + " curves", mesh, al, r);
+    // n x n crossings of the lines and 4 n ends on the walls, and where
+    // the ring crosses the lines (all of them when n = 2).
+    EXPECT_GE(r.meetings, n * n + 4 * n) << n;
+    if (n == 2) EXPECT_EQ(r.meetings, 4 + 8 + 8);
+    if (n == 2) EXPECT_GE(f.min_quality, 0.3);
+    if (f.min_quality < 0.25 * 0.905) {
+      ASSERT_FALSE(r.warnings.empty());
+      EXPECT_NE(r.warnings[0].why.find("meet"), std::string::npos) << r.warnings[0].why;
+    }
+  }
+}
+
 }  // namespace ralign::e2e
