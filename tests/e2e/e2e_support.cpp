@@ -158,6 +158,13 @@ CurveSpec circle(const std::string& id, const Vec2& centre, double radius, int n
   return c;
 }
 
+CurveSpec open_curve(const std::string& id, std::vector<Vec2> points) {
+  CurveSpec c;
+  c.id = id;
+  c.points = std::move(points);
+  return c;
+}
+
 Mesh jittered_grid(int nx, int ny, double fraction, unsigned seed) {
   Mesh m = triangulated_grid(nx, ny, 0.0, 1.0, 0.0, 1.0 * ny / nx);
   const double h = 1.0 / nx;

@@ -39,6 +39,9 @@ Figures align_and_check(const std::string& name, const Mesh& mesh,
 CurveSpec circle(const std::string& id, const Vec2& centre, double radius, int n,
                  double phase = 0.3);
 
+// Open curve through the points given.
+CurveSpec open_curve(const std::string& id, std::vector<Vec2> points);
+
 // Structured grid with every interior node moved by up to `fraction` * h in
 // each coordinate (deterministic: mt19937 with `seed`).
 Mesh jittered_grid(int nx, int ny, double fraction, unsigned seed);

@@ -14,13 +14,6 @@
 namespace ralign::e2e {
 namespace {
 
-CurveSpec open_curve(const std::string& id, std::vector<Vec2> points) {
-  CurveSpec c;
-  c.id = id;
-  c.points = std::move(points);
-  return c;
-}
-
 // The node of the aligned mesh at x, or -1.
 int node_at(const Aligner& al, const Vec2& x) {
   const Mesh m = al.current_mesh();

@@ -81,13 +81,6 @@ TEST(TurekHron, LargeDeflectionsStayAligned) {
 
 namespace {
 
-CurveSpec open_curve(const std::string& id, std::vector<Vec2> points) {
-  CurveSpec c;
-  c.id = id;
-  c.points = std::move(points);
-  return c;
-}
-
 bool lists(const CurveReport& c, int v) {
   return std::find(c.nodes.begin(), c.nodes.end(), v) != c.nodes.end();
 }
