@@ -112,8 +112,9 @@ bool best_projection(const Problem& p, const MeshState& s, const Schedule& sched
                      std::vector<SegmentRef>& scratch) {
   p.index.query(local_box(p, s, v), scratch);
   if (scratch.empty()) return false;
-  const double delta = search_delta(p, local, s.pos[v]);
-  const double eps = admissible_epsilon(p, s, sched, v, local);
+  const double scale = sigma_scale(local, s.pos[v]);  // once for delta and epsilon
+  const double delta = p.tuning().search.delta * scale;
+  const double eps = p.options.epsilon * sched.eps_scale[v] * scale;
   bool found = false;
   std::vector<Piece> pieces;
   for (const SegmentRef& r : scratch) {
@@ -132,10 +133,11 @@ bool best_on_own_curve(const Problem& p, const MeshState& s, const Schedule& sch
   p.index.query(local_box(p, s, v), scratch);
   std::vector<Piece> pieces;
   key_pieces(p.curves[c], lo, hi, pieces);
-  const double delta = search_delta(p, local, s.pos[v]);
+  const double scale = sigma_scale(local, s.pos[v]);
+  const double delta = p.tuning().search.delta * scale;
   // Sliding keeps a node that is already there unless a better admissible
   // place exists, so the test uses the same epsilon as projection.
-  const double eps = admissible_epsilon(p, s, sched, v, local);
+  const double eps = p.options.epsilon * sched.eps_scale[v] * scale;
   bool found = false;
   for (const Piece& piece : pieces) {
     const bool near = std::any_of(scratch.begin(), scratch.end(), [&](const SegmentRef& r) {
