@@ -124,6 +124,10 @@ AlignmentState Aligner::make_reference_state() const {
   const int nv = reference_.num_nodes();
   s.role.assign(nv, NodeRole::Free);
   s.place.assign(nv, {});
+  // A node in no triangle has no local mesh to judge a move by: it stays
+  // where it is (check_mesh, mesh.hpp), on a plane and on a surface alike.
+  for (int v = 0; v < nv; ++v)
+    if (topology_.triangles_begin(v) == topology_.triangles_end(v)) s.role[v] = NodeRole::Fixed;
   if (!planar_) {
     const std::vector<char> feature = feature_nodes(reference_, topology_, options_.feature_angle);
     for (int v = 0; v < nv; ++v)

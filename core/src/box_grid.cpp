@@ -17,7 +17,10 @@ BoxGrid::BoxGrid(const std::vector<Box2>& boxes, const std::vector<int>& ids) {
   }
   const double w = extent_.hi.x() - extent_.lo.x(), h = extent_.hi.y() - extent_.lo.y();
   const double cells = std::max(1.0, static_cast<double>(boxes.size()) / 2.0);
-  cell_ = std::max(std::sqrt(std::max(w * h, 1e-300) / cells), 1e-12 * std::max(w, h));
+  // At most `cells` cells along the longer side, so that a thin set of boxes
+  // (a mesh a million times longer than wide) cannot ask for more cells
+  // than an int counts: nx * ny stays about 2 * cells.
+  cell_ = std::max(std::sqrt(std::max(w * h, 1e-300) / cells), std::max(w, h) / cells);
   nx_ = std::max(1, static_cast<int>(std::ceil(w / cell_)));
   ny_ = std::max(1, static_cast<int>(std::ceil(h / cell_)));
   std::vector<std::vector<int>> buckets(static_cast<size_t>(nx_) * ny_);

@@ -55,6 +55,103 @@ bool check_triangle(const Mesh& mesh, int f, std::vector<MeshIssue>& out) {
   return true;
 }
 
+// Triangles adjacent across each edge, for orientation propagation.
+std::vector<std::array<int, 3>> triangle_neighbours(const Mesh& mesh) {
+  std::unordered_map<EdgeKey, std::array<int, 2>> owners;
+  owners.reserve(mesh.triangles.size() * 2);
+  for (int f = 0; f < mesh.num_triangles(); ++f) {
+    const Triangle& t = mesh.triangles[f];
+    for (int k = 0; k < 3; ++k) {
+      auto [it, inserted] =
+          owners.emplace(edge_key(t[k], t[(k + 1) % 3]), std::array<int, 2>{f, -1});
+      if (!inserted) it->second[1] = f;
+    }
+  }
+  std::vector<std::array<int, 3>> nb(mesh.triangles.size(), {-1, -1, -1});
+  for (int f = 0; f < mesh.num_triangles(); ++f) {
+    const Triangle& t = mesh.triangles[f];
+    for (int k = 0; k < 3; ++k) {
+      const auto& o = owners[edge_key(t[k], t[(k + 1) % 3])];
+      nb[f][k] = o[0] == f ? o[1] : o[0];
+    }
+  }
+  return nb;
+}
+
+// True when g traverses the edge (a, b) in the same direction as a triangle
+// that holds it as a -> b: then one of the two must be flipped.
+bool same_direction(const Triangle& g, int a, int b) {
+  for (int k = 0; k < 3; ++k)
+    if (g[k] == a && g[(k + 1) % 3] == b) return true;
+  return false;
+}
+
+// Flips (relative to the first triangle of each connected component) that
+// orient every component consistently, found breadth first across shared
+// edges, and each component's signed xy area with those flips.
+struct Orientation {
+  std::vector<int> component;  // #F
+  std::vector<char> flip;      // #F
+  std::vector<double> area;    // per component, summed in visiting order
+};
+
+Orientation propagate_orientation(const Mesh& mesh, const std::vector<std::array<int, 3>>& nb) {
+  Orientation o;
+  o.component.assign(mesh.triangles.size(), -1);
+  o.flip.assign(mesh.triangles.size(), 0);
+  for (int seed = 0; seed < mesh.num_triangles(); ++seed) {
+    if (o.component[seed] >= 0) continue;
+    const int c = static_cast<int>(o.area.size());
+    o.area.push_back(0.0);
+    std::queue<int> todo;
+    todo.push(seed);
+    o.component[seed] = c;
+    while (!todo.empty()) {
+      const int f = todo.front();
+      todo.pop();
+      const Triangle& t = mesh.triangles[f];
+      o.area[c] += o.flip[f] ? -signed_area(mesh, f) : signed_area(mesh, f);
+      for (int k = 0; k < 3; ++k) {
+        const int g = nb[f][k];
+        if (g < 0 || o.component[g] >= 0) continue;
+        // f traverses this edge as (a, b) once its own flip is applied; a
+        // consistent neighbour must traverse it as (b, a).
+        int a = t[k], b = t[(k + 1) % 3];
+        if (o.flip[f]) std::swap(a, b);
+        o.component[g] = c;
+        o.flip[g] = same_direction(mesh.triangles[g], a, b);
+        todo.push(g);
+      }
+    }
+  }
+  return o;
+}
+
+// A mesh no flips can orient consistently (a Moebius strip, or triangles
+// joined into a twisted loop) has two neighbours that traverse their shared
+// edge the same way whichever way the propagation turned them. Found by
+// fuzzing (issue 13): orienting such a mesh depended on its triangle order,
+// so a mesh written and read back was another mesh.
+void check_orientable(const Mesh& mesh, std::vector<MeshIssue>& out) {
+  const auto nb = triangle_neighbours(mesh);
+  const Orientation o = propagate_orientation(mesh, nb);
+  for (int f = 0; f < mesh.num_triangles(); ++f) {
+    const Triangle& t = mesh.triangles[f];
+    for (int k = 0; k < 3; ++k) {
+      const int g = nb[f][k];
+      if (g <= f) continue;
+      int a = t[k], b = t[(k + 1) % 3];
+      if (o.flip[f]) std::swap(a, b);
+      if (same_direction(mesh.triangles[g], a, b) == static_cast<bool>(o.flip[g])) continue;
+      std::ostringstream s;
+      s << "triangles " << f << " and " << g << " cannot be oriented alike across their edge ("
+        << t[k] << ", " << t[(k + 1) % 3] << "): the mesh is not orientable (a Moebius strip)";
+      add(out, MeshIssue::Kind::NonOrientable, f, str(s));
+      return;
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<MeshIssue> check_mesh(const Mesh& mesh, int max_issues) {
@@ -68,6 +165,11 @@ std::vector<MeshIssue> check_mesh(const Mesh& mesh, int max_issues) {
       std::ostringstream s;
       s << "node " << i << " has a coordinate that is not finite (NaN or infinite)";
       add(out, MeshIssue::Kind::NonFinite, i, str(s));
+    } else if (mesh.nodes[i].cwiseAbs().maxCoeff() > kMaxCoordinate) {
+      std::ostringstream s;
+      s << "node " << i << " has a coordinate of magnitude " << mesh.nodes[i].cwiseAbs().maxCoeff()
+        << ", above " << kMaxCoordinate << ": lengths to the fourth power would overflow";
+      add(out, MeshIssue::Kind::TooLarge, i, str(s));
     }
   }
   if (!out.empty()) return out;
@@ -103,12 +205,17 @@ std::vector<MeshIssue> check_mesh(const Mesh& mesh, int max_issues) {
       }
     }
   }
+  if (out.empty()) check_orientable(mesh, out);
   return out;
 }
 
 bool is_planar(const Mesh& mesh) {
-  return std::all_of(mesh.nodes.begin(), mesh.nodes.end(),
-                     [](const Vec3& p) { return p.z() == 0.0; });
+  // Nodes in no triangle take no part in an alignment (check_mesh), so they
+  // do not make a plane mesh a surface.
+  return std::all_of(mesh.triangles.begin(), mesh.triangles.end(), [&](const Triangle& t) {
+    return mesh.nodes[t[0]].z() == 0.0 && mesh.nodes[t[1]].z() == 0.0 &&
+           mesh.nodes[t[2]].z() == 0.0;
+  });
 }
 
 double signed_area(const Mesh& mesh, int f) {
@@ -123,71 +230,11 @@ int count_inverted(const Mesh& mesh) {
   return n;
 }
 
-namespace {
-
-// Triangles adjacent across each edge, for orientation propagation.
-std::vector<std::array<int, 3>> triangle_neighbours(const Mesh& mesh) {
-  std::unordered_map<EdgeKey, std::array<int, 2>> owners;
-  owners.reserve(mesh.triangles.size() * 2);
-  for (int f = 0; f < mesh.num_triangles(); ++f) {
-    const Triangle& t = mesh.triangles[f];
-    for (int k = 0; k < 3; ++k) {
-      auto [it, inserted] =
-          owners.emplace(edge_key(t[k], t[(k + 1) % 3]), std::array<int, 2>{f, -1});
-      if (!inserted) it->second[1] = f;
-    }
-  }
-  std::vector<std::array<int, 3>> nb(mesh.triangles.size(), {-1, -1, -1});
-  for (int f = 0; f < mesh.num_triangles(); ++f) {
-    const Triangle& t = mesh.triangles[f];
-    for (int k = 0; k < 3; ++k) {
-      const auto& o = owners[edge_key(t[k], t[(k + 1) % 3])];
-      nb[f][k] = o[0] == f ? o[1] : o[0];
-    }
-  }
-  return nb;
-}
-
-// True when g traverses the edge (a, b) in the same direction as a triangle
-// that holds it as a -> b: then one of the two must be flipped.
-bool same_direction(const Triangle& g, int a, int b) {
-  for (int k = 0; k < 3; ++k)
-    if (g[k] == a && g[(k + 1) % 3] == b) return true;
-  return false;
-}
-
-}  // namespace
-
 int orient_consistently(Mesh& mesh) {
-  const auto nb = triangle_neighbours(mesh);
-  std::vector<int> component(mesh.triangles.size(), -1);
-  std::vector<char> flip(mesh.triangles.size(), 0);
-  std::vector<double> area;  // signed area per component, as propagated
-  for (int seed = 0; seed < mesh.num_triangles(); ++seed) {
-    if (component[seed] >= 0) continue;
-    const int c = static_cast<int>(area.size());
-    area.push_back(0.0);
-    std::queue<int> todo;
-    todo.push(seed);
-    component[seed] = c;
-    while (!todo.empty()) {
-      const int f = todo.front();
-      todo.pop();
-      const Triangle& t = mesh.triangles[f];
-      area[c] += flip[f] ? -signed_area(mesh, f) : signed_area(mesh, f);
-      for (int k = 0; k < 3; ++k) {
-        const int g = nb[f][k];
-        if (g < 0 || component[g] >= 0) continue;
-        // f traverses this edge as (a, b) once its own flip is applied; a
-        // consistent neighbour must traverse it as (b, a).
-        int a = t[k], b = t[(k + 1) % 3];
-        if (flip[f]) std::swap(a, b);
-        component[g] = c;
-        flip[g] = same_direction(mesh.triangles[g], a, b);
-        todo.push(g);
-      }
-    }
-  }
+  Orientation o = propagate_orientation(mesh, triangle_neighbours(mesh));
+  const std::vector<int>& component = o.component;
+  const std::vector<char>& flip = o.flip;
+  std::vector<double>& area = o.area;
   // A closed surface projects to no net area: orient it by its volume instead.
   std::vector<double> abs_area(area.size(), 0.0), volume(area.size(), 0.0);
   for (int f = 0; f < mesh.num_triangles(); ++f) {

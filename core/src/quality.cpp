@@ -53,17 +53,23 @@ QualitySummary summarize_quality(const std::vector<double>& q) {
   s.min = std::numeric_limits<double>::infinity();
   s.max = -s.min;
   double sum = 0;
+  bool nan = false;
   for (double v : q) {
+    sum += v;
+    nan = nan || std::isnan(v);
     s.min = std::min(s.min, v);
     s.max = std::max(s.max, v);
-    sum += v;
-    if (v <= 0) {
+    // Not finite (an overflow upstream): no valid triangle, and no bin, so
+    // that it never becomes an index.
+    if (!(v > 0) || !std::isfinite(v)) {
       ++s.inverted;
     } else {
-      ++s.histogram[std::min(9, static_cast<int>(v * 10.0))];
+      ++s.histogram[static_cast<int>(std::min(v, 0.99) * 10.0)];
     }
   }
   s.mean = sum / static_cast<double>(q.size());
+  // std::min and std::max pass a NaN by; the summary must not hide one.
+  if (nan) s.min = s.max = s.mean = std::numeric_limits<double>::quiet_NaN();
   return s;
 }
 

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "ralign/demo_cases.hpp"
 #include "ralign/mesh.hpp"
 #include "ralign/topology.hpp"
@@ -40,6 +42,18 @@ TEST(Mesh, RefusesEachKindOfBadMesh) {
   Mesh nan = square();
   nan.nodes[2].x() = std::numeric_limits<double>::quiet_NaN();
   EXPECT_TRUE(has(check_mesh(nan), MeshIssue::Kind::NonFinite));
+
+  // Found under UndefinedBehaviorSanitizer (issue 13): a mesh at z = 1e300
+  // passed, and its lengths overflowed into NaN qualities.
+  Mesh far = square();
+  for (Vec3& p : far.nodes) p.z() = 1e300;
+  const auto f = check_mesh(far);
+  ASSERT_TRUE(has(f, MeshIssue::Kind::TooLarge));
+  EXPECT_NE(f[0].message.find("node 0 has a coordinate of magnitude 1e+300"), std::string::npos)
+      << f[0].message;
+  Mesh near_limit = square();
+  for (Vec3& p : near_limit.nodes) p *= kMaxCoordinate;
+  EXPECT_TRUE(check_mesh(near_limit).empty());
 
   Mesh degenerate = square();
   degenerate.nodes.push_back(Vec3(2, 0, 0));
@@ -88,4 +102,55 @@ TEST(Topology, GridAdjacency) {
   EXPECT_TRUE(t.has_edge(5, 10));  // the lower-left to upper-right diagonal
   EXPECT_FALSE(t.has_edge(6, 9));
   EXPECT_EQ(t.degree(5), 6);
+}
+
+namespace {
+
+// A band of n quads around a circle, two triangles each; `twist` joins its
+// ends with a half turn: a Moebius strip.
+Mesh band(int n, bool twist) {
+  Mesh m;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * i / n, w = twist ? 0.3 * std::cos(a / 2) : 0.3;
+    const double z = twist ? 0.3 * std::sin(a / 2) : 0.0;
+    for (double s : {1.0, -1.0}) {
+      const double r = 1 + s * w;
+      m.nodes.emplace_back(r * std::cos(a), r * std::sin(a), s * z + (twist ? 0 : s * 0.3));
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const int t = 2 * i, b = 2 * i + 1;
+    int t1 = 2 * (i + 1), b1 = 2 * (i + 1) + 1;
+    if (i == n - 1) {
+      t1 = twist ? 1 : 0;  // the half turn swaps the sides
+      b1 = twist ? 0 : 1;
+    }
+    m.triangles.push_back({t, b, t1});
+    m.triangles.push_back({b, b1, t1});
+  }
+  return m;
+}
+
+}  // namespace
+
+// Found by fuzzing the readers (issue 13): a mesh no flips can orient alike
+// was accepted, and how orient_consistently turned it depended on the
+// triangle order, so it read back as another mesh once written.
+TEST(Mesh, RefusesANonOrientableMesh) {
+  const Mesh ring = band(12, false);
+  EXPECT_TRUE(check_mesh(ring).empty()) << check_mesh(ring)[0].message;
+  const auto issues = check_mesh(band(12, true));
+  ASSERT_TRUE(has(issues, MeshIssue::Kind::NonOrientable));
+  EXPECT_NE(issues[0].message.find("not orientable"), std::string::npos) << issues[0].message;
+}
+
+// On every mesh check_mesh accepts, orienting twice changes nothing more.
+TEST(Mesh, OrientingAnAcceptedMeshIsIdempotent) {
+  for (Mesh m : {band(12, false), square(), naca0012_grid()}) {
+    ASSERT_TRUE(check_mesh(m).empty());
+    orient_consistently(m);
+    const Mesh once = m;
+    EXPECT_EQ(orient_consistently(m), 0);
+    EXPECT_EQ(m.triangles, once.triangles);
+  }
 }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "ralign/demo_cases.hpp"
 #include "ralign/quality.hpp"
@@ -51,4 +52,24 @@ TEST(Quality, HistogramCountsInvertedApart) {
   EXPECT_EQ(s.histogram[5], 1);
   EXPECT_EQ(s.histogram[9], 1);
   EXPECT_DOUBLE_EQ(s.min, -0.2);
+}
+
+// Found under UndefinedBehaviorSanitizer (issue 13): a NaN quality, from a
+// surface mesh at z = 1e300, was converted to a histogram index.
+TEST(Quality, NonFiniteValuesAreCountedButNeverBinned) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const QualitySummary s = summarize_quality({0.5, nan, inf, -inf, 1.0, 0.95, 1e300});
+  EXPECT_EQ(s.count, 7);
+  EXPECT_EQ(s.inverted, 3);  // NaN, +inf, -inf
+  EXPECT_EQ(s.histogram[5], 1);
+  EXPECT_EQ(s.histogram[9], 3);  // 1.0, 0.95 and 1e300 (above 1: the last bin)
+  int binned = 0;
+  for (int c : s.histogram) binned += c;
+  EXPECT_EQ(binned + s.inverted, s.count);
+  EXPECT_TRUE(std::isnan(s.min) && std::isnan(s.max) && std::isnan(s.mean));
+
+  const QualitySummary no_nan = summarize_quality({0.5, inf});
+  EXPECT_EQ(no_nan.inverted, 1);
+  EXPECT_EQ(no_nan.min, 0.5);
 }

@@ -62,6 +62,12 @@ TEST_F(ErrorTest, MalformedMeshes) {
     r.mutable_mesh()->add_node_xyz(0);
     bad.emplace_back("no triangles", r);
   }
+  {  // NaN qualities, then a histogram index out of bounds, before (issue 13)
+    v1::CreateSessionRequest r;
+    *r.mutable_mesh() = to_proto(grid_mesh(2));
+    for (int k = 2; k < r.mesh().node_xyz_size(); k += 3) r.mutable_mesh()->set_node_xyz(k, 1e300);
+    bad.emplace_back("every node at z = 1e300", r);
+  }
   {
     v1::CreateSessionRequest r;
     *r.mutable_mesh() = to_proto(grid_mesh(2));
@@ -76,6 +82,24 @@ TEST_F(ErrorTest, MalformedMeshes) {
   }
   // Still serving.
   EXPECT_FALSE(create_session(*stub_, grid_mesh(4)).empty());
+}
+
+// A node in no triangle, off z = 0, as the last node: it took the server
+// down (a read past the end of the vertex-to-triangle table) before issue 13.
+// Now it stays where it is, and the server goes on.
+TEST_F(ErrorTest, NodeInNoTriangleStaysWhereItIs) {
+  Mesh mesh = grid_mesh(12);
+  mesh.nodes.emplace_back(0.75, 0.5, 2.0);  // over the circle's path
+  const int node = mesh.num_nodes() - 1;
+  const std::string id = create_session(*stub_, mesh);
+  v1::StepResult result;
+  ASSERT_TRUE(aligned(*stub_, id, circle(0.5, 0.5), 0, 0, &result, true));
+  ASSERT_EQ(result.positions_size(), 3 * mesh.num_nodes());
+  EXPECT_EQ(result.positions(3 * node), 0.75);
+  EXPECT_EQ(result.positions(3 * node + 1), 0.5);
+  EXPECT_EQ(result.positions(3 * node + 2), 2.0);
+  for (int v : result.moved_nodes()) EXPECT_NE(v, node);
+  EXPECT_FALSE(create_session(*stub_, grid_mesh(4)).empty());  // still serving
 }
 
 std::vector<std::pair<std::string, std::vector<CurveSpec>>> bad_curve_sets() {

@@ -24,19 +24,42 @@ struct Mesh {
 
 // A mesh problem found by check_mesh, with the index it concerns.
 struct MeshIssue {
-  enum class Kind { NoTriangles, IndexOutOfRange, NonFinite, Degenerate, Repeated, NonManifold };
+  enum class Kind {
+    NoTriangles,
+    IndexOutOfRange,
+    NonFinite,
+    TooLarge,
+    Degenerate,
+    Repeated,
+    NonManifold,
+    NonOrientable
+  };
   Kind kind;
-  int index;            // triangle index (node index for NonFinite)
+  int index;            // triangle index (node index for NonFinite and TooLarge)
   std::string message;  // names the kind and the index
 };
 
+// The largest coordinate magnitude check_mesh accepts. The objective and
+// its derivatives take lengths to the fourth power and beyond (sigma^2 with
+// sigma an area), which overflow a double past about 1e77; a surface at
+// z = 1e300 gave NaN qualities.
+constexpr double kMaxCoordinate = 1e30;
+
 // Structural checks a reader must pass before a mesh is used: at least one
-// triangle, indices in range, finite coordinates, no degenerate (repeated
-// vertex or zero-area) triangle, no repeated triangle, no edge shared by
-// more than two triangles. Returns the first few issues (empty = valid).
+// triangle, indices in range, finite coordinates of magnitude at most
+// kMaxCoordinate, no degenerate (repeated vertex or zero-area) triangle, no
+// repeated triangle, no edge shared by more than two triangles, and an
+// orientable mesh (no Moebius strip: orient_consistently can then orient
+// every triangle alike). Returns the first few issues (empty = valid).
+//
+// A node that belongs to no triangle (a Gmsh geometry point, a vertex an
+// OBJ file lists but no face uses) is accepted, because node numbering is
+// the caller's and must be kept: such a node is fixed, never moves and
+// never lies on a curve, on a plane mesh and on a surface mesh alike, and it
+// does not count in is_planar. Its coordinates are checked like any other.
 std::vector<MeshIssue> check_mesh(const Mesh& mesh, int max_issues = 10);
 
-// True when every node has z == 0 (the plane case).
+// True when every node of a triangle has z == 0 (the plane case).
 bool is_planar(const Mesh& mesh);
 
 // Orients triangles consistently across shared edges (per connected

@@ -23,9 +23,12 @@ double condition_number_quality(const Vec2& a, const Vec2& b, const Vec2& c);
 // Per-triangle signed mean ratio of a plane mesh (xy coordinates).
 std::vector<double> triangle_qualities(const Mesh& mesh);
 
+// Summary of triangle qualities. A value that is not finite (from an
+// overflow) counts as inverted, never in a bin; a NaN makes min, max and
+// mean NaN.
 struct QualitySummary {
   int count = 0;
-  int inverted = 0;  // q <= 0
+  int inverted = 0;  // q <= 0 or not finite
   double min = 0, mean = 0, max = 0;
   std::array<int, 10>
       histogram{};  // counts of q in [0,0.1), ..., [0.9,1.0]; inverted ones not counted

@@ -43,8 +43,12 @@ class ReferenceSurface {
   int lift(const Vec2& q, SurfacePoint& out) const;
   // Closest point of the surface to x among the faces near `face`.
   SurfacePoint closest(const Vec3& x, int face) const;
-  // A face incident to node v of the reference mesh.
-  int face_of_node(int v) const { return topo_->vt_index[topo_->vt_offset[v]]; }
+  // A face incident to node v of the reference mesh; -1 for a node in no
+  // triangle (check_mesh accepts those; they never move).
+  int face_of_node(int v) const {
+    return topo_->vt_offset[v] == topo_->vt_offset[v + 1] ? -1
+                                                          : topo_->vt_index[topo_->vt_offset[v]];
+  }
 
  private:
   const Mesh* mesh_ = nullptr;
