@@ -16,6 +16,7 @@ option(RALIGN_BUILD_BENCH "Build the benchmarks" ON)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 include(cmake/ralign_add_library.cmake)
+include(cmake/ralign_sanitize.cmake)
 
 add_compile_options(-Wall -Wextra)
 
@@ -35,6 +36,8 @@ endif()
 if(RALIGN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(RALIGN_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(RALIGN_BUILD_BENCH)

@@ -40,9 +40,14 @@ ralign_test_binary(ralign_e2e_tests e2e ralign::io ralign::core nlohmann_json::n
 if(RALIGN_BUILD_SERVICE)
   add_subdirectory(service)
 endif()
+add_subdirectory(fuzz)
 
 # The installed package works for a downstream project (find_package(ralign)).
+# In a sanitizer build the installed libraries are instrumented, so the
+# consumer is built with the same -fsanitize flags (as a user would have to).
+string(REPLACE ";" " " consumer_flags "${RALIGN_SANITIZE_FLAGS}")
 add_test(NAME install.find_package
   COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
+          -DCXX=${CMAKE_CXX_COMPILER} "-DFLAGS=${consumer_flags}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
 set_tests_properties(install.find_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

@@ -10,7 +10,9 @@ function(run)
   endif()
 endfunction()
 run(${CMAKE_COMMAND} --install ${BUILD} --prefix ${prefix})
+# CXX: the compiler of the build; FLAGS: its -fsanitize flags, if any.
 run(${CMAKE_COMMAND} -S ${SOURCE}/examples/find_package -B ${consumer} -DCMAKE_PREFIX_PATH=${prefix}
-    -DCMAKE_BUILD_TYPE=Release)
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CXX} "-DCMAKE_CXX_FLAGS=${FLAGS}"
+    "-DCMAKE_EXE_LINKER_FLAGS=${FLAGS}")
 run(${CMAKE_COMMAND} --build ${consumer} -j2)
 run(${consumer}/consumer ${consumer}/aligned.vtu)
