@@ -59,7 +59,12 @@ endif()
 # ctest runs every test (and the servers they start, which inherit the
 # environment) with the options below, unless the variable is set already:
 # whole stack traces, UBSan fatal, TSan with the suppressions of
-# tests/sanitizers/ (each entry says why it is not ours to fix).
+# tests/sanitizers/ (each entry says why it is not ours to fix). TSan also
+# ignores the interceptors (memcpy, free, sendmsg, ...) called from modules
+# built without it: Debian's gRPC, abseil and protobuf synchronise with
+# abseil's locks, which TSan does not see, and without this option it
+# reports some 12,000 races inside them over the service suite.
+# A report in a server exits it with code 66, which fails the test.
 if(RALIGN_SANITIZE)
   set(supp ${PROJECT_SOURCE_DIR}/tests/sanitizers)
   set(env_file ${PROJECT_BINARY_DIR}/ralign_sanitizer_env.cmake)
@@ -72,7 +77,7 @@ if(RALIGN_SANITIZE)
     "  set(ENV{UBSAN_OPTIONS} \"print_stacktrace=1:halt_on_error=1\")\n"
     "endif()\n"
     "if(NOT DEFINED ENV{TSAN_OPTIONS})\n"
-    "  set(ENV{TSAN_OPTIONS} \"suppressions=${supp}/tsan.supp:second_deadlock_stack=1\")\n"
+    "  set(ENV{TSAN_OPTIONS} \"suppressions=${supp}/tsan.supp:ignore_noninstrumented_modules=1:second_deadlock_stack=1\")\n"
     "endif()\n")
   set_property(DIRECTORY ${PROJECT_SOURCE_DIR} APPEND PROPERTY TEST_INCLUDE_FILES ${env_file})
 endif()

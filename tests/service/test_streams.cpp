@@ -77,6 +77,80 @@ TEST_F(StreamTest, ClientCancelsMidStreamAndTheSessionStaysUsable) {
   EXPECT_TRUE(last.ok()) << last.error_message();
 }
 
+// Everything at once, for the ThreadSanitizer build (scripts/test, stage
+// tsan) as much as for the result: clients on channels of their own
+// streaming, stepping, reading, resetting and closing their sessions while
+// the reaper closes idle ones, a session closed by another client in the
+// middle of its stream, then SIGTERM with streams still open.
+class BusyServerTest : public ServiceTest {
+  std::vector<std::string> server_args() const override {
+    return {"--idle-timeout", "1", "--shutdown-grace", "2"};
+  }
+};
+
+TEST_F(BusyServerTest, ClientsTheReaperACloseMidStreamAndShutdownAtOnce) {
+  const Mesh mesh = grid_mesh(12);
+  // 12 frames 150 ms apart: the reaper (every 250 ms, 1 s idle timeout)
+  // closes the idle sessions while the clients stream.
+  constexpr int kClients = 4, kFrames = 12;
+  std::vector<int> steps_aligned(kClients, 0);
+  std::vector<std::thread> threads;
+  for (int c = 0; c < kClients; ++c) {
+    threads.emplace_back([&, c] {
+      auto stub = make_stub(server_->address());
+      const std::string id = create_session(*stub, mesh);
+      {
+        TrackStream track(*stub);
+        for (int k = 0; k < kFrames; ++k) {
+          v1::StepResult r;
+          if (!track.step(circle_frame(id, k, 0.5 + 0.003 * (c + 1) * k), &r)) break;
+          steps_aligned[c] += r.status() == v1::StepResult::ALIGNED;
+          std::this_thread::sleep_for(150ms);
+        }
+        EXPECT_TRUE(track.finish().ok());
+      }
+      v1::StepResult r;
+      EXPECT_TRUE(aligned(*stub, id, circle(0.45, 0.5), kFrames, 0, &r));
+      EXPECT_EQ(get_mesh(*stub, id).current_xyz_size(), 3 * mesh.num_nodes());
+      EXPECT_TRUE(reset_session(*stub, id).ok());
+      EXPECT_TRUE(close_session(*stub, id).ok());
+    });
+  }
+  std::vector<std::string> idle;  // sessions left for the reaper
+  for (int k = 0; k < 3; ++k) idle.push_back(create_session(*stub_, grid_mesh(4)));
+  {  // a session closed by another client while its stream is open
+    const std::string id = create_session(*stub_, mesh);
+    TrackStream track(*stub_);
+    v1::StepResult r;
+    ASSERT_TRUE(track.step(circle_frame(id, 0, 0.5), &r));
+    EXPECT_TRUE(close_session(*make_stub(server_->address()), id).ok());
+    track->Write(circle_frame(id, 1, 0.51));
+    while (track->Read(&r)) {
+    }
+    EXPECT_EQ(track.finish().error_code(), grpc::StatusCode::NOT_FOUND);
+  }
+  for (auto& t : threads) t.join();
+  for (int c = 0; c < kClients; ++c) EXPECT_EQ(steps_aligned[c], kFrames) << "client " << c;
+  for (const std::string& id : idle)
+    EXPECT_EQ(get_mesh_status(*stub_, id).error_code(), grpc::StatusCode::NOT_FOUND);
+
+  // SIGTERM with two streams open between frames: both end, the server exits 0.
+  std::vector<std::unique_ptr<TrackStream>> open;
+  for (int c = 0; c < 2; ++c) {
+    const std::string id = create_session(*stub_, mesh);
+    open.push_back(std::make_unique<TrackStream>(*stub_));
+    v1::StepResult r;
+    ASSERT_TRUE(open.back()->step(circle_frame(id, 0, 0.5), &r));
+  }
+  EXPECT_EQ(server_->terminate(), 0);
+  for (auto& track : open) {
+    v1::StepResult r;
+    while ((*track)->Read(&r)) {
+    }
+    EXPECT_FALSE((*track)->Finish().ok());
+  }
+}
+
 class ShutdownTest : public ServiceTest {
   std::vector<std::string> server_args() const override { return {"--shutdown-grace", "1"}; }
 };
