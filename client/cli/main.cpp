@@ -1,7 +1,7 @@
 // ralign-client: drives ralign-server from the command line.
 //
 //   ralign-client track --server 127.0.0.1:50051 --mesh grid.msh
-//                       --frames pitching.jsonl --out-dir out [--report report.json]
+//                       --frames pitching.jsonl [--out-dir out] [--report report.json]
 //   ralign-client health --server 127.0.0.1:50051
 //
 // Both take --tls-ca CA.pem (TLS; --tls alone trusts the system's roots),
@@ -10,7 +10,8 @@
 //
 // track streams one curve document a line (explicit coupling: frame k is
 // window k), applies each step's displacements to its own copy of the mesh
-// and writes it as out/step_NNNN.vtu, in the input's node order.
+// and writes it as out/step_NNNN.vtu, in the input's node order (no files
+// without --out-dir: a long run may want the report alone).
 //
 // Exit codes: 0 every step aligned (health: SERVING), 1 some step not
 // aligned (health: not serving) or the server failed, 2 bad input or usage,
@@ -156,7 +157,7 @@ int track(const TrackArgs& a) {
   try {
     read = ralign::io::read_mesh(a.mesh);
     frames = ralign::io::read_curve_stream(a.frames);
-    std::filesystem::create_directories(a.out_dir);
+    if (!a.out_dir.empty()) std::filesystem::create_directories(a.out_dir);
   } catch (const std::exception& e) {
     std::cerr << "ralign-client: " << e.what() << "\n";
     return kBadInput;
@@ -200,7 +201,8 @@ int track(const TrackArgs& a) {
     char name[32];
     std::snprintf(name, sizeof name, "step_%04zu.vtu", k);
     try {
-      ralign::io::write_mesh((std::filesystem::path(a.out_dir) / name).string(), own);
+      if (!a.out_dir.empty())
+        ralign::io::write_mesh((std::filesystem::path(a.out_dir) / name).string(), own);
     } catch (const std::exception& e) {
       std::cerr << "ralign-client: " << e.what() << "\n";
       return kBadInput;
@@ -242,7 +244,7 @@ int main(int argc, char** argv) {
   track_cmd->add_option("--server", t.server, "server address")->capture_default_str();
   track_cmd->add_option("--mesh", t.mesh, "reference mesh (.msh .vtk .vtu .obj .off)")->required();
   track_cmd->add_option("--frames", t.frames, "curve documents, one a line")->required();
-  track_cmd->add_option("--out-dir", t.out_dir, "where step_NNNN.vtu go")->required();
+  track_cmd->add_option("--out-dir", t.out_dir, "where step_NNNN.vtu go (none without it)");
   track_cmd->add_option("--report", t.report, "per-step reports as JSON");
   track_cmd->add_option("--deadline-ms", t.deadline_ms, "deadline of every call")
       ->check(CLI::PositiveNumber)

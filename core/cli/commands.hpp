@@ -23,8 +23,9 @@ struct AlignArgs {
 };
 
 struct TrackArgs {
-  std::string mesh, frames, out_dir;
-  std::string report;  // empty: not written
+  std::string mesh, frames;
+  std::string out_dir;  // empty: no step files (a long run needs only the report)
+  std::string report;   // empty: not written
   AlignOptions options;
 };
 

@@ -48,7 +48,7 @@ void add_track(CLI::App& app, ralign::cli::TrackArgs& a) {
       "track", "Align a stream of curve documents (.jsonl, a time step a line), warm-started");
   cmd->add_option("--mesh", a.mesh, "Reference mesh (.msh, .vtk, .vtu, .obj, .off)")->required();
   cmd->add_option("--frames", a.frames, "Curve documents, one a line (.jsonl)")->required();
-  cmd->add_option("--out-dir", a.out_dir, "Where step_NNNN.vtu go")->required();
+  cmd->add_option("--out-dir", a.out_dir, "Where step_NNNN.vtu go (none are written without it)");
   cmd->add_option("--report", a.report, "JSON reports of every step");
   add_alignment_options(cmd, a.options);
 }

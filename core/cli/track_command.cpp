@@ -20,10 +20,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string step_file(const std::string& dir, std::size_t k) {
+std::string step_name(std::size_t k) {
   char name[32];
   std::snprintf(name, sizeof name, "step_%04zu.vtu", k);
-  return (fs::path(dir) / name).string();
+  return name;
 }
 
 // A frame the aligner refuses (a curve leaving the mesh) is a rejected step,
@@ -56,7 +56,7 @@ int run_track(const TrackArgs& args) {
   for (const std::string& w : in.warnings) spdlog::warn("{}", w);
   const std::vector<CurveDocument> frames = io::read_curve_stream(args.frames);
   if (frames.empty()) throw InputError(args.frames + ": no frame");
-  fs::create_directories(args.out_dir);
+  if (!args.out_dir.empty()) fs::create_directories(args.out_dir);
 
   Aligner aligner(in.mesh, args.options);
   nlohmann::json steps = nlohmann::json::array();
@@ -67,13 +67,15 @@ int run_track(const TrackArgs& args) {
     if (r.status == AlignStatus::Aligned) aligner.commit(a.state);
     // A rejected step leaves the mesh as it was; its file shows that mesh.
     const AlignmentState& shown = r.status == AlignStatus::Rejected ? aligner.state() : a.state;
-    const std::string path = step_file(args.out_dir, k);
-    io::write_mesh(path, mesh_at(aligner.reference(), shown),
-                   output_fields(aligner.reference(), shown));
+    if (!args.out_dir.empty()) {
+      io::write_mesh((fs::path(args.out_dir) / step_name(k)).string(),
+                     mesh_at(aligner.reference(), shown),
+                     output_fields(aligner.reference(), shown));
+    }
     ++counts[r.status == AlignStatus::Aligned ? 0 : r.status == AlignStatus::Incomplete ? 1 : 2];
     steps.push_back(step_json(k, frames[k], r));
-    std::cout << fs::path(path).filename().string() << ": " << to_string(r.status) << ", "
-              << r.nodes_moved << " nodes moved, min quality " << r.quality_after.min
+    std::cout << step_name(k) << ": " << to_string(r.status) << ", " << r.nodes_moved
+              << " nodes moved, min quality " << r.quality_after.min
               << (r.warm_start ? "" : " (cold)")
               << (r.message.empty() ? "" : " (" + r.message + ")") << '\n';
   }

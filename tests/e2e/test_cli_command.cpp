@@ -268,6 +268,17 @@ TEST_F(RalignCommand, TrackRejectsAFrameWhoseCurveLeavesTheMeshAndGoesOn) {
   EXPECT_EQ(report["steps"][3]["warm_start"], true);
 }
 
+// Without --out-dir only the report is written (the soak's 10,000 steps).
+TEST_F(RalignCommand, TrackWithoutOutDirWritesTheReportAlone) {
+  write_frames("frames.jsonl", moving_disc(3));
+  const RunResult r = run("track --mesh grid.msh --frames frames.jsonl --report report.json");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(nlohmann::json::parse(read_text(dir_ / "report.json"))["aligned"], 3);
+  EXPECT_NE(r.out.find("step_0002.vtu: aligned"), std::string::npos) << r.out;
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_NE(e.path().extension(), ".vtu") << e.path();
+}
+
 TEST_F(RalignCommand, TrackRefusesAMalformedStreamNamingTheLine) {
   write_frames("frames.jsonl", moving_disc(2));
   write_text(dir_ / "frames.jsonl", read_text(dir_ / "frames.jsonl") +
