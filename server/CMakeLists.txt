@@ -6,6 +6,8 @@ find_package(gRPC CONFIG REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(OpenSSL REQUIRED)
 
+# Everything but main(), as a library: the server links it, and so do the
+# server's tests and the fuzz target that feeds the handlers decoded requests.
 add_library(ralign_server_parts STATIC
   service.cpp
   session.cpp

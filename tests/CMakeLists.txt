@@ -51,9 +51,14 @@ if(RALIGN_BUILD_SERVICE)
     add_subdirectory(python)
   endif()
 endif()
+add_subdirectory(fuzz)
 
 # The installed package works for a downstream project (find_package(ralign)).
+# In a sanitizer build the installed libraries are instrumented, so the
+# consumer is built with the same -fsanitize flags (as a user would have to).
+string(REPLACE ";" " " consumer_flags "${RALIGN_SANITIZE_FLAGS}")
 add_test(NAME install.find_package
   COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
+          -DCXX=${CMAKE_CXX_COMPILER} "-DFLAGS=${consumer_flags}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
 set_tests_properties(install.find_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

@@ -49,6 +49,9 @@ ReferenceMesh::ReferenceMesh(Mesh m, const Tuning& tuning)
 }
 
 NodeRole rest_role(const ReferenceMesh& ref, const AlignOptions& options, int v) {
+  // A node in no triangle has no local mesh to judge a move by: it stays
+  // where it is (check_mesh, mesh.hpp), on a plane and on a surface alike.
+  if (ref.topo.triangles_begin(v) == ref.topo.triangles_end(v)) return NodeRole::Fixed;
   if (!ref.topo.is_boundary_node[v]) return NodeRole::Free;
   const bool slides = ref.planar && options.slide_boundary && !ref.boundary.is_corner(v);
   return slides ? NodeRole::OnBoundary : NodeRole::Fixed;
@@ -66,7 +69,8 @@ AlignmentState reference_state(const ReferenceMesh& ref, const AlignOptions& opt
   if (!ref.planar) {
     const std::vector<char> feature = feature_nodes(ref.mesh, ref.topo, options.feature_angle);
     for (int v = 0; v < nv; ++v)
-      if (feature[v] || ref.topo.is_boundary_node[v]) s.role[v] = NodeRole::Fixed;
+      if (feature[v] || ref.topo.is_boundary_node[v] || rest_role(ref, options, v) == NodeRole::Fixed)
+        s.role[v] = NodeRole::Fixed;
     return s;
   }
   for (int v = 0; v < nv; ++v) s.role[v] = rest_role(ref, options, v);
