@@ -13,6 +13,13 @@ Alignment as_fallback(Alignment cold, const Alignment& warm) {
   return cold;
 }
 
+// Arc length of the curves interpolated by mesh edges.
+double covered_length(const AlignReport& r) {
+  double sum = 0;
+  for (const CurveReport& c : r.curves) sum += c.coverage * c.length;
+  return sum;
+}
+
 }  // namespace
 
 Alignment solve_step(const SolveFrom& solve, Start start, const Tuning& tuning) {
@@ -25,7 +32,12 @@ Alignment solve_step(const SolveFrom& solve, Start start, const Tuning& tuning) 
   Alignment cold = solve(Start::Cold);
   const bool cold_better = cold.report.status == AlignStatus::Aligned &&
                            cold.report.quality_after.min > r.quality_after.min;
-  if (dipped && !cold_better) {
+  // Neither aligns: the one that covers more (a cold solve can run out of
+  // sweeps before it covers anything, where the warm one missed an element).
+  const bool cold_worse = r.status == AlignStatus::Incomplete &&
+                          cold.report.status != AlignStatus::Aligned &&
+                          covered_length(cold.report) <= covered_length(r);
+  if ((dipped && !cold_better) || (failed && cold_worse)) {
     warm.report.seconds += cold.report.seconds;
     return warm;
   }

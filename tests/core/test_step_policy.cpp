@@ -87,3 +87,28 @@ TEST(StepPolicy, ADippedWarmStepKeepsTheBetterOfWarmAndCold) {
   solve_step(off.fn(), Start::Warm, no_guard);
   EXPECT_EQ(off.calls.size(), 1u);
 }
+
+// When neither start aligns, the step keeps the result that covers more of
+// the curves: a cold solve that ran out of sweeps before it covered
+// anything must not replace a warm one that missed one element.
+TEST(StepPolicy, WhenBothFailTheOneThatCoversMoreIsKept) {
+  auto covering = [](double fraction, double min_after) {
+    Alignment a = result(AlignStatus::Incomplete, 0.5, min_after, 1);
+    CurveReport c;
+    c.length = 2;
+    c.coverage = fraction;
+    a.report.curves = {c};
+    return a;
+  };
+  FakeSolves nearly{covering(0.95, 0.4), covering(0.0, 0.5)};
+  Alignment a = solve_step(nearly.fn(), Start::Warm, {});
+  EXPECT_EQ(nearly.calls.size(), 2u);
+  EXPECT_EQ(a.report.curves[0].coverage, 0.95);
+  EXPECT_FALSE(a.report.fell_back_to_cold);
+  EXPECT_EQ(a.report.seconds, 2);  // both solves' time
+
+  FakeSolves better_cold{covering(0.5, 0.4), covering(0.9, 0.5)};
+  a = solve_step(better_cold.fn(), Start::Warm, {});
+  EXPECT_EQ(a.report.curves[0].coverage, 0.9);
+  EXPECT_TRUE(a.report.fell_back_to_cold);
+}
