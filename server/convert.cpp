@@ -244,6 +244,7 @@ void fill_report(const AlignReport& r, v1::StepReport* out) {
   }
   out->set_warm_start(r.warm_start);
   out->set_fell_back_to_cold(r.fell_back_to_cold);
+  out->set_relaxed_epsilon(r.relaxed_epsilon);
   out->set_compute_seconds(r.seconds);
 }
 

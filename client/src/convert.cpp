@@ -103,6 +103,7 @@ AlignReport to_report(const v1::StepReport& r, v1::StepResult::Status status,
     a.warnings.push_back({w.triangle(), w.quality(), Vec2(w.x(), w.y()), w.why()});
   a.warm_start = r.warm_start();
   a.fell_back_to_cold = r.fell_back_to_cold();
+  a.relaxed_epsilon = r.relaxed_epsilon();
   a.seconds = r.compute_seconds();
   return a;
 }

@@ -76,6 +76,7 @@ nlohmann::json report_json(const AlignReport& r) {
           {"nodes_moved", r.nodes_moved},
           {"warm_start", r.warm_start},
           {"fell_back_to_cold", r.fell_back_to_cold},
+          {"relaxed_epsilon", r.relaxed_epsilon},
           {"seconds", r.seconds}};
 }
 

@@ -6,7 +6,7 @@
 //   report   {status, message, curves, quality_before, quality_after, iterations,
 //             forced_projections, extractions, snaps: [{curve, point, from, to, distance, onto}],
 //             meetings, warnings: [{triangle, quality, where: [x,y], why}], nodes_moved,
-//             warm_start, fell_back_to_cold, seconds}
+//             warm_start, fell_back_to_cold, relaxed_epsilon, seconds}
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -48,6 +48,8 @@ std::string align_summary(const AlignReport& r) {
   s << "iterations: " << r.iterations << " (curves covered after " << r.iterations_to_cover
     << "), forced projections " << r.forced_projections << ", nodes moved " << r.nodes_moved
     << '\n';
+  if (r.relaxed_epsilon)
+    s << "epsilon relaxed: the given one left a curve uncovered, a looser one covered more\n";
   for (const CurveSnap& c : r.snaps)
     s << "curve '" << c.curve << "' point " << c.point << " moved onto " << c.onto << " by "
       << c.distance << ", to (" << c.to.x() << ", " << c.to.y() << ")\n";

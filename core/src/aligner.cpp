@@ -43,10 +43,12 @@ Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start,
   const std::vector<Curve>& curves = net.curves;
   geometry->check_curves(curves);
   const bool warm = start == Start::Warm && state_.aligned;
-  const SolveFrom solve = [&](Start from) {
+  const SolveFrom solve = [&](Start from, double epsilon_scale) {
     const bool w = from == Start::Warm;
     poll_stop(&stop, w ? "before a warm solve" : "before a cold solve");
-    return solve_from(ref_, options_, *geometry, curves, w ? state_ : reference_state_, w, stop);
+    AlignOptions options = options_;
+    options.epsilon *= epsilon_scale;
+    return solve_from(ref_, options, *geometry, curves, w ? state_ : reference_state_, w, stop);
   };
   Alignment a = solve_step(solve, warm ? Start::Warm : Start::Cold, options_.tuning);
   a.report.snaps = net.snaps;

@@ -20,16 +20,15 @@ double covered_length(const AlignReport& r) {
   return sum;
 }
 
-}  // namespace
-
-Alignment solve_step(const SolveFrom& solve, Start start, const Tuning& tuning) {
-  Alignment warm = solve(start);
+// Warm first, cold when it fails or dips; epsilon as given.
+Alignment warm_or_cold(const SolveFrom& solve, Start start, const Tuning& tuning) {
+  Alignment warm = solve(start, 1.0);
   if (start == Start::Cold) return warm;
   const AlignReport& r = warm.report;
   const bool failed = r.status != AlignStatus::Aligned;
   const bool dipped = !failed && r.quality_after.min < tuning.quality_guard * r.quality_before.min;
   if (!failed && !dipped) return warm;
-  Alignment cold = solve(Start::Cold);
+  Alignment cold = solve(Start::Cold, 1.0);
   const bool cold_better = cold.report.status == AlignStatus::Aligned &&
                            cold.report.quality_after.min > r.quality_after.min;
   // Neither aligns: the one that covers more (a cold solve can run out of
@@ -42,6 +41,26 @@ Alignment solve_step(const SolveFrom& solve, Start start, const Tuning& tuning) 
     return warm;
   }
   return as_fallback(std::move(cold), warm);
+}
+
+}  // namespace
+
+Alignment solve_step(const SolveFrom& solve, Start start, const Tuning& tuning) {
+  Alignment best = warm_or_cold(solve, start, tuning);
+  if (best.report.status != AlignStatus::Incomplete || tuning.relaxed_epsilon >= 1) return best;
+  Alignment relaxed = solve(Start::Cold, tuning.relaxed_epsilon);
+  // Kept when it covers more and leaves no sliver (no quality warning).
+  const bool covers_more = relaxed.report.status == AlignStatus::Aligned ||
+                           (relaxed.report.status == AlignStatus::Incomplete &&
+                            covered_length(relaxed.report) > covered_length(best.report));
+  if (!covers_more || !relaxed.report.warnings.empty()) {
+    best.report.seconds += relaxed.report.seconds;
+    return best;
+  }
+  relaxed.report.relaxed_epsilon = true;
+  if (start == Start::Warm) relaxed = as_fallback(std::move(relaxed), best);
+  else relaxed.report.seconds += best.report.seconds;
+  return relaxed;
 }
 
 }  // namespace ralign

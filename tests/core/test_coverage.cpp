@@ -71,13 +71,27 @@ TEST(Coverage, AClosedCurveOnTwoNodesIsNotCovered) {
   EXPECT_FALSE(fully_covered(run.problem, run.state));
 }
 
-// A closed curve smaller than an element cannot be interpolated by mesh
-// edges without squashing triangles: the aligner must not call it aligned
-// (it used to, with two on-curve nodes and one edge).
-TEST(Coverage, AClosedCurveSmallerThanAnElementIsNotAligned) {
-  Aligner al(triangulated_grid(10, 10, 0, 1, 0, 1));
-  const AlignReport r = al.align({circle("speck", {0.52, 0.47}, 0.03, 8)});
+// A closed curve smaller than an element: with the default epsilon no
+// three nodes are admissible on it, and the aligner must not call it
+// aligned (it used to, with two on-curve nodes and one edge). The step's
+// last resort, epsilon relaxed, puts three nodes on it without squashing a
+// triangle.
+TEST(Coverage, AClosedCurveSmallerThanAnElementIsNotAlignedOnTwoNodes) {
+  const Mesh grid = triangulated_grid(10, 10, 0, 1, 0, 1);
+  const std::vector<CurveSpec> speck = {circle("speck", {0.52, 0.47}, 0.03, 8)};
+  AlignOptions strict;
+  strict.tuning.relaxed_epsilon = 1;
+  Aligner al(grid, strict);
+  AlignReport r = al.align(speck);
   EXPECT_NE(r.status, AlignStatus::Aligned) << r.curves[0].nodes_on_curve << " nodes on it";
   EXPECT_FALSE(r.message.empty());
   EXPECT_EQ(r.quality_after.inverted, 0);
+
+  Aligner relaxed(grid);
+  r = relaxed.align(speck);
+  EXPECT_EQ(r.status, AlignStatus::Aligned) << r.message;
+  EXPECT_TRUE(r.relaxed_epsilon);
+  EXPECT_GE(r.curves[0].nodes_on_curve, 3);
+  EXPECT_GE(r.quality_after.min, 0.5);
+  EXPECT_TRUE(r.warnings.empty());
 }

@@ -20,16 +20,22 @@ Alignment result(AlignStatus status, double min_before, double min_after, double
   return a;
 }
 
-// A solve that answers `warm` from the committed state and `cold` from the
-// reference, and records which it was asked for.
+// A solve that answers `warm` from the committed state, `cold` from the
+// reference and `relaxed` from the reference with epsilon relaxed (`cold`
+// unless given), and records which it was asked for.
 struct FakeSolves {
-  FakeSolves(Alignment w, Alignment c) : warm(std::move(w)), cold(std::move(c)) {}
-  Alignment warm, cold;
+  FakeSolves(Alignment w, Alignment c) : warm(std::move(w)), cold(std::move(c)), relaxed(cold) {}
+  FakeSolves(Alignment w, Alignment c, Alignment r)
+      : warm(std::move(w)), cold(std::move(c)), relaxed(std::move(r)) {}
+  Alignment warm, cold, relaxed;
   std::vector<Start> calls;
+  std::vector<double> scales;
   SolveFrom fn() {
-    return [this](Start s) {
+    return [this](Start s, double epsilon_scale) {
       calls.push_back(s);
-      return s == Start::Warm ? warm : cold;
+      scales.push_back(epsilon_scale);
+      if (s == Start::Warm) return warm;
+      return epsilon_scale == 1.0 ? cold : relaxed;
     };
   }
 };
@@ -102,13 +108,74 @@ TEST(StepPolicy, WhenBothFailTheOneThatCoversMoreIsKept) {
   };
   FakeSolves nearly{covering(0.95, 0.4), covering(0.0, 0.5)};
   Alignment a = solve_step(nearly.fn(), Start::Warm, {});
-  EXPECT_EQ(nearly.calls.size(), 2u);
+  EXPECT_EQ(nearly.calls.size(), 3u);  // and the relaxed cold solve, no better
   EXPECT_EQ(a.report.curves[0].coverage, 0.95);
   EXPECT_FALSE(a.report.fell_back_to_cold);
-  EXPECT_EQ(a.report.seconds, 2);  // both solves' time
+  EXPECT_FALSE(a.report.relaxed_epsilon);
+  EXPECT_EQ(a.report.seconds, 3);  // every solve's time
 
   FakeSolves better_cold{covering(0.5, 0.4), covering(0.9, 0.5)};
   a = solve_step(better_cold.fn(), Start::Warm, {});
   EXPECT_EQ(a.report.curves[0].coverage, 0.9);
   EXPECT_TRUE(a.report.fell_back_to_cold);
+}
+
+// A step that ends incomplete gets one more cold solve with epsilon
+// relaxed, kept only when it covers more.
+TEST(StepPolicy, AnIncompleteStepTriesARelaxedEpsilon) {
+  const Tuning t;
+  auto covering = [](AlignStatus status, double fraction) {
+    Alignment a = result(status, 0.5, 0.4, 1);
+    CurveReport c;
+    c.length = 1;
+    c.coverage = fraction;
+    a.report.curves = {c};
+    return a;
+  };
+  // Cold: relaxed aligns, and is kept, said so.
+  FakeSolves cold{covering(AlignStatus::Incomplete, 0.9), covering(AlignStatus::Incomplete, 0.9),
+                  covering(AlignStatus::Aligned, 1.0)};
+  Alignment a = solve_step(cold.fn(), Start::Cold, t);
+  EXPECT_EQ(cold.calls, (std::vector<Start>{Start::Cold, Start::Cold}));
+  EXPECT_EQ(cold.scales, (std::vector<double>{1.0, t.relaxed_epsilon}));
+  EXPECT_EQ(a.report.status, AlignStatus::Aligned);
+  EXPECT_TRUE(a.report.relaxed_epsilon);
+  EXPECT_FALSE(a.report.fell_back_to_cold);
+  EXPECT_EQ(a.report.seconds, 2);
+
+  // Warm, then cold, both incomplete: relaxed aligns, a fallback.
+  FakeSolves warm{covering(AlignStatus::Incomplete, 0.9), covering(AlignStatus::Incomplete, 0.8),
+                  covering(AlignStatus::Aligned, 1.0)};
+  a = solve_step(warm.fn(), Start::Warm, t);
+  EXPECT_EQ(warm.calls.size(), 3u);
+  EXPECT_EQ(a.report.status, AlignStatus::Aligned);
+  EXPECT_TRUE(a.report.relaxed_epsilon);
+  EXPECT_TRUE(a.report.fell_back_to_cold);
+  EXPECT_EQ(a.report.quality_before.min, 0.5);
+  EXPECT_EQ(a.report.seconds, 3);
+
+  // A relaxed result with a sliver is not kept.
+  Alignment sliver = covering(AlignStatus::Aligned, 1.0);
+  sliver.report.warnings.push_back({});
+  FakeSolves thin{covering(AlignStatus::Incomplete, 0.9), covering(AlignStatus::Incomplete, 0.9),
+                  sliver};
+  a = solve_step(thin.fn(), Start::Cold, t);
+  EXPECT_EQ(thin.calls.size(), 2u);
+  EXPECT_EQ(a.report.status, AlignStatus::Incomplete);
+  EXPECT_FALSE(a.report.relaxed_epsilon);
+
+  // An aligned step never tries it; a rejected one neither; 1 turns it off.
+  FakeSolves fine{covering(AlignStatus::Aligned, 1.0), covering(AlignStatus::Aligned, 1.0)};
+  solve_step(fine.fn(), Start::Cold, t);
+  EXPECT_EQ(fine.calls.size(), 1u);
+  FakeSolves refused{result(AlignStatus::Rejected, 0, 0, 1), result(AlignStatus::Rejected, 0, 0, 1)};
+  solve_step(refused.fn(), Start::Cold, t);
+  EXPECT_EQ(refused.calls.size(), 1u);
+  Tuning off;
+  off.relaxed_epsilon = 1;
+  FakeSolves no{covering(AlignStatus::Incomplete, 0.9), covering(AlignStatus::Incomplete, 0.9),
+                covering(AlignStatus::Aligned, 1.0)};
+  a = solve_step(no.fn(), Start::Cold, off);
+  EXPECT_EQ(no.calls.size(), 1u);
+  EXPECT_EQ(a.report.status, AlignStatus::Incomplete);
 }

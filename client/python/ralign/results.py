@@ -101,6 +101,7 @@ class StepReport:
     forced_projections: int = 0
     warm_start: bool = False
     fell_back_to_cold: bool = False
+    relaxed_epsilon: bool = False  # solved with epsilon relaxed: the given one left a curve uncovered
     compute_seconds: float = 0.0   # the server's compute time of the solve
 
     @property
@@ -162,7 +163,7 @@ def step_report(r):
                       quality_after=_quality(r.quality_after), iterations=r.iterations,
                       nodes_moved=r.nodes_moved, forced_projections=r.forced_projections,
                       warm_start=r.warm_start, fell_back_to_cold=r.fell_back_to_cold,
-                      compute_seconds=r.compute_seconds)
+                      relaxed_epsilon=r.relaxed_epsilon, compute_seconds=r.compute_seconds)
 
 
 def session_mesh(response):

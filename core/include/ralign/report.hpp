@@ -72,6 +72,9 @@ struct AlignReport {
   int extractions = 0;  // on-curve nodes taken off their curve (section 4.3)
   bool warm_start = false;
   bool fell_back_to_cold = false;
+  // Solved with epsilon relaxed (Tuning::relaxed_epsilon): the default one
+  // left a curve uncovered.
+  bool relaxed_epsilon = false;
   double seconds = 0;  // compute time
 };
 

@@ -6,6 +6,9 @@
 //         Tuning::quality_guard of the minimum quality it started from (a
 //         chain caught in a poor place by the motion) is compared with a
 //         cold alignment, and the better of the two is kept.
+// Either way, a step that ends incomplete gets one more cold solve with
+// epsilon relaxed (Tuning::relaxed_epsilon), kept when it covers more and
+// leaves no sliver.
 #pragma once
 
 #include <functional>
@@ -18,8 +21,8 @@ namespace ralign {
 enum class Start { Cold, Warm };
 
 // A single solve of the step's curves from the committed state (Warm) or
-// the reference state (Cold).
-using SolveFrom = std::function<Alignment(Start)>;
+// the reference state (Cold), with AlignOptions::epsilon times the scale.
+using SolveFrom = std::function<Alignment(Start, double epsilon_scale)>;
 
 // Warm only when there is a committed alignment to start from.
 Alignment solve_step(const SolveFrom& solve, Start start, const Tuning& tuning);

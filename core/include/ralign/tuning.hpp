@@ -131,6 +131,15 @@ struct Tuning {
   // alignment and the better kept (pitching NACA0012: 2 of 60 steps, worst
   // 0.301 -> 0.382 for 3 % more work).
   double quality_guard = 0.85;
+
+  // The last resort of a step that ends incomplete: one more cold solve with
+  // epsilon times this, kept when it covers more and leaves no sliver. Where the sigma > epsilon
+  // test keeps every candidate node of a short arc out (a curve across a
+  // pinched part of the mesh), a looser test lets one in, at some cost in
+  // the minimum quality of that step only (soak of 1,000 random steps:
+  // incomplete 19 -> 2 with epsilon 0.2 for all; the aligned steps' worst
+  // minimum 0.22 -> 0.14). 1 turns it off.
+  double relaxed_epsilon = 2.0 / 3.0;
 };
 
 }  // namespace ralign
