@@ -136,9 +136,9 @@ struct Tuning {
   // epsilon times this, kept when it covers more and leaves no sliver. Where the sigma > epsilon
   // test keeps every candidate node of a short arc out (a curve across a
   // pinched part of the mesh), a looser test lets one in, at some cost in
-  // the minimum quality of that step only (soak of 1,000 random steps:
-  // incomplete 19 -> 2 with epsilon 0.2 for all; the aligned steps' worst
-  // minimum 0.22 -> 0.14). 1 turns it off.
+  // the minimum quality of that step only (scripts/soak, 10,000 random
+  // steps: incomplete 235 -> 25, the aligned steps' worst minimum
+  // 0.176 -> 0.130). 1 turns it off.
   double relaxed_epsilon = 2.0 / 3.0;
 };
 
