@@ -7,6 +7,7 @@ add_executable(ralign
   quality_command.cpp
   demo_command.cpp
   report_json.cpp
+  json_stream.cpp
   svg_picture.cpp
   output_fields.cpp
   text_summary.cpp

@@ -6,8 +6,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "commands.hpp"
+#include "json_stream.hpp"
 #include "output_fields.hpp"
 #include "ralign/aligner.hpp"
 #include "ralign/errors.hpp"
@@ -59,7 +61,13 @@ int run_track(const TrackArgs& args) {
   if (!args.out_dir.empty()) fs::create_directories(args.out_dir);
 
   Aligner aligner(in.mesh, args.options);
-  nlohmann::json steps = nlohmann::json::array();
+  std::optional<JsonStream> report;  // opened first: a path that cannot be written fails at once
+  if (!args.report.empty())
+    report.emplace(args.report,
+                   nlohmann::json{{"mesh", args.mesh},
+                                  {"frames", args.frames},
+                                  {"options", options_json(args.options)}},
+                   "steps");
   int counts[3] = {0, 0, 0};  // aligned, incomplete, rejected
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const Alignment a = solve_frame(aligner, frames[k], k, args.frames);
@@ -73,22 +81,15 @@ int run_track(const TrackArgs& args) {
                      output_fields(aligner.reference(), shown));
     }
     ++counts[r.status == AlignStatus::Aligned ? 0 : r.status == AlignStatus::Incomplete ? 1 : 2];
-    steps.push_back(step_json(k, frames[k], r));
+    if (report) report->append(step_json(k, frames[k], r));
     std::cout << step_name(k) << ": " << to_string(r.status) << ", " << r.nodes_moved
               << " nodes moved, min quality " << r.quality_after.min
               << (r.warm_start ? "" : " (cold)")
               << (r.message.empty() ? "" : " (" + r.message + ")") << '\n';
   }
   std::cout << counts[0] << " of " << frames.size() << " steps aligned\n";
-  if (!args.report.empty()) {
-    write_json_file(args.report, {{"mesh", args.mesh},
-                                  {"frames", args.frames},
-                                  {"options", options_json(args.options)},
-                                  {"aligned", counts[0]},
-                                  {"incomplete", counts[1]},
-                                  {"rejected", counts[2]},
-                                  {"steps", steps}});
-  }
+  if (report)
+    report->finish({{"aligned", counts[0]}, {"incomplete", counts[1]}, {"rejected", counts[2]}});
   return counts[0] == static_cast<int>(frames.size()) ? 0 : 1;
 }
 
