@@ -30,6 +30,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "alignment_flags.hpp"
 #include "ralign/client.hpp"
 #include "ralign/io/curve_json.hpp"
 #include "ralign/io/mesh_io.hpp"
@@ -72,6 +73,7 @@ struct TrackArgs {
   long first = 0, last = -1;
   bool keep_session = false;
   long deadline_ms = 120000;
+  ralign::AlignOptions align;  // the new session's (an attached one keeps its own)
 };
 
 struct HealthArgs {
@@ -187,6 +189,7 @@ int track(const TrackArgs& a) {
   ralign::ClientOptions options;
   options.server = a.server;
   options.deadline = std::chrono::milliseconds(a.deadline_ms);
+  options.align = a.align;
   try {
     a.transport.apply(options);
   } catch (const ralign::ClientError& e) {
@@ -302,6 +305,7 @@ int main(int argc, char** argv) {
   track_cmd->add_option("--to", t.last, "last frame to send (default: the last one)")
       ->check(CLI::NonNegativeNumber);
   track_cmd->add_flag("--keep-session", t.keep_session, "leave the session open at the end");
+  ralign::cli::add_alignment_options(track_cmd, t.align);
   track_cmd->add_option("--deadline-ms", t.deadline_ms, "deadline of every call")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -14,7 +14,12 @@ add_executable(ralign
   alignment_outputs.cpp
   touch_demo.cpp
 )
-target_link_libraries(ralign PRIVATE
+# The alignment flags, shared with ralign-client (client/).
+add_library(ralign_cli_flags INTERFACE)
+target_include_directories(ralign_cli_flags INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ralign_cli_flags INTERFACE ralign::core CLI11::CLI11)
+
+target_link_libraries(ralign PRIVATE ralign_cli_flags
   ralign::cases ralign::core ralign::io CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 
 # The meshes of the demo's Turek-Hron and junction cases (examples/meshes).

@@ -8,6 +8,7 @@
 #include <exception>
 #include <iostream>
 
+#include "alignment_flags.hpp"
 #include "commands.hpp"
 #include "ralign/errors.hpp"
 
@@ -15,24 +16,7 @@ namespace {
 
 constexpr int kBadInput = 2, kFailure = 3;
 
-void add_alignment_options(CLI::App* cmd, ralign::AlignOptions& o) {
-  cmd->add_option("--max-iterations", o.max_iterations, "Projecting/smoothing sweeps")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
-  cmd->add_option("--epsilon", o.epsilon,
-                  "Admissibility threshold: sigma > epsilon * sigma_ref (section 4.2)")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
-  cmd->add_option("--n", o.n, "Exponent n of the objective's norm, eq. (1)")
-      ->check(CLI::IsMember({1, 2}))
-      ->capture_default_str();
-  cmd->add_flag("--slide-boundary", o.slide_boundary,
-                "Let boundary nodes slide along the boundary (corners stay)");
-  cmd->add_option("--min-quality", o.min_quality,
-                  "A result below this minimum quality is not aligned (exit 1)")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
-}
+using ralign::cli::add_alignment_options;
 
 void add_align(CLI::App& app, ralign::cli::AlignArgs& a) {
   CLI::App* cmd = app.add_subcommand("align", "Align a mesh with the curves of a curve document");

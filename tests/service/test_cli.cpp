@@ -94,6 +94,34 @@ TEST_F(CliTest, TrackWritesEveryStepAndItsReport) {
   }
 }
 
+// The alignment flags of `ralign track` go with the session ralign-client
+// track opens: a minimum quality no mesh reaches makes every step incomplete.
+TEST_F(CliTest, TrackSendsTheAlignmentOptions) {
+  TempDir dir("ralign_cli_track_options");
+  io::write_mesh((dir.path / "grid.vtu").string(), grid_mesh(20));
+  write_frames(dir.path / "frames.jsonl", moving_circle(3));
+  const auto track = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = {RALIGN_CLIENT_BINARY, "track", "--server",
+                                     server_->address(), "--mesh",
+                                     (dir.path / "grid.vtu").string(), "--frames",
+                                     (dir.path / "frames.jsonl").string(), "--report",
+                                     (dir.path / "report.json").string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const ProcessResult r = run_process(args);
+    std::ifstream in(dir.path / "report.json");
+    return std::make_pair(r.exit_code, r.exit_code == 2 ? nlohmann::json() : nlohmann::json::parse(in));
+  };
+  auto [code, report] = track({"--min-quality", "0.99"});
+  EXPECT_EQ(code, 1);
+  EXPECT_EQ(report["incomplete"], 3);
+  for (const auto& st : report["steps"]) EXPECT_EQ(st["status"], "incomplete");
+
+  std::tie(code, report) = track({"--max-iterations", "40", "--epsilon", "0.25", "--slide-boundary"});
+  EXPECT_EQ(code, 0);
+  EXPECT_EQ(report["aligned"], 3);
+  EXPECT_EQ(track({"--epsilon", "2"}).first, 2);  // out of range: refused before connecting
+}
+
 // The bytes of a file.
 std::string contents(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

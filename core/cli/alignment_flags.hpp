@@ -1,0 +1,30 @@
+// The alignment options (AlignOptions) as command-line flags, the same in
+// `ralign align`, `ralign track` and `ralign-client track`.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include "ralign/options.hpp"
+
+namespace ralign::cli {
+
+inline void add_alignment_options(CLI::App* cmd, AlignOptions& o) {
+  cmd->add_option("--max-iterations", o.max_iterations, "Projecting/smoothing sweeps")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmd->add_option("--epsilon", o.epsilon,
+                  "Admissibility threshold: sigma > epsilon * sigma_ref (section 4.2)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--n", o.n, "Exponent n of the objective's norm, eq. (1)")
+      ->check(CLI::IsMember({1, 2}))
+      ->capture_default_str();
+  cmd->add_flag("--slide-boundary", o.slide_boundary,
+                "Let boundary nodes slide along the boundary (corners stay)");
+  cmd->add_option("--min-quality", o.min_quality,
+                  "A result below this minimum quality is not aligned (exit 1)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+}
+
+}  // namespace ralign::cli
