@@ -9,6 +9,7 @@ ralign_add_library(core
   src/spline.cpp
   src/segment_index.cpp
   src/objective.cpp
+  src/triangle_energy.cpp
   src/local_optimizer.cpp
   src/curve_search.cpp
   src/mesh_state.cpp
@@ -28,6 +29,8 @@ ralign_add_library(core
   src/surface.cpp
   src/projecting_smoothing.cpp
   src/coverage.cpp
+  src/global_objective.cpp
+  src/global_smoothing.cpp
   src/single_solve.cpp
   src/step_policy.cpp
   src/aligner.cpp

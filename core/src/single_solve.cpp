@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "ralign/coverage.hpp"
+#include "ralign/global_smoothing.hpp"
 #include "ralign/problem.hpp"
 #include "ralign/projecting_smoothing.hpp"
 #include "ralign/sweep.hpp"
@@ -88,6 +89,7 @@ Alignment solve_from(const ReferenceMesh& ref, const AlignOptions& options,
     sched.activate_all();
   }
   const RunStats st = run_projecting_smoothing(p, s, sched);
+  if (options.smoothing == Smoothing::Global && st.inverted == 0) smooth_globally(p, s);
   r.iterations = st.iterations;
   r.iterations_to_cover = st.iterations_to_cover;
   r.forced_projections = st.forced;

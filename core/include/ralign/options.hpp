@@ -6,6 +6,20 @@
 
 namespace ralign {
 
+// After projecting/smoothing has aligned the curves, the rest of the mesh:
+//   Local   as the paper: only the nodes the sweeps visit are smoothed,
+//           each in its own star, until they stop moving.
+//   Global  then the objective of the whole mesh (or of a band, Tuning::
+//           Global::reach) is minimised to convergence, every movable node
+//           at once: free nodes in the plane, on-curve nodes along their
+//           curves, boundary nodes along the boundary (global_smoothing.hpp).
+enum class Smoothing { Local, Global };
+// What each triangle is made to look like:
+//   Ideal      the equilateral triangle (the paper's objective, eq. 3).
+//   Reference  the triangle's own shape in the reference mesh, so a graded
+//              or stretched mesh keeps its grading.
+enum class Target { Ideal, Reference };
+
 struct AlignOptions {
   int n = 1;                // exponent of |K'_eta|_n, eq. (1)/(3): 1 or 2
   double epsilon = 0.3;     // admissibility: sigma_m > epsilon * sigma_ref of the local mesh (4.2)
@@ -17,6 +31,8 @@ struct AlignOptions {
   // surface_tolerance keeps the mean quality from dropping.
   double tolerance = 3e-2;
   double surface_tolerance = 3e-3;
+  Smoothing smoothing = Smoothing::Local;
+  Target target = Target::Ideal;
   Tuning tuning;  // the constants set by measurement (not in the CLI or the protocol)
 };
 

@@ -101,6 +101,18 @@ struct Tuning {
     int max_band = 12;
   } warm;
 
+  // The global phase (Smoothing::Global, global_smoothing.hpp): projected
+  // Newton on the whole objective, to convergence.
+  struct Global {
+    // Movable nodes within this many rings of a curve node move (< 0: every
+    // movable node of the mesh).
+    int reach = -1;
+    int max_iterations = 50;  // Newton steps
+    // Converged when no node moves more than this (element sizes) in a step.
+    double tolerance = 1e-4;
+    int method = 0;  // 0 Newton (direct), 1 Newton-CG, 2 L-BFGS  [measurement only]
+  } global;
+
   // The time-stepping policy: a warm step that aligns but ends below this
   // fraction of the minimum quality it started from is compared with a cold
   // alignment and the better kept (pitching NACA0012: 2 of 60 steps, worst
