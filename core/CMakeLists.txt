@@ -31,6 +31,8 @@ ralign_add_library(core
   src/coverage.cpp
   src/global_objective.cpp
   src/global_smoothing.cpp
+  src/reference_chain.cpp
+  src/chain_alignment.cpp
   src/single_solve.cpp
   src/step_policy.cpp
   src/aligner.cpp

@@ -43,7 +43,8 @@ Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start) const
     const bool w = from == Start::Warm;
     return solve_from(ref_, options_, *geometry, curves, w ? state_ : reference_state_, w);
   };
-  return solve_step(solve, warm ? Start::Warm : Start::Cold, options_.tuning);
+  return solve_step(solve, warm ? Start::Warm : Start::Cold, options_.tuning,
+                    options_.chain != Chain::Reference);
 }
 
 AlignReport Aligner::align(const std::vector<CurveSpec>& curves) {

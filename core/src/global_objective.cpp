@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
+
+#include "ralign/coverage.hpp"
 
 namespace ralign {
 namespace {
@@ -22,9 +25,22 @@ Kind kind_of(NodeRole r) {
   }
 }
 
+// det S of a triangle.
+double sigma_of(const TriangleTarget& t, const Vec2* p) {
+  double P = 0, Q = 0, U = 0, V = 0;
+  for (int v = 0; v < 3; ++v) {
+    P += t.c(v, 0) * p[v].x();
+    Q += t.c(v, 1) * p[v].x();
+    U += t.c(v, 0) * p[v].y();
+    V += t.c(v, 1) * p[v].y();
+  }
+  return P * V - Q * U;
+}
+
 int dofs_of(Kind k) { return k == Kind::Free ? 2 : (k == Kind::Held ? 0 : 1); }
 
-// Movable nodes within `reach` rings of a curve node (every one for reach < 0).
+}  // namespace
+
 std::vector<char> moving_nodes(const Problem& p, const MeshState& s, int reach) {
   const int nv = s.num_nodes();
   std::vector<char> moving(nv, 0);
@@ -54,32 +70,53 @@ std::vector<char> moving_nodes(const Problem& p, const MeshState& s, int reach) 
   return moving;
 }
 
-// The key of a curve place, kept in the curve's domain.
-double wrap_key(const Curve& c, double key) {
-  const double S = c.num_segments();
-  if (!c.closed) return std::clamp(key, 0.0, S);
-  key = std::fmod(key, S);
-  return key < 0 ? key + S : key;
-}
+namespace {
 
-CurvePlace place_at(const Curve& c, int ci, double key) {
-  key = wrap_key(c, key);
-  int seg = static_cast<int>(std::floor(key));
-  double t = key - seg;
-  if (seg >= c.num_segments()) {  // the end of an open curve
-    seg = c.num_segments() - 1;
-    t = 1.0;
-  }
-  return {ci, seg, t, -1};
+// The chord-length parameter of the curve's spline (tau, its knots at the
+// points' cumulative chord lengths): the spline is C2 in tau within a
+// smooth piece, so a node sliding along the curve has a smooth path across
+// segment ends, in length units like a free node's coordinates.
+std::vector<double> chord_knots(const Curve& c) {
+  std::vector<double> tau(c.num_segments() + 1, 0.0);
+  for (int i = 0; i < c.num_segments(); ++i)
+    tau[i + 1] = tau[i] + (c.points[(i + 1) % c.points.size()] - c.points[i]).norm();
+  return tau;
 }
 
 }  // namespace
 
+double GlobalObjective::tau_of(int c, double key) const {
+  const std::vector<double>& tau = tau_[c];
+  const int S = static_cast<int>(tau.size()) - 1;
+  const int seg = std::clamp(static_cast<int>(std::floor(key)), 0, S - 1);
+  return tau[seg] + (key - seg) * (tau[seg + 1] - tau[seg]);
+}
+
+CurvePlace GlobalObjective::place_of(int c, double t, double* scale) const {
+  const std::vector<double>& tau = tau_[c];
+  const int S = static_cast<int>(tau.size()) - 1;
+  if (p_.curves[c].closed) {
+    t = std::fmod(t, tau.back());
+    if (t < 0) t += tau.back();
+  } else {
+    t = std::clamp(t, 0.0, tau.back());
+  }
+  const int seg = std::clamp(
+      static_cast<int>(std::upper_bound(tau.begin(), tau.end(), t) - tau.begin()) - 1, 0, S - 1);
+  const double len = tau[seg + 1] - tau[seg];
+  if (scale) *scale = 1.0 / len;
+  return {c, seg, std::clamp((t - tau[seg]) / len, 0.0, 1.0), -1};
+}
+
+namespace {}  // namespace
+
 GlobalObjective::GlobalObjective(const Problem& p, const MeshState& s, int reach,
                                  bool reference_target)
     : p_(p), n_(p.options.n) {
+  for (const Curve& c : p.curves) tau_.push_back(chord_knots(c));
   const int nv = s.num_nodes();
   const std::vector<char> moving = moving_nodes(p, s, reach);
+  const TriangleTarget ideal = ideal_target();
   std::vector<int> local(nv, -1);
   for (int v = 0; v < nv; ++v)
     if (moving[v]) {
@@ -105,16 +142,18 @@ GlobalObjective::GlobalObjective(const Problem& p, const MeshState& s, int reach
         t.v[k] = local[w];
       }
       t.target = 0;
+      const Mesh& r = p.ref.mesh;
+      const Vec2 at_ref[3] = {r.xy(tri[*f][0]), r.xy(tri[*f][1]), r.xy(tri[*f][2])};
       if (reference_target) {
         t.target = static_cast<int>(targets_.size());
-        const auto& r = p.ref.mesh;
-        targets_.push_back(
-            ralign::reference_target(r.xy(tri[*f][0]), r.xy(tri[*f][1]), r.xy(tri[*f][2])));
+        targets_.push_back(ralign::reference_target(at_ref[0], at_ref[1], at_ref[2]));
       }
+      t.scale = std::abs(sigma_of(reference_target ? targets_.back() : ideal, at_ref));
+      if (!(t.scale > 0)) t.scale = 1e-300;
       tris_.push_back(t);
     }
   }
-  if (!reference_target) targets_.push_back(ideal_target());
+  if (!reference_target) targets_.push_back(ideal);
   const int nl = static_cast<int>(nodes_.size());
   kind_.resize(nl);
   dof_.assign(nl, -1);
@@ -136,7 +175,7 @@ GlobalObjective::GlobalObjective(const Problem& p, const MeshState& s, int reach
         break;
       case Kind::Curve:
         curve_[i] = s.place[v].curve;
-        u0_[d] = curve_key(s.place[v]);
+        u0_[d] = tau_of(curve_[i], curve_key(s.place[v]));
         break;
       case Kind::Boundary:
         curve_[i] = p.ref.boundary.loop_of(v);
@@ -146,17 +185,83 @@ GlobalObjective::GlobalObjective(const Problem& p, const MeshState& s, int reach
         break;
     }
   }
+  build_pattern();
+  // Neighbours along each curve keep their order.
+  std::unordered_map<int, int> curve_dof;
+  for (int i = 0; i < num_moving_; ++i)
+    if (kind_[i] == Kind::Curve) curve_dof[nodes_[i]] = dof_[i];
+  const auto orders = curve_orders(p, s);
+  for (size_t c = 0; c < orders.size(); ++c) {
+    const auto& e = orders[c];
+    const int m = static_cast<int>(e.size());
+    const bool closed = p.curves[c].closed;
+    for (int i = 0; i + 1 < m || (closed && m > 1 && i < m); ++i) {
+      const CurveEntry &a = e[i], &b = e[(i + 1) % m];
+      const auto da = curve_dof.find(a.node), db = curve_dof.find(b.node);
+      const bool dof_a = da != curve_dof.end() && s.place[a.node].curve == static_cast<int>(c);
+      const bool dof_b = db != curve_dof.end() && s.place[b.node].curve == static_cast<int>(c);
+      if (!dof_a && !dof_b) continue;
+      const double offset = i + 1 < m ? 0.0 : tau_[c].back();
+      order_.push_back({dof_a ? da->second : -1, dof_b ? db->second : -1,
+                        tau_of(static_cast<int>(c), a.key), tau_of(static_cast<int>(c), b.key),
+                        offset});
+    }
+  }
+}
+
+void GlobalObjective::set_attractions(const std::vector<Attraction>& pulls) {
+  pulls_.clear();
+  std::unordered_map<int, int> local;
+  for (int i = 0; i < num_moving_; ++i)
+    if (kind_[i] == Kind::Free || kind_[i] == Kind::Curve) local[nodes_[i]] = i;
+  for (const Attraction& a : pulls) {
+    const auto it = local.find(a.node);
+    if (it == local.end()) continue;
+    const double h = p_.size(a.node);
+    pulls_.push_back({it->second, a.point, a.normal, a.weight / (h * h)});
+  }
+}
+
+// A pull draws along its normal, or (a zero normal) straight to its point.
+Mat2 GlobalObjective::Pull::projector() const {
+  return normal.isZero() ? Mat2(Mat2::Identity()) : Mat2(normal * normal.transpose());
+}
+
+double GlobalObjective::pull_value(const std::vector<Vec2>& x) const {
+  double e = 0;
+  for (const Pull& q : pulls_) {
+    const Vec2 d = x[q.local] - q.point;
+    e += q.weight * d.dot(q.projector() * d);
+  }
+  return e;
+}
+
+bool GlobalObjective::ordered(const Eigen::VectorXd& u) const {
+  for (const Order& o : order_) {
+    const double ka = o.a >= 0 ? u[o.a] : o.key_a, kb = o.b >= 0 ? u[o.b] : o.key_b;
+    if (!(kb + o.offset > ka + 1e-9)) return false;
+  }
+  return true;
+}
+
+double GlobalObjective::min_sigma_ratio(const std::vector<Vec2>& x) const {
+  double r = std::numeric_limits<double>::infinity();
+  for (const Tri& t : tris_) {
+    const Vec2 q[3] = {x[t.v[0]], x[t.v[1]], x[t.v[2]]};
+    r = std::min(r, sigma_of(targets_[t.target], q) / t.scale);
+  }
+  return r;
 }
 
 Vec2 GlobalObjective::point(int i, const Eigen::VectorXd& u, Vec2* tangent, Vec2* curvature) const {
   const int d = dof_[i];
   switch (kind_[i]) {
     case Kind::Curve: {
-      const Curve& c = p_.curves[curve_[i]];
-      const CurvePlace pl = place_at(c, curve_[i], u[d]);
-      const CubicSegment& seg = c.segments[pl.segment];
-      if (tangent) *tangent = seg.d1(pl.t);
-      if (curvature) *curvature = seg.d2(pl.t);
+      double k;  // d t / d tau
+      const CurvePlace pl = place_of(curve_[i], u[d], &k);
+      const CubicSegment& seg = p_.curves[curve_[i]].segments[pl.segment];
+      if (tangent) *tangent = k * seg.d1(pl.t);
+      if (curvature) *curvature = k * k * seg.d2(pl.t);
       return seg.eval(pl.t);
     }
     case Kind::Boundary: {
@@ -186,11 +291,11 @@ double GlobalObjective::value(const std::vector<Vec2>& x) const {
   double phi = 0;
   for (const Tri& t : tris_) {
     const Vec2 q[3] = {x[t.v[0]], x[t.v[1]], x[t.v[2]]};
-    const double f = triangle_energy(targets_[t.target], q, n_);
+    const double f = triangle_energy(targets_[t.target], q, n_, untangle_ * t.scale);
     if (!std::isfinite(f)) return std::numeric_limits<double>::infinity();
     phi += f;
   }
-  return phi;
+  return phi + pull_value(x);
 }
 
 double GlobalObjective::gradient(const Eigen::VectorXd& u, const std::vector<Vec2>& x,
@@ -200,10 +305,12 @@ double GlobalObjective::gradient(const Eigen::VectorXd& u, const std::vector<Vec
   Vec6 gt;
   for (const Tri& t : tris_) {
     const Vec2 q[3] = {x[t.v[0]], x[t.v[1]], x[t.v[2]]};
-    phi += triangle_energy(targets_[t.target], q, n_, gt);
+    phi += triangle_energy(targets_[t.target], q, n_, gt, untangle_ * t.scale);
     for (int k = 0; k < 3; ++k)
       if (t.v[k] < num_moving_) gx[t.v[k]] += gt.segment<2>(2 * k);
   }
+  for (const Pull& q : pulls_) gx[q.local] += 2 * q.weight * q.projector() * (x[q.local] - q.point);
+  phi += pull_value(x);
   g.setZero(num_dofs_);
   for (int i = 0; i < num_moving_; ++i) {
     if (kind_[i] == Kind::Free) {
@@ -217,10 +324,48 @@ double GlobalObjective::gradient(const Eigen::VectorXd& u, const std::vector<Vec
   return phi;
 }
 
+void GlobalObjective::build_pattern() {
+  // Every pair of moving nodes of a triangle couples their degrees of freedom.
+  std::vector<Eigen::Triplet<double>> entries;
+  auto couple = [&](int a, int b) {
+    for (int r = 0; r < dofs_of(kind_[a]); ++r)
+      for (int c = 0; c < dofs_of(kind_[b]); ++c)
+        entries.emplace_back(dof_[a] + r, dof_[b] + c, 0.0);
+  };
+  for (int i = 0; i < num_moving_; ++i) couple(i, i);
+  for (const Tri& t : tris_)
+    for (int a : t.v)
+      for (int b : t.v)
+        if (a < num_moving_ && b < num_moving_) couple(a, b);
+  pattern_.resize(num_dofs_, num_dofs_);
+  pattern_.setFromTriplets(entries.begin(), entries.end());
+  pattern_.makeCompressed();
+  // Where entry (row, col) is in the value array; a free node's two rows
+  // are consecutive in every column.
+  auto slot = [&](int row, int col) {
+    const int* begin = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[col];
+    const int* end = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[col + 1];
+    return static_cast<int>(std::lower_bound(begin, end, row) - pattern_.innerIndexPtr());
+  };
+  slots_.assign(tris_.size() * 18, -1);
+  for (size_t f = 0; f < tris_.size(); ++f)
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        const int ia = tris_[f].v[a], ib = tris_[f].v[b];
+        if (ia >= num_moving_ || ib >= num_moving_) continue;
+        for (int c = 0; c < dofs_of(kind_[ib]); ++c)
+          slots_[18 * f + 6 * a + 2 * b + c] = slot(dof_[ia], dof_[ib] + c);
+      }
+  diagonal_slots_.resize(num_moving_);
+  for (int i = 0; i < num_moving_; ++i)
+    diagonal_slots_[i] = {slot(dof_[i], dof_[i]),
+                          kind_[i] == Kind::Free ? slot(dof_[i], dof_[i] + 1) : -1};
+}
+
 double GlobalObjective::hessian(const Eigen::VectorXd& u, const std::vector<Vec2>& x,
                                 Eigen::VectorXd& g, Eigen::SparseMatrix<double>& H) const {
   // d position / d u of each moving node: 2 x 1 or 2 x 2.
-  std::vector<Eigen::Matrix<double, 2, 2>> J(num_moving_);
+  std::vector<Mat2> J(num_moving_);
   std::vector<Vec2> curvature(num_moving_, Vec2::Zero());
   for (int i = 0; i < num_moving_; ++i) {
     if (kind_[i] == Kind::Free) {
@@ -232,33 +377,39 @@ double GlobalObjective::hessian(const Eigen::VectorXd& u, const std::vector<Vec2
       J[i].col(1).setZero();
     }
   }
+  if (H.rows() != num_dofs_ || H.nonZeros() != pattern_.nonZeros()) H = pattern_;
+  double* value = H.valuePtr();
+  std::fill(value, value + H.nonZeros(), 0.0);
+  // Adds the 2 x 2 block between local nodes a and b, seen through J.
+  auto add_block = [&](int ia, int ib, const Mat2& block_xy, const int* col_slots) {
+    const Mat2 block = J[ia].transpose() * block_xy * J[ib];
+    const int na = dofs_of(kind_[ia]), nb = dofs_of(kind_[ib]);
+    for (int c = 0; c < nb; ++c)
+      for (int r = 0; r < na; ++r) value[col_slots[c] + r] += block(r, c);
+  };
   std::vector<Vec2> gx(num_moving_, Vec2::Zero());
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(tris_.size() * 24);
   double phi = 0;
   Vec6 gt;
   Mat6 ht;
-  for (const Tri& t : tris_) {
+  for (size_t f = 0; f < tris_.size(); ++f) {
+    const Tri& t = tris_[f];
     const Vec2 q[3] = {x[t.v[0]], x[t.v[1]], x[t.v[2]]};
-    phi += triangle_energy(targets_[t.target], q, n_, gt, ht);
+    phi += triangle_energy(targets_[t.target], q, n_, gt, ht, untangle_ * t.scale);
     for (int a = 0; a < 3; ++a) {
       const int ia = t.v[a];
       if (ia >= num_moving_) continue;
       gx[ia] += gt.segment<2>(2 * a);
-      const int na = dofs_of(kind_[ia]);
-      for (int b = 0; b < 3; ++b) {
-        const int ib = t.v[b];
-        if (ib >= num_moving_) continue;
-        const int nb = dofs_of(kind_[ib]);
-        const Mat2 block = J[ia].transpose() * ht.block<2, 2>(2 * a, 2 * b) * J[ib];
-        for (int r = 0; r < na; ++r)
-          for (int c = 0; c < nb; ++c)
-            entries.emplace_back(dof_[ia] + r, dof_[ib] + c, block(r, c));
-      }
+      for (int b = 0; b < 3; ++b)
+        if (t.v[b] < num_moving_)
+          add_block(ia, t.v[b], ht.block<2, 2>(2 * a, 2 * b), &slots_[18 * f + 6 * a + 2 * b]);
     }
   }
-  H.resize(num_dofs_, num_dofs_);
-  H.setFromTriplets(entries.begin(), entries.end());
+  for (const Pull& q : pulls_) {
+    const Mat2 P = q.projector();
+    gx[q.local] += 2 * q.weight * P * (x[q.local] - q.point);
+    add_block(q.local, q.local, 2 * q.weight * P, diagonal_slots_[q.local].data());
+  }
+  phi += pull_value(x);
   g.setZero(num_dofs_);
   for (int i = 0; i < num_moving_; ++i) {
     g.segment(dof_[i], dofs_of(kind_[i])) = J[i].leftCols(dofs_of(kind_[i])).transpose() * gx[i];
@@ -266,7 +417,7 @@ double GlobalObjective::hessian(const Eigen::VectorXd& u, const std::vector<Vec2
       // The path's own curvature: d2 Phi / dk2 gains gx . Q''(k); clamped
       // where the path curves against the gradient, so the matrix stays
       // positive definite.
-      double& d = H.coeffRef(dof_[i], dof_[i]);
+      double& d = value[diagonal_slots_[i][0]];
       d += std::max(gx[i].dot(curvature[i]), -0.5 * d);
     }
   }
@@ -285,7 +436,7 @@ void GlobalObjective::write(const Eigen::VectorXd& u, MeshState& s) const {
     const Vec2 x = point(i, u, nullptr, nullptr);
     if (x == s.pos[v]) continue;
     p_.geometry.place(s, v, x);
-    if (kind_[i] == Kind::Curve) s.place[v] = place_at(p_.curves[curve_[i]], curve_[i], u[dof_[i]]);
+    if (kind_[i] == Kind::Curve) s.place[v] = place_of(curve_[i], u[dof_[i]], nullptr);
   }
 }
 

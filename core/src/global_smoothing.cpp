@@ -1,11 +1,9 @@
 #include "ralign/global_smoothing.hpp"
 
-#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <deque>
 
 #include "ralign/global_objective.hpp"
 
@@ -14,109 +12,115 @@ namespace {
 
 using Eigen::VectorXd;
 
-// Backtracking (Armijo) from alpha = 1 along d; the barrier of the
-// objective (+infinity at an inverted triangle) keeps every accepted point
-// valid. False when no decrease is found.
-bool line_search(const GlobalObjective& obj, VectorXd& u, std::vector<Vec2>& x, double& f,
-                 const VectorXd& g, const VectorXd& d, std::vector<Vec2>& trial_x) {
-  const double slope = g.dot(d);
-  if (!(slope < 0)) return false;
-  double alpha = 1.0;
-  for (int k = 0; k < 40; ++k, alpha *= 0.5) {
-    const VectorXd trial = u + alpha * d;
-    obj.positions(trial, trial_x);
-    const double ft = obj.value(trial_x);
-    if (std::isfinite(ft) && ft <= f + 1e-4 * alpha * slope) {
-      u = trial;
-      std::swap(x, trial_x);
-      f = ft;
-      return true;
+// Projected Newton on the objective from u: each step solves with the
+// PSD-projected Hessian and backtracks (Armijo) from the full step. The
+// barrier (+infinity at an inverted triangle, or anywhere while
+// untangling's delta > 0 keeps it finite) and the curve order test keep
+// every accepted point admissible. Stops when a step moves no node more
+// than `tolerance` element sizes, when no descent is left, or when `done`
+// says so (untangling: the mesh is valid).
+template <class Done>
+int newton(const GlobalObjective& obj, VectorXd& u, std::vector<Vec2>& x, double& f, int max_steps,
+           double tolerance, bool& converged, Done done) {
+  VectorXd g, d;
+  Eigen::SparseMatrix<double> H;
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt;
+  std::vector<Vec2> trial_x, before;
+  converged = false;
+  int steps = 0;
+  for (; steps < max_steps && !done(x); ++steps) {
+    f = obj.hessian(u, x, g, H);
+    if (steps == 0) llt.analyzePattern(H);
+    llt.factorize(H);
+    // Rounding can leave a pivot of the (semi-definite, badly scaled)
+    // projected Hessian non-positive: shift its diagonal, a little more each try.
+    const VectorXd diagonal = H.diagonal();
+    for (double shift = 1e-8; llt.info() != Eigen::Success && shift < 1; shift *= 100) {
+      for (int k = 0; k < H.rows(); ++k) H.coeffRef(k, k) = (1 + shift) * diagonal[k] + 1e-300;
+      llt.factorize(H);
+    }
+    d = -llt.solve(g);
+    const double slope = g.dot(d);
+    if (llt.info() != Eigen::Success || !d.allFinite() || !(slope < 0)) {
+      converged = true;  // no descent left
+      break;
+    }
+    bool accepted = false;
+    for (double alpha = 1.0; alpha > 1e-12 && !accepted; alpha *= 0.5) {
+      const VectorXd trial = u + alpha * d;
+      if (!obj.ordered(trial)) continue;
+      obj.positions(trial, trial_x);
+      const double ft = obj.value(trial_x);
+      if (std::isfinite(ft) && ft <= f + 1e-4 * alpha * slope) {
+        u = trial;
+        std::swap(x, trial_x);
+        before.swap(trial_x);  // trial_x now holds the previous positions
+        f = ft;
+        accepted = true;
+      }
+    }
+    if (!accepted) {
+      converged = true;
+      break;
+    }
+    if (obj.largest_move(before, x) < tolerance) {
+      converged = true;
+      ++steps;
+      break;
     }
   }
-  return false;
+  return steps;
 }
 
 }  // namespace
 
-GlobalStats smooth_globally(const Problem& p, MeshState& s) {
+GlobalStats smooth_globally(const Problem& p, MeshState& s, const std::vector<Attraction>& pulls) {
   GlobalStats st;
   if (!s.pos3.empty()) return st;  // surfaces: the local phase only
   const Tuning::Global& t = p.tuning().global;
-  const GlobalObjective obj(p, s, t.reach, p.options.target == Target::Reference);
+  GlobalObjective obj(p, s, t.reach, p.options.target == Target::Reference);
+  if (obj.size() == 0) return st;
+  obj.set_attractions(pulls);
   VectorXd u = obj.start();
-  std::vector<Vec2> x, trial_x, before;
+  std::vector<Vec2> x;
   obj.positions(u, x);
-  double f = obj.value(x);
-  if (!std::isfinite(f) || obj.size() == 0) return st;
   st.dofs = obj.size();
-  st.energy_before = f;
-  VectorXd g, d;
-  Eigen::SparseMatrix<double> H;
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt;
-  std::deque<std::pair<VectorXd, VectorXd>> memory;  // L-BFGS (s, y)
-  VectorXd g_prev, u_prev;
-  for (int it = 0; it < t.max_iterations; ++it) {
-    if (t.method == 2) {
-      obj.gradient(u, x, g);
-      if (it > 0) {
-        memory.emplace_back(u - u_prev, g - g_prev);
-        if (memory.size() > 8) memory.pop_front();
+  bool converged = false;
+  // A tangled start is untangled first: h(sigma) with delta from the most
+  // inverted triangle (the rule of the paper's ref. [9], mesh-wide, after
+  // each step), until no triangle is inverted.
+  const double ratio = obj.min_sigma_ratio(x);
+  if (!(ratio > 0)) {
+    const double e = t.untangle;
+    double last = ratio;
+    for (int k = 0; k < t.max_iterations; ++k) {
+      const double r = obj.min_sigma_ratio(x);
+      if (r > 0) break;
+      if (k % 4 == 3) {  // stuck: no progress in the last four steps
+        if (!(r > last + 0.01 * std::abs(last))) break;
+        last = r;
       }
-      // Two-loop recursion, H0 = the projected Hessian's diagonal (once).
-      if (it == 0) {
-        obj.hessian(u, x, g, H);
-        d = H.diagonal();
-      }
-      VectorXd q = g;
-      std::vector<double> a(memory.size());
-      for (int k = static_cast<int>(memory.size()) - 1; k >= 0; --k) {
-        const double rho = 1.0 / memory[k].second.dot(memory[k].first);
-        a[k] = rho * memory[k].first.dot(q);
-        q -= a[k] * memory[k].second;
-      }
-      VectorXd r = q.cwiseQuotient(H.diagonal());
-      if (!memory.empty()) {
-        const auto& [sk, yk] = memory.back();
-        const VectorXd hy = yk.cwiseQuotient(H.diagonal());
-        r *= sk.dot(yk) / yk.dot(hy);
-      }
-      for (size_t k = 0; k < memory.size(); ++k) {
-        const double rho = 1.0 / memory[k].second.dot(memory[k].first);
-        const double b = rho * memory[k].second.dot(r);
-        r += (a[k] - b) * memory[k].first;
-      }
-      d = -r;
-      u_prev = u;
-      g_prev = g;
-    } else {
-      f = obj.hessian(u, x, g, H);
-      if (t.method == 0) {
-        if (it == 0) llt.analyzePattern(H);
-        llt.factorize(H);
-        d = -llt.solve(g);
-      } else {
-        Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg;
-        cg.setMaxIterations(50);
-        cg.setTolerance(1e-3);
-        cg.compute(H);
-        d = -cg.solve(g);
-      }
+      obj.set_untangling(std::sqrt(e * (e - r)));
+      double fd = obj.value(x);
+      const int steps = newton(obj, u, x, fd, 1, 0.0, converged, [&](const std::vector<Vec2>& y) {
+        return obj.min_sigma_ratio(y) > 0;
+      });
+      st.iterations += steps;
+      if (steps == 0) break;  // no descent left
     }
-    before = x;
-    if (!d.allFinite() || !line_search(obj, u, x, f, g, d, trial_x)) {
-      if (t.method == 2 && !memory.empty()) {  // restart the memory
-        memory.clear();
-        continue;
-      }
-      st.converged = true;  // no descent left
-      break;
-    }
-    st.iterations = it + 1;
-    if (obj.largest_move(before, x) < t.tolerance) {
-      st.converged = true;
-      break;
+    obj.set_untangling(0);
+    if (!(obj.min_sigma_ratio(x) > 0)) {  // still tangled: the state is left as it was
+      if (std::getenv("RALIGN_TRACE"))
+        std::fprintf(stderr, "global: %d dofs, untangling failed after %d steps (%g -> %g)\n",
+                     st.dofs, st.iterations, ratio, obj.min_sigma_ratio(x));
+      return GlobalStats{};
     }
   }
+  double f = obj.value(x);
+  st.energy_before = f;
+  st.iterations += newton(obj, u, x, f, t.max_iterations, t.tolerance, converged,
+                          [](const std::vector<Vec2>&) { return false; });
+  st.converged = converged;
   st.energy_after = f;
   obj.write(u, s);
   static const bool trace = std::getenv("RALIGN_TRACE") != nullptr;

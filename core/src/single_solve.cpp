@@ -3,6 +3,7 @@
 #include <chrono>
 #include <sstream>
 
+#include "ralign/chain_alignment.hpp"
 #include "ralign/coverage.hpp"
 #include "ralign/global_smoothing.hpp"
 #include "ralign/problem.hpp"
@@ -68,6 +69,35 @@ void set_status(AlignReport& r) {
   }
 }
 
+// Reference chains (plane meshes): aligned when every curve is covered
+// and nothing is inverted; otherwise s is back at the start.
+bool run_on_reference_chains(const Problem& p, MeshState& s, RunStats& st) {
+  if (!s.pos3.empty()) return false;
+  const ReferenceChains chains =
+      reference_chains(p.ref, p.curves, p.index, chain_candidates(p.start.role), p.tuning());
+  if (!chains.failure.empty()) return false;
+  st = align_to_chains(p, s, chains);
+  if (st.covered && st.inverted == 0) return true;
+  s = mesh_state_from(p.start);
+  p.geometry.load(s, p.start.positions);
+  return false;
+}
+
+// The run of a solve: on reference chains, or projecting/smoothing (warm:
+// from the carried curve nodes), then the global phase if asked for.
+RunStats run(const Problem& p, MeshState& s, Schedule& sched, bool warm) {
+  RunStats st;
+  if (p.options.chain == Chain::Reference && run_on_reference_chains(p, s, st)) return st;
+  if (warm) {
+    carry_to_moved_curves(p, s, sched);
+  } else {
+    sched.activate_all();
+  }
+  st = run_projecting_smoothing(p, s, sched);
+  if (p.options.smoothing == Smoothing::Global && st.inverted == 0) smooth_globally(p, s);
+  return st;
+}
+
 }  // namespace
 
 Alignment solve_from(const ReferenceMesh& ref, const AlignOptions& options,
@@ -83,13 +113,7 @@ Alignment solve_from(const ReferenceMesh& ref, const AlignOptions& options,
   AlignReport& r = out.report;
   r.quality_before = start.has_quality ? start.quality : summarize_quality(qualities_of(p, s, {}));
   r.warm_start = warm;
-  if (warm) {
-    carry_to_moved_curves(p, s, sched);
-  } else {
-    sched.activate_all();
-  }
-  const RunStats st = run_projecting_smoothing(p, s, sched);
-  if (options.smoothing == Smoothing::Global && st.inverted == 0) smooth_globally(p, s);
+  const RunStats st = run(p, s, sched, warm);
   r.iterations = st.iterations;
   r.iterations_to_cover = st.iterations_to_cover;
   r.forced_projections = st.forced;

@@ -15,12 +15,13 @@ Alignment as_fallback(Alignment cold, const Alignment& warm) {
 
 }  // namespace
 
-Alignment solve_step(const SolveFrom& solve, Start start, const Tuning& tuning) {
+Alignment solve_step(const SolveFrom& solve, Start start, const Tuning& tuning, bool guard) {
   Alignment warm = solve(start);
   if (start == Start::Cold) return warm;
   const AlignReport& r = warm.report;
   const bool failed = r.status != AlignStatus::Aligned;
-  const bool dipped = !failed && r.quality_after.min < tuning.quality_guard * r.quality_before.min;
+  const bool dipped =
+      guard && !failed && r.quality_after.min < tuning.quality_guard * r.quality_before.min;
   if (!failed && !dipped) return warm;
   Alignment cold = solve(Start::Cold);
   const bool cold_better = cold.report.status == AlignStatus::Aligned &&

@@ -62,7 +62,9 @@ void check(const TriangleTarget& t, Vec2 p0, Vec2 p1, Vec2 p2, int n, bool ideal
   const Eigen::SelfAdjointEigenSolver<Mat6> eig(0.5 * (fd + fd.transpose()));
   const Mat6 projected = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() *
                          eig.eigenvectors().transpose();
-  if (ideal) EXPECT_LT((H - projected).norm(), 1e-5 * (1 + projected.norm()));
+  if (ideal) {
+    EXPECT_LT((H - projected).norm(), 1e-5 * (1 + projected.norm()));
+  }
   EXPECT_GE(Eigen::SelfAdjointEigenSolver<Mat6>(H).eigenvalues().minCoeff(), -1e-9 * H.norm());
 }
 

@@ -8,6 +8,7 @@
 // nodes keep their curves and their order along them.
 #pragma once
 
+#include "ralign/global_objective.hpp"
 #include "ralign/mesh_state.hpp"
 #include "ralign/problem.hpp"
 
@@ -22,6 +23,8 @@ struct GlobalStats {
 
 // Plane meshes whose state is valid; a surface, or a tangled state, is left
 // as it is (dofs = 0).
-GlobalStats smooth_globally(const Problem& p, MeshState& s);
+// `pulls`: free nodes drawn towards the curves (global_objective.hpp).
+GlobalStats smooth_globally(const Problem& p, MeshState& s,
+                            const std::vector<Attraction>& pulls = {});
 
 }  // namespace ralign

@@ -19,6 +19,15 @@ enum class Smoothing { Local, Global };
 //   Reference  the triangle's own shape in the reference mesh, so a graded
 //              or stretched mesh keeps its grading.
 enum class Target { Ideal, Reference };
+// Which nodes take the curves:
+//   Projected  the paper's projection (nearest node first, where admissible),
+//              carried from step to step by the warm start.
+//   Reference  the cheapest chain of nodes near each curve in the reference
+//              mesh (reference_chain.hpp), decided afresh every step and
+//              smoothed globally (chain_alignment.hpp): the mesh a step
+//              returns depends on the curves only, not on the path.
+//              Plane meshes; a step it cannot align is projected instead.
+enum class Chain { Projected, Reference };
 
 struct AlignOptions {
   int n = 1;                // exponent of |K'_eta|_n, eq. (1)/(3): 1 or 2
@@ -33,6 +42,7 @@ struct AlignOptions {
   double surface_tolerance = 3e-3;
   Smoothing smoothing = Smoothing::Local;
   Target target = Target::Ideal;
+  Chain chain = Chain::Projected;
   Tuning tuning;  // the constants set by measurement (not in the CLI or the protocol)
 };
 

@@ -21,7 +21,9 @@ enum class Start { Cold, Warm };
 // the reference state (Cold).
 using SolveFrom = std::function<Alignment(Start)>;
 
-// Warm only when there is a committed alignment to start from.
-Alignment solve_step(const SolveFrom& solve, Start start, const Tuning& tuning);
+// Warm only when there is a committed alignment to start from. `guard`:
+// compare a warm step that dipped with a cold alignment (pointless when the
+// answer does not depend on the start, AlignOptions::chain = Reference).
+Alignment solve_step(const SolveFrom& solve, Start start, const Tuning& tuning, bool guard = true);
 
 }  // namespace ralign

@@ -110,8 +110,25 @@ struct Tuning {
     int max_iterations = 50;  // Newton steps
     // Converged when no node moves more than this (element sizes) in a step.
     double tolerance = 1e-4;
-    int method = 0;  // 0 Newton (direct), 1 Newton-CG, 2 L-BFGS  [measurement only]
+    // Untangling: delta^2 = e (e - sigma_min) with e this fraction of each
+    // triangle's reference det S (the local rule's untangle_delta, mesh-wide).
+    double untangle = 1e-2;
   } global;
+
+  // The chains of reference_chain.hpp (the coherent hand-over).
+  struct Chains {
+    // lambda of the node cost (d / h)^2 + lambda: what one more chain node
+    // costs; keeps a chain to long edges rather than a staircase of short ones.
+    double node_cost = 0.25;
+    // Nodes farther than this (element sizes) from the curve never take it.
+    double corridor = 1.5;
+    int rings = 2;  // rings around the triangles the curve crosses that are looked at
+    // A pinned point goes to a node by pin_cost * (d / h)^2 + lambda, d the
+    // distance from the point to the node's reference position.
+    double pin_cost = 1.0;
+    double watch = 0.5;  // margin below which a node off the chain is reported near
+    double pull = 0.0;   // weight of the pull of a node at a hand-over towards the curve
+  } chains;
 
   // The time-stepping policy: a warm step that aligns but ends below this
   // fraction of the minimum quality it started from is compared with a cold
