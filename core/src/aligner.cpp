@@ -36,7 +36,7 @@ void Aligner::set_options(const AlignOptions& o) {
 Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start) const {
   const std::vector<Curve> curves = build_curves(specs);
   const std::unique_ptr<Geometry> geometry =
-      make_geometry(ref_, common_plane(specs), options_.tuning);
+      make_geometry(ref_, common_plane(specs), options_.tuning, options_.target);
   geometry->check_curves(curves);
   const bool warm = start == Start::Warm && state_.aligned;
   const SolveFrom solve = [&](Start from) {

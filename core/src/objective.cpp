@@ -20,7 +20,15 @@ struct Triangle2 {
 };
 
 double sigma_factor(const LocalMesh& local, int m) {
-  return local.gram.empty() ? kSigmaFactor : kSigmaFactor * local.det_l[m];
+  const double r = local.target.empty() ? kSigmaFactor : local.det_r[m];
+  return local.gram.empty() ? r : r * local.det_l[m];
+}
+
+// |S|^2 from the edges' metric Gram entries (e1.Me1, e1.Me2, e2.Me2).
+double norm_of(const LocalMesh& local, int m, double g11, double g12, double g22) {
+  if (local.target.empty()) return kNormFactor * (g11 + g22 - g12);
+  const Mat2& P = local.target[m];
+  return P(0, 0) * g11 + 2 * P(0, 1) * g12 + P(1, 1) * g22;
 }
 
 Triangle2 weighted_jacobian(const LocalMesh& local, int m, const Vec2& x) {
@@ -28,11 +36,13 @@ Triangle2 weighted_jacobian(const LocalMesh& local, int m, const Vec2& x) {
   Triangle2 t;
   t.sigma = cross(e1, e2) * sigma_factor(local, m);
   if (local.gram.empty()) {
-    t.F = kNormFactor * (e1.squaredNorm() + e2.squaredNorm() - e1.dot(e2));
+    t.F = local.target.empty() ? kNormFactor * (e1.squaredNorm() + e2.squaredNorm() - e1.dot(e2))
+                               : norm_of(local, m, e1.squaredNorm(), e1.dot(e2), e2.squaredNorm());
   } else {
     const Mat2& M = local.gram[m];
     const Vec2 m1 = M * e1;
-    t.F = kNormFactor * (e1.dot(m1) + e2.dot(M * e2) - e2.dot(m1));
+    t.F = local.target.empty() ? kNormFactor * (e1.dot(m1) + e2.dot(M * e2) - e2.dot(m1))
+                               : norm_of(local, m, e1.dot(m1), e2.dot(m1), e2.dot(M * e2));
   }
   return t;
 }
@@ -42,6 +52,18 @@ inline double h_of(double s, double delta) {
 }
 
 }  // namespace
+
+void LocalMesh::add_target(double e11, double e12, double e22, double det_w) {
+  Mat2 G;
+  G << e11, e12, e12, e22;
+  if (!(det_w > 1e-12 * (e11 + e22))) {  // flat or inverted: equilateral of the same size
+    const double s2 = 0.5 * (e11 + e22);
+    G << s2, 0.5 * s2, 0.5 * s2, s2;
+    det_w = std::sqrt(0.75) * s2;
+  }
+  target.push_back(G.inverse());
+  det_r.push_back(1.0 / det_w);
+}
 
 double h_sigma(double s, double delta) { return h_of(s, delta); }
 
@@ -113,8 +135,18 @@ ObjectiveValue objective(const LocalMesh& local, const Vec2& x, int n, double de
     // sigma is linear in x.
     const Vec2 sum = (a - x) + (b - x);
     const bool plain = local.gram.empty();
-    const Vec2 grad_F = -kNormFactor * (plain ? sum : Vec2(local.gram[m] * sum));
-    const Mat2 hess_F = 2.0 * kNormFactor * (plain ? Mat2(Mat2::Identity()) : local.gram[m]);
+    Vec2 grad_F;
+    Mat2 hess_F;
+    if (local.target.empty()) {
+      grad_F = -kNormFactor * (plain ? sum : Vec2(local.gram[m] * sum));
+      hess_F = 2.0 * kNormFactor * (plain ? Mat2(Mat2::Identity()) : local.gram[m]);
+    } else {
+      // F = sum_ij P_ij e_i.M e_j: dF/dx = -2 M ((P11 + P12) e1 + (P12 + P22) e2).
+      const Mat2& P = local.target[m];
+      const Mat2 M = plain ? Mat2(Mat2::Identity()) : local.gram[m];
+      grad_F = -2.0 * M * ((P(0, 0) + P(0, 1)) * (a - x) + (P(0, 1) + P(1, 1)) * (b - x));
+      hess_F = 2.0 * (P(0, 0) + 2 * P(0, 1) + P(1, 1)) * M;
+    }
     const Vec2 grad_s = sigma_factor(local, m) * Vec2(a.y() - b.y(), b.x() - a.x());
     const double s = t.sigma, F = t.F;
     // h and its derivatives in sigma.

@@ -19,6 +19,7 @@ Vec2 PlaneGeometry::local_mesh(const MeshState& s, int v, const Chart&, LocalMes
     const int k = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
     out.a.push_back(s.pos[t[(k + 1) % 3]]);
     out.b.push_back(s.pos[t[(k + 2) % 3]]);
+    if (target == Target::Reference) add_reference_target(ref_, *f, v, out);
   }
   return s.pos[v];
 }

@@ -57,6 +57,7 @@ Vec2 SurfaceGeometry::local_mesh(const MeshState& s, int v, const Chart& c, Loca
     out.b.push_back(frame.to_plane(s.pos3[b]));
     const Vec3 n = oriented_normal(s.pos3[v], s.pos3[a], s.pos3[b], surface_.normal(*f));
     out.add_metric(triangle_metric(frame, n));
+    if (target == Target::Reference) add_reference_target(ref_, *f, v, out);
   }
   // A tangent frame has its origin at the node.
   return c.curve_plane ? s.pos[v] : Vec2::Zero();

@@ -20,6 +20,15 @@ Mesh triangulated_grid(int nx, int ny, double x0, double x1, double y0, double y
   return m;
 }
 
+Mesh graded_channel(int nx, int ny, double ratio) {
+  Mesh m = triangulated_grid(nx, ny, 0, 2, 0, 1);
+  std::vector<double> y(ny + 1, 0.0);
+  for (int j = 0; j < ny; ++j) y[j + 1] = y[j] + std::pow(ratio, j);
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) m.nodes[j * (nx + 1) + i].y() = y[j] / y[ny];
+  return m;
+}
+
 Mesh annulus_mesh(const Vec2& centre, double r0, double r1, int nr, int ns) {
   Mesh m;
   for (int j = 0; j <= nr; ++j) {

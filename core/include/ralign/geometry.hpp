@@ -67,11 +67,19 @@ class Geometry {
   }
   bool place(MeshState& s, int v, const Vec2& x) const { return place(s, v, Chart{}, x); }
   bool faces_curve_plane(const MeshState& s, int v) const { return chart_of(s, v).curve_plane; }
+
+  // What local meshes aim at (AlignOptions::target): with Reference, each
+  // triangle of a local mesh carries its reference shape.
+  Target target = Target::Ideal;
 };
 
 // The geometry of a reference mesh for curves drawn in `plane`: a surface
 // when the mesh is not in z = 0 or the plane is tilted. ref outlives it.
 std::unique_ptr<Geometry> make_geometry(const ReferenceMesh& ref, const CurvePlane& plane,
-                                        const Tuning& tuning);
+                                        const Tuning& tuning, Target target = Target::Ideal);
+
+// The reference shape of triangle f seen from its vertex v (the target of
+// LocalMesh::add_target): appended to `out`.
+void add_reference_target(const ReferenceMesh& ref, int f, int v, LocalMesh& out);
 
 }  // namespace ralign

@@ -17,21 +17,37 @@ namespace ralign {
 // the surface and its ideal is equilateral there, not in the plane
 // (section 4.4). The objective needs only M = L^T L and det L. Without a
 // metric, L = I.
+//
+// Optionally a target per triangle (AlignOptions::target = Reference): W
+// is then the triangle's own reference shape instead of the equilateral
+// one, so S = I at the reference and a graded mesh keeps its grading. With
+// R = W^-1, |S|^2 = sum_ij (R R^T)_ij (e_i . M e_j) and det S = det L
+// det[e1 e2] det R; the objective needs only R R^T = (W^T W)^-1 (the
+// inverse Gram of the reference edges, any frame) and det R. Without a
+// target, W is the unit equilateral triangle.
 struct LocalMesh {
   std::vector<Vec2> a, b;
   std::vector<Mat2> gram;     // M = L^T L: empty, or one per triangle
   std::vector<double> det_l;  // det L, with gram
+  std::vector<Mat2> target;   // R R^T: empty, or one per triangle
+  std::vector<double> det_r;  // det R, with target
   int size() const { return static_cast<int>(a.size()); }
   void clear() {
     a.clear();
     b.clear();
     gram.clear();
     det_l.clear();
+    target.clear();
+    det_r.clear();
   }
   void add_metric(const Mat2& L) {
     gram.push_back(L.transpose() * L);
     det_l.push_back(L.determinant());
   }
+  // The reference triangle's edges from the free node, e1 and e2 (in any
+  // frame: only their lengths and dot product count); a flat or inverted
+  // one gets the equilateral target of the same size.
+  void add_target(double e11, double e12, double e22, double det_w);
 };
 
 // sigma = det S of the triangle (x, a, b), S = A W^-1 towards the equilateral triangle.

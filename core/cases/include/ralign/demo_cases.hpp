@@ -21,6 +21,12 @@ Mesh triangulated_grid(int nx, int ny, double x0, double x1, double y0, double y
 // favoured). Both boundaries are curved walls, polygons of ns sides.
 Mesh annulus_mesh(const Vec2& centre, double r0, double r1, int nr, int ns);
 
+// A channel [0, 2] x [0, 1] graded towards its lower wall, as a solver's
+// boundary-layer mesh: nx uniform columns, ny rows whose heights grow by
+// `ratio` from the wall (the first rows are flat, the top ones near
+// square), each cell split along its lower-left to upper-right diagonal.
+Mesh graded_channel(int nx = 60, int ny = 30, double ratio = 1.12);
+
 // The grid of shared/bench/README.md: 82 x 51 squares of side 0.025 over
 // [-0.5, 1.55] x [-0.6375, 0.6375] (4,316 nodes, 8,364 triangles).
 Mesh naca0012_grid();
