@@ -33,6 +33,8 @@ ralign_add_library(core
   src/global_smoothing.cpp
   src/reference_chain.cpp
   src/chain_alignment.cpp
+  src/step_motion.cpp
+  src/option_names.cpp
   src/single_solve.cpp
   src/step_policy.cpp
   src/aligner.cpp

@@ -113,6 +113,20 @@ AlignOptions to_options(const v1::Options& o) {
     a.surface_tolerance = o.surface_tolerance();
   }
   a.slide_boundary = o.slide_boundary();
+  switch (o.smoothing()) {
+    case v1::Options::LOCAL:
+      a.smoothing = Smoothing::Local;
+      break;
+    case v1::Options::GLOBAL:
+      a.smoothing = Smoothing::Global;
+      break;
+    default:
+      break;
+  }
+  if (o.target() == v1::Options::IDEAL) a.target = Target::Ideal;
+  if (o.target() == v1::Options::REFERENCE) a.target = Target::Reference;
+  if (o.chain() == v1::Options::PROJECTED) a.chain = Chain::Projected;
+  if (o.chain() == v1::Options::REFERENCE_CHAIN) a.chain = Chain::Reference;
   return a;
 }
 
@@ -199,6 +213,9 @@ void fill_report(const AlignReport& r, v1::StepReport* out) {
   out->set_warm_start(r.warm_start);
   out->set_fell_back_to_cold(r.fell_back_to_cold);
   out->set_compute_seconds(r.seconds);
+  out->set_largest_node_move(r.largest_node_move);
+  out->set_largest_curve_move(r.largest_curve_move);
+  out->set_motion_ratio(r.motion_ratio);
 }
 
 namespace {

@@ -49,6 +49,10 @@ void to_proto(const AlignOptions& o, v1::Options* out) {
   out->set_tolerance(o.tolerance);
   out->set_feature_angle(o.feature_angle);
   out->set_surface_tolerance(o.surface_tolerance);
+  out->set_smoothing(o.smoothing == Smoothing::Global ? v1::Options::GLOBAL : v1::Options::LOCAL);
+  out->set_target(o.target == Target::Reference ? v1::Options::REFERENCE : v1::Options::IDEAL);
+  out->set_chain(o.chain == Chain::Reference ? v1::Options::REFERENCE_CHAIN
+                                             : v1::Options::PROJECTED);
 }
 
 AlignStatus to_status(v1::StepResult::Status status) {
@@ -97,6 +101,9 @@ AlignReport to_report(const v1::StepReport& r, v1::StepResult::Status status,
   a.warm_start = r.warm_start();
   a.fell_back_to_cold = r.fell_back_to_cold();
   a.seconds = r.compute_seconds();
+  a.largest_node_move = r.largest_node_move();
+  a.largest_curve_move = r.largest_curve_move();
+  a.motion_ratio = r.motion_ratio();
   return a;
 }
 

@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "ralign/errors.hpp"
+#include "ralign/option_names.hpp"
 
 namespace {
 
@@ -28,6 +29,19 @@ void add_alignment_options(CLI::App* cmd, ralign::AlignOptions& o) {
       ->capture_default_str();
   cmd->add_flag("--slide-boundary", o.slide_boundary,
                 "Let boundary nodes slide along straight boundary edges");
+  cmd->add_option("--smoothing", o.smoothing,
+                  "local: the sweeps' own smoothing; global: then the whole mesh's objective "
+                  "to convergence")
+      ->transform(CLI::CheckedTransformer(ralign::smoothing_names(), CLI::ignore_case));
+  cmd->add_option("--target", o.target,
+                  "ideal: equilateral triangles; reference: each triangle's reference shape "
+                  "(keeps a graded mesh's grading)")
+      ->transform(CLI::CheckedTransformer(ralign::target_names(), CLI::ignore_case));
+  cmd->add_option("--chain", o.chain,
+                  "projected: the paper's projection, carried by warm starts; reference: "
+                  "chains from the reference mesh every step (the answer does not depend on "
+                  "the path)")
+      ->transform(CLI::CheckedTransformer(ralign::chain_names(), CLI::ignore_case));
 }
 
 void add_align(CLI::App& app, ralign::cli::AlignArgs& a) {

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "ralign/option_names.hpp"
+
 namespace ralign::cli {
 namespace {
 
@@ -51,7 +53,10 @@ nlohmann::json report_json(const AlignReport& r) {
           {"nodes_moved", r.nodes_moved},
           {"warm_start", r.warm_start},
           {"fell_back_to_cold", r.fell_back_to_cold},
-          {"seconds", r.seconds}};
+          {"seconds", r.seconds},
+          {"largest_node_move", r.largest_node_move},
+          {"largest_curve_move", r.largest_curve_move},
+          {"motion_ratio", r.motion_ratio}};
 }
 
 nlohmann::json options_json(const AlignOptions& o) {
@@ -59,7 +64,10 @@ nlohmann::json options_json(const AlignOptions& o) {
           {"epsilon", o.epsilon},
           {"max_iterations", o.max_iterations},
           {"slide_boundary", o.slide_boundary},
-          {"tolerance", o.tolerance}};
+          {"tolerance", o.tolerance},
+          {"smoothing", to_string(o.smoothing)},
+          {"target", to_string(o.target)},
+          {"chain", to_string(o.chain)}};
 }
 
 void write_json_file(const std::string& path, const nlohmann::json& j) {

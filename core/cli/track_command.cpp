@@ -74,7 +74,8 @@ int run_track(const TrackArgs& args) {
     steps.push_back(step_json(k, frames[k], r));
     std::cout << fs::path(path).filename().string() << ": " << to_string(r.status) << ", "
               << r.nodes_moved << " nodes moved, min quality " << r.quality_after.min
-              << (r.warm_start ? "" : " (cold)")
+              << ", largest node move " << r.largest_node_move << " (curves "
+              << r.largest_curve_move << ")" << (r.warm_start ? "" : " (cold)")
               << (r.message.empty() ? "" : " (" + r.message + ")") << '\n';
   }
   std::cout << counts[0] << " of " << frames.size() << " steps aligned\n";

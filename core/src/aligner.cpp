@@ -4,6 +4,7 @@
 
 #include "ralign/errors.hpp"
 #include "ralign/geometry.hpp"
+#include "ralign/step_motion.hpp"
 
 namespace ralign {
 namespace {
@@ -43,8 +44,12 @@ Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start) const
     const bool w = from == Start::Warm;
     return solve_from(ref_, options_, *geometry, curves, w ? state_ : reference_state_, w);
   };
-  return solve_step(solve, warm ? Start::Warm : Start::Cold, options_.tuning,
-                    options_.chain != Chain::Reference);
+  Alignment a = solve_step(solve, warm ? Start::Warm : Start::Cold, options_.tuning,
+                           options_.chain != Chain::Reference);
+  if (a.report.fell_back_to_cold)  // measured from the committed state, not the reference
+    set_motion(largest_node_move(state_.positions, a.state.positions),
+               largest_curve_move(state_.curves, a.state.curves), a.report);
+  return a;
 }
 
 AlignReport Aligner::align(const std::vector<CurveSpec>& curves) {

@@ -8,6 +8,7 @@
 #include "ralign/global_smoothing.hpp"
 #include "ralign/problem.hpp"
 #include "ralign/projecting_smoothing.hpp"
+#include "ralign/step_motion.hpp"
 #include "ralign/sweep.hpp"
 #include "ralign/warm_start.hpp"
 
@@ -127,6 +128,8 @@ Alignment solve_from(const ReferenceMesh& ref, const AlignOptions& options,
   out.state.has_quality = true;
   out.state.triangle_quality = std::move(q);
   for (int v : touched) r.nodes_moved += out.state.positions[v] != start.positions[v];
+  set_motion(largest_node_move(start.positions, out.state.positions, touched),
+             largest_curve_move(start.curves, out.state.curves), r);
   set_status(r);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

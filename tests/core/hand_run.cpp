@@ -9,9 +9,8 @@ HandRun::HandRun(Mesh mesh, const std::vector<CurveSpec>& specs, AlignOptions o,
                  const AlignmentState* from)
     : ref(std::move(mesh)),
       options(o),
-      geometry(
-          make_geometry(ref, specs.empty() ? CurvePlane{} : specs.front().plane, options.tuning,
-                        options.target)),
+      geometry(make_geometry(ref, specs.empty() ? CurvePlane{} : specs.front().plane,
+                             options.tuning, options.target)),
       curves(build_curves(specs)),
       index(curves),
       start(from ? *from : reference_state(ref, options)),

@@ -48,6 +48,13 @@ struct AlignReport {
   bool warm_start = false;
   bool fell_back_to_cold = false;
   double seconds = 0;  // compute time
+  // The step's motion (step_motion.hpp), from the state it started from (a
+  // warm step: the committed one; a cold alignment: the reference mesh,
+  // whose curves are none): the largest move of a node and of a curve
+  // point, and their ratio (0 when the curves did not move).
+  double largest_node_move = 0;
+  double largest_curve_move = 0;
+  double motion_ratio = 0;
 };
 
 }  // namespace ralign
