@@ -22,3 +22,7 @@ target_link_libraries(ralign_bench_large PRIVATE ralign::cases ralign::core benc
 # and after a change that must keep results (see case_digest.cpp).
 add_executable(ralign_case_digest case_digest.cpp)
 target_link_libraries(ralign_case_digest PRIVATE ralign::cases ralign::io ralign::core)
+
+# The figures of the FSI-grade mesh motion issue under its options.
+add_executable(ralign_bench_fsi fsi_targets.cpp)
+target_link_libraries(ralign_bench_fsi PRIVATE ralign::cases ralign::io ralign::core benchmark::benchmark)

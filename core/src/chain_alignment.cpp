@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <unordered_map>
 
 #include "ralign/coverage.hpp"
 #include "ralign/global_objective.hpp"
@@ -66,6 +67,46 @@ std::vector<char> chain_candidates(const std::vector<NodeRole>& role) {
 
 namespace {
 
+// A better first guess: the chain nodes' moves spread over the free nodes
+// around them (Jacobi on the graph Laplacian, zero at the edge of the
+// rings), so the mesh is not left behind where the curves moved.
+void spread(const Problem& p, MeshState& s, const std::vector<std::pair<int, Vec2>>& moved) {
+  const int rings = p.tuning().chains.spread_rings;
+  std::unordered_map<int, Vec2> disp;
+  std::vector<int> frontier, band;
+  for (const auto& [v, d] : moved) {
+    disp[v] = d;
+    frontier.push_back(v);
+  }
+  std::unordered_map<int, char> in;
+  for (int v : frontier) in[v] = 1;
+  for (int r = 0; r < rings; ++r) {
+    std::vector<int> next;
+    for (int v : frontier)
+      for (const int* w = p.topo().neighbours_begin(v); w != p.topo().neighbours_end(v); ++w)
+        if (s.role[*w] == NodeRole::Free && in.emplace(*w, 1).second) {
+          next.push_back(*w);
+          band.push_back(*w);
+          disp[*w] = Vec2::Zero();
+        }
+    frontier = std::move(next);
+  }
+  std::vector<Vec2> next(band.size());
+  for (int it = 0; it < 2 * rings; ++it) {
+    for (size_t i = 0; i < band.size(); ++i) {
+      const int v = band[i];
+      Vec2 sum = Vec2::Zero();
+      for (const int* w = p.topo().neighbours_begin(v); w != p.topo().neighbours_end(v); ++w) {
+        const auto d = disp.find(*w);
+        if (d != disp.end()) sum += d->second;
+      }
+      next[i] = sum / std::max(p.topo().degree(v), 1);
+    }
+    for (size_t i = 0; i < band.size(); ++i) disp[band[i]] = next[i];
+  }
+  for (int v : band) p.geometry.place(s, v, s.pos[v] + disp[v]);
+}
+
 // Roles and places of the chains, their nodes at the links' keys, and the
 // mesh beyond the global phase's band back at the reference.
 void place_chains(const Problem& p, MeshState& s, const ReferenceChains& chains,
@@ -76,6 +117,7 @@ void place_chains(const Problem& p, MeshState& s, const ReferenceChains& chains,
       s.place[v] = {};
     }
   s.extra_places.clear();
+  std::vector<std::pair<int, Vec2>> moved;  // chain nodes and how far they were put
   for (size_t ci = 0; ci < chains.chains.size(); ++ci) {
     const int c = chains.chains[ci].curve;
     const Curve& curve = p.curves[c];
@@ -85,11 +127,14 @@ void place_chains(const Problem& p, MeshState& s, const ReferenceChains& chains,
         s.extra_places.push_back({l.node, pl});
         continue;
       }
+      const Vec2 from = s.pos[l.node];
       p.geometry.place(s, l.node, curve.segments[pl.segment].eval(pl.t));
+      moved.push_back({l.node, s.pos[l.node] - from});
       s.role[l.node] = l.point >= 0 ? NodeRole::Pinned : NodeRole::OnCurve;
       s.place[l.node] = pl;
     }
   }
+  spread(p, s, moved);
   const int reach = p.tuning().global.reach;
   if (reach < 0) return;
   const std::vector<char> band = moving_nodes(p, s, reach);

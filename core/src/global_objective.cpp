@@ -363,7 +363,8 @@ void GlobalObjective::build_pattern() {
 }
 
 double GlobalObjective::hessian(const Eigen::VectorXd& u, const std::vector<Vec2>& x,
-                                Eigen::VectorXd& g, Eigen::SparseMatrix<double>& H) const {
+                                Eigen::VectorXd& g, Eigen::SparseMatrix<double>& H,
+                                bool project) const {
   // d position / d u of each moving node: 2 x 1 or 2 x 2.
   std::vector<Mat2> J(num_moving_);
   std::vector<Vec2> curvature(num_moving_, Vec2::Zero());
@@ -394,7 +395,7 @@ double GlobalObjective::hessian(const Eigen::VectorXd& u, const std::vector<Vec2
   for (size_t f = 0; f < tris_.size(); ++f) {
     const Tri& t = tris_[f];
     const Vec2 q[3] = {x[t.v[0]], x[t.v[1]], x[t.v[2]]};
-    phi += triangle_energy(targets_[t.target], q, n_, gt, ht, untangle_ * t.scale);
+    phi += triangle_energy(targets_[t.target], q, n_, gt, ht, untangle_ * t.scale, project);
     for (int a = 0; a < 3; ++a) {
       const int ia = t.v[a];
       if (ia >= num_moving_) continue;

@@ -12,16 +12,15 @@ namespace {
 
 using Eigen::VectorXd;
 
-// Projected Newton on the objective from u: each step solves with the
-// PSD-projected Hessian and backtracks (Armijo) from the full step. The
-// barrier (+infinity at an inverted triangle, or anywhere while
-// untangling's delta > 0 keeps it finite) and the curve order test keep
-// every accepted point admissible. Stops when a step moves no node more
-// than `tolerance` element sizes, when no descent is left, or when `done`
-// says so (untangling: the mesh is valid).
+// Newton on the objective from u: each step solves with the Hessian (the
+// exact one if positive definite, else the PSD-projected one) and backtracks (Armijo) from the full
+// step. The barrier (+infinity at an inverted triangle, or anywhere while untangling's delta > 0
+// keeps it finite) and the curve order test keep every accepted point admissible. Stops when a step
+// moves no node more than `tolerance` element sizes, when no descent is left, or when `done` says
+// so (untangling: the mesh is valid).
 template <class Done>
 int newton(const GlobalObjective& obj, VectorXd& u, std::vector<Vec2>& x, double& f, int max_steps,
-           double tolerance, bool& converged, Done done) {
+           double tolerance, bool exact, bool& converged, Done done) {
   VectorXd g, d;
   Eigen::SparseMatrix<double> H;
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt;
@@ -29,9 +28,15 @@ int newton(const GlobalObjective& obj, VectorXd& u, std::vector<Vec2>& x, double
   converged = false;
   int steps = 0;
   for (; steps < max_steps && !done(x); ++steps) {
-    f = obj.hessian(u, x, g, H);
+    // The exact Hessian where it is positive definite (near a minimum:
+    // quadratic convergence), else each triangle's projected one.
+    f = obj.hessian(u, x, g, H, !exact);
     if (steps == 0) llt.analyzePattern(H);
     llt.factorize(H);
+    if (exact && llt.info() != Eigen::Success) {
+      f = obj.hessian(u, x, g, H, true);
+      llt.factorize(H);
+    }
     // Rounding can leave a pivot of the (semi-definite, badly scaled)
     // projected Hessian non-positive: shift its diagonal, a little more each try.
     const VectorXd diagonal = H.diagonal();
@@ -102,9 +107,9 @@ GlobalStats smooth_globally(const Problem& p, MeshState& s, const std::vector<At
       }
       obj.set_untangling(std::sqrt(e * (e - r)));
       double fd = obj.value(x);
-      const int steps = newton(obj, u, x, fd, 1, 0.0, converged, [&](const std::vector<Vec2>& y) {
-        return obj.min_sigma_ratio(y) > 0;
-      });
+      const int steps =
+          newton(obj, u, x, fd, 1, 0.0, t.exact_hessian, converged,
+                 [&](const std::vector<Vec2>& y) { return obj.min_sigma_ratio(y) > 0; });
       st.iterations += steps;
       if (steps == 0) break;  // no descent left
     }
@@ -118,7 +123,7 @@ GlobalStats smooth_globally(const Problem& p, MeshState& s, const std::vector<At
   }
   double f = obj.value(x);
   st.energy_before = f;
-  st.iterations += newton(obj, u, x, f, t.max_iterations, t.tolerance, converged,
+  st.iterations += newton(obj, u, x, f, t.max_iterations, t.tolerance, t.exact_hessian, converged,
                           [](const std::vector<Vec2>&) { return false; });
   st.converged = converged;
   st.energy_after = f;

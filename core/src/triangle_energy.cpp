@@ -145,7 +145,7 @@ double triangle_energy(const TriangleTarget& t, const Vec2* p, int n, Vec6& grad
 }
 
 double triangle_energy(const TriangleTarget& t, const Vec2* p, int n, Vec6& gradient, Mat6& hessian,
-                       double delta) {
+                       double delta, bool project) {
   const Jacobian j = jacobian(t, p);
   const double D = j.P * j.V - j.Q * j.U;
   if (outside(D, delta)) {
@@ -178,7 +178,7 @@ double triangle_energy(const TriangleTarget& t, const Vec2* p, int n, Vec6& grad
   gradient = B.transpose() * (pw.d1 * fr * zr + pw.d1 * ft * wr);
   hessian.setZero();
   auto add = [&](double lambda, const Eigen::Vector4d& e) {
-    if (lambda <= 0.0) return;  // negative curvature clamped
+    if (lambda <= 0.0 && project) return;  // negative curvature clamped
     const Vec6 u = B.transpose() * e;
     hessian.noalias() += lambda * u * u.transpose();
   };

@@ -57,10 +57,11 @@ class GlobalObjective {
   double value(const std::vector<Vec2>& x) const;
   // Phi and its gradient in u.
   double gradient(const Eigen::VectorXd& u, const std::vector<Vec2>& x, Eigen::VectorXd& g) const;
-  // Phi, its gradient and the PSD-projected Hessian in u (the curvature of
-  // a curve's path adds its term, clamped so the diagonal stays positive).
+  // Phi, its gradient and the Hessian in u: each triangle's PSD-projected
+  // (project), or exact. The curvature of a curve's path adds its term,
+  // clamped so the diagonal stays positive.
   double hessian(const Eigen::VectorXd& u, const std::vector<Vec2>& x, Eigen::VectorXd& g,
-                 Eigen::SparseMatrix<double>& H) const;
+                 Eigen::SparseMatrix<double>& H, bool project = true) const;
   // Every curve's nodes still in curve order at u (sliding nodes must not
   // pass their neighbours along the curve, which an untangling step could do).
   bool ordered(const Eigen::VectorXd& u) const;

@@ -44,8 +44,9 @@ double triangle_energy(const TriangleTarget& t, const Vec2* p, int n, double del
 // gradient when det S <= 0 (and delta = 0).
 double triangle_energy(const TriangleTarget& t, const Vec2* p, int n, Vec6& gradient,
                        double delta = 0.0);
-// The same and the Hessian with negative curvature clamped (PSD).
+// The same and the Hessian: with negative curvature clamped (PSD) when
+// project, else the exact one.
 double triangle_energy(const TriangleTarget& t, const Vec2* p, int n, Vec6& gradient, Mat6& hessian,
-                       double delta = 0.0);
+                       double delta = 0.0, bool project = true);
 
 }  // namespace ralign

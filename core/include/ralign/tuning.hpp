@@ -113,6 +113,9 @@ struct Tuning {
     // Untangling: delta^2 = e (e - sigma_min) with e this fraction of each
     // triangle's reference det S (the local rule's untangle_delta, mesh-wide).
     double untangle = 1e-2;
+    // Newton's matrix: the exact Hessian where it is positive definite (else
+    // each triangle's PSD projection), or always the projection.
+    bool exact_hessian = true;
   } global;
 
   // The chains of reference_chain.hpp (the coherent hand-over).
@@ -128,6 +131,9 @@ struct Tuning {
     double pin_cost = 1.0;
     double watch = 0.5;  // margin below which a node off the chain is reported near
     double pull = 0.0;   // weight of the pull of a node at a hand-over towards the curve
+    // The chain nodes' moves are spread over this many rings of free nodes
+    // for the global phase's first guess (its answer does not depend on it).
+    int spread_rings = 4;
   } chains;
 
   // The time-stepping policy: a warm step that aligns but ends below this

@@ -1,0 +1,246 @@
+// The figures of the FSI-grade mesh motion issue, each under the options
+// (smoothing local|global, target ideal|reference, chain projected|reference):
+//   tmop_circle  MFEM TMOP's curve-fitting case: a 64 x 64 grid of right
+//                triangles on the unit square (8,192 triangles), a closed
+//                circle of radius 0.25 at (0.5, 0.5) through 24 points;
+//                cold alignment, boundary fixed or sliding. min_q / mean_q.
+//   pitching     the pitching NACA0012 stream (0 -> 30 -> 0 degrees, one a
+//                step; shared/bench/naca0012/{grid.msh,pitching.jsonl}, else
+//                the in-memory grid and profile), warm steps: motion ratio
+//                (largest node move / largest curve move) max and median,
+//                cycle drift (largest move between the 0-degree meshes at
+//                the start and at the end, in mean reference edge lengths;
+//                nodes farther than a quarter of it), worst min quality,
+//                mean compute time a step.
+//   graded       the boundary-layer channel (ralign::graded_channel) with a
+//                circle moved through it: mean |log(area / reference area)|
+//                over triangles farther than 0.15 from the circle.
+// One thread. Shared files: RALIGN_SHARED_DIR, else ../shared.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "ralign/aligner.hpp"
+#include "ralign/demo_cases.hpp"
+#include "ralign/io/curve_json.hpp"
+#include "ralign/io/mesh_io.hpp"
+
+namespace {
+
+using ralign::AlignOptions;
+
+ralign::CurveSpec circle(double cx, double cy, double r, int points) {
+  ralign::CurveSpec c;
+  c.id = "circle";
+  c.closed = true;
+  for (int k = 0; k < points; ++k)
+    c.points.emplace_back(cx + r * std::cos(2 * M_PI * k / points),
+                          cy + r * std::sin(2 * M_PI * k / points));
+  return c;
+}
+
+AlignOptions options(ralign::Smoothing smoothing, ralign::Target target, ralign::Chain chain,
+                     bool slide) {
+  AlignOptions o;
+  o.smoothing = smoothing;
+  o.target = target;
+  o.chain = chain;
+  o.slide_boundary = slide;
+  return o;
+}
+
+void tmop_circle(benchmark::State& state, AlignOptions o) {
+  const ralign::Aligner aligner(ralign::triangulated_grid(64, 64, 0, 1, 0, 1), o);
+  const std::vector<ralign::CurveSpec> curves = {circle(0.5, 0.5, 0.25, 24)};
+  ralign::AlignReport last;
+  for (auto _ : state) {
+    ralign::Alignment a = aligner.solve(curves, ralign::Start::Cold);
+    benchmark::DoNotOptimize(a.state.positions.data());
+    last = std::move(a.report);
+  }
+  double coverage = 1;
+  for (const auto& c : last.curves) coverage = std::min(coverage, c.coverage);
+  state.counters["coverage"] = coverage;
+  state.counters["min_q"] = last.quality_after.min;
+  state.counters["mean_q"] = last.quality_after.mean;
+  state.counters["inverted"] = last.quality_after.inverted;
+  state.counters["compute_ms"] = 1e3 * last.seconds;
+}
+
+struct Stream {
+  ralign::Mesh mesh;
+  std::vector<std::vector<ralign::CurveSpec>> frames;
+};
+
+const Stream& pitching_stream() {
+  static const Stream s = [] {
+    const char* env = std::getenv("RALIGN_SHARED_DIR");
+    const std::filesystem::path dir =
+        std::filesystem::path(env ? env : "../shared") / "bench" / "naca0012";
+    Stream out;
+    if (std::filesystem::exists(dir / "pitching.jsonl") &&
+        std::filesystem::exists(dir / "grid.msh")) {
+      out.mesh = ralign::io::read_mesh((dir / "grid.msh").string()).mesh;
+      for (auto& d : ralign::io::read_curve_stream((dir / "pitching.jsonl").string()))
+        out.frames.push_back(std::move(d.curves));
+    } else {
+      out.mesh = ralign::naca0012_grid();
+      for (int step = 0; step <= 60; ++step)
+        out.frames.push_back({ralign::naca0012_curve(step <= 30 ? step : 60 - step, true)});
+    }
+    return out;
+  }();
+  return s;
+}
+
+double mean_edge_length(const ralign::Mesh& m) {
+  double sum = 0;
+  for (const auto& t : m.triangles)
+    for (int k = 0; k < 3; ++k) sum += (m.xy(t[k]) - m.xy(t[(k + 1) % 3])).norm();
+  return sum / (3.0 * m.num_triangles());
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+// The whole stream once per iteration: align frame 0, advance through the rest.
+void pitching(benchmark::State& state, AlignOptions o) {
+  const Stream& s = pitching_stream();
+  const double h = mean_edge_length(s.mesh);
+  std::vector<double> ratios;
+  double worst = 1, seconds = 0, drift = 0;
+  int steps = 0, failed = 0, fallbacks = 0, drifted = 0;
+  for (auto _ : state) {
+    ralign::Aligner aligner(s.mesh, o);
+    aligner.align(s.frames[0]);
+    const std::vector<ralign::Vec3> start = aligner.state().positions;
+    ratios.clear();
+    worst = aligner.state().quality.min;
+    for (size_t k = 1; k < s.frames.size(); ++k) {
+      const ralign::AlignReport r = aligner.advance(s.frames[k]);
+      worst = std::min(worst, r.quality_after.min);
+      ratios.push_back(r.motion_ratio);
+      seconds += r.seconds;
+      failed += r.status != ralign::AlignStatus::Aligned;
+      fallbacks += r.fell_back_to_cold;
+      ++steps;
+    }
+    const auto& end = aligner.state().positions;
+    drift = 0;
+    drifted = 0;
+    for (size_t v = 0; v < start.size(); ++v) {
+      const double d = (end[v] - start[v]).norm() / h;
+      drift = std::max(drift, d);
+      drifted += d > 0.25;
+    }
+  }
+  state.counters["ratio_max"] = *std::max_element(ratios.begin(), ratios.end());
+  state.counters["ratio_median"] = median(ratios);
+  state.counters["drift_h"] = drift;
+  state.counters["drifted_nodes"] = drifted;
+  state.counters["worst_min_q"] = worst;
+  state.counters["step_ms"] = 1e3 * seconds / std::max(steps, 1);
+  state.counters["not_aligned"] = failed;
+  state.counters["fallbacks"] = fallbacks;
+}
+
+// Mean |log(area / reference area)| over the triangles whose centroid is
+// farther than `away` from the circle (centre c, radius r).
+double grading_change(const ralign::Mesh& ref, const std::vector<ralign::Vec3>& x,
+                      const ralign::Vec2& c, double r, double away) {
+  double sum = 0;
+  int count = 0;
+  for (const auto& t : ref.triangles) {
+    const ralign::Vec2 a = ref.xy(t[0]), b = ref.xy(t[1]), d = ref.xy(t[2]);
+    if (std::abs(((a + b + d) / 3 - c).norm() - r) <= away) continue;
+    const ralign::Vec2 p = x[t[0]].head<2>(), q = x[t[1]].head<2>(), w = x[t[2]].head<2>();
+    const auto area = [](ralign::Vec2 u, ralign::Vec2 v, ralign::Vec2 z) {
+      return 0.5 * ((v - u).x() * (z - u).y() - (v - u).y() * (z - u).x());
+    };
+    sum += std::abs(std::log(area(p, q, w) / area(a, b, d)));
+    ++count;
+  }
+  return sum / std::max(count, 1);
+}
+
+// The circle (radius 0.12) moved from x = 0.7 to 1.3 at height 0.4 in 30
+// warm steps; the figure is the worst over the steps.
+void graded(benchmark::State& state, AlignOptions o) {
+  const ralign::Mesh mesh = ralign::graded_channel();
+  double worst_change = 0, worst_q = 1;
+  int failed = 0;
+  for (auto _ : state) {
+    ralign::Aligner aligner(mesh, o);
+    worst_change = 0;
+    worst_q = 1;
+    for (int k = 0; k <= 30; ++k) {
+      const ralign::Vec2 c(0.7 + 0.02 * k, 0.4);
+      const ralign::AlignReport r = k == 0 ? aligner.align({circle(c.x(), c.y(), 0.12, 24)})
+                                           : aligner.advance({circle(c.x(), c.y(), 0.12, 24)});
+      failed += r.status != ralign::AlignStatus::Aligned;
+      worst_q = std::min(worst_q, r.quality_after.min);
+      worst_change =
+          std::max(worst_change, grading_change(mesh, aligner.state().positions, c, 0.12, 0.15));
+    }
+  }
+  state.counters["grading_change"] = worst_change;
+  state.counters["worst_min_q"] = worst_q;
+  state.counters["not_aligned"] = failed;
+}
+
+void register_all() {
+  using ralign::Chain;
+  using ralign::Smoothing;
+  using ralign::Target;
+  for (const bool slide : {false, true})
+    for (const Smoothing sm : {Smoothing::Local, Smoothing::Global}) {
+      const std::string name = std::string("tmop_circle/") + (slide ? "sliding" : "fixed") +
+                               (sm == Smoothing::Global ? "/global" : "/local");
+      benchmark::RegisterBenchmark(name.c_str(), tmop_circle,
+                                   options(sm, Target::Ideal, Chain::Projected, slide))
+          ->Unit(benchmark::kMillisecond);
+    }
+  const struct {
+    const char* name;
+    AlignOptions o;
+  } streams[] = {
+      {"pitching/default", options(Smoothing::Local, Target::Ideal, Chain::Projected, false)},
+      {"pitching/global", options(Smoothing::Global, Target::Ideal, Chain::Projected, false)},
+      {"pitching/chain_reference",
+       options(Smoothing::Local, Target::Ideal, Chain::Reference, false)},
+      {"pitching/chain_reference_global",
+       options(Smoothing::Global, Target::Ideal, Chain::Reference, false)},
+  };
+  for (const auto& s : streams)
+    benchmark::RegisterBenchmark(s.name, pitching, s.o)
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(1);
+  for (const Target t : {Target::Ideal, Target::Reference})
+    for (const Smoothing sm : {Smoothing::Local, Smoothing::Global}) {
+      const std::string name = std::string("graded/") +
+                               (t == Target::Reference ? "reference" : "ideal") +
+                               (sm == Smoothing::Global ? "/global" : "/local");
+      benchmark::RegisterBenchmark(name.c_str(), graded, options(sm, t, Chain::Projected, false))
+          ->Unit(benchmark::kMillisecond)
+          ->Iterations(1);
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  register_all();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
