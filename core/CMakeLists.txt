@@ -19,11 +19,13 @@ ralign_add_library(core
   src/geometry.cpp
   src/plane_geometry.cpp
   src/surface_geometry.cpp
+  src/curve_network.cpp
   src/projection.cpp
   src/sweep.cpp
   src/prescribed_points.cpp
   src/gap_repair.cpp
   src/warm_start.cpp
+  src/wall_nodes.cpp
   src/box_grid.cpp
   src/point_location.cpp
   src/surface.cpp
@@ -35,6 +37,7 @@ ralign_add_library(core
   src/chain_alignment.cpp
   src/step_motion.cpp
   src/option_names.cpp
+  src/quality_warnings.cpp
   src/single_solve.cpp
   src/step_policy.cpp
   src/aligner.cpp

@@ -37,12 +37,28 @@ endfunction()
 ralign_test_binary(ralign_core_tests core ralign::cases ralign::core)
 ralign_test_binary(ralign_io_tests io ralign::io ralign::core)
 ralign_test_binary(ralign_e2e_tests e2e ralign::cases ralign::io ralign::core nlohmann_json::nlohmann_json)
-if(RALIGN_BUILD_SERVICE)
-  add_subdirectory(service)
+# Debian's python3 carries grpcio, protobuf, numpy and dolfin; another python3
+# first on PATH may not.
+find_program(RALIGN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT RALIGN_PYTHON3)
+  find_program(RALIGN_PYTHON3 python3)
 endif()
+if(RALIGN_BUILD_SERVICE)
+  # The server's parts alone: the state encoding, the session database.
+  ralign_test_binary(ralign_server_tests server ralign_server_parts ralign::cases)
+  add_subdirectory(service)
+  if(RALIGN_PYTHON3 AND RALIGN_PYTHON_DIR)
+    add_subdirectory(python)
+  endif()
+endif()
+add_subdirectory(fuzz)
 
 # The installed package works for a downstream project (find_package(ralign)).
+# In a sanitizer build the installed libraries are instrumented, so the
+# consumer is built with the same -fsanitize flags (as a user would have to).
+string(REPLACE ";" " " consumer_flags "${RALIGN_SANITIZE_FLAGS}")
 add_test(NAME install.find_package
   COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
+          -DCXX=${CMAKE_CXX_COMPILER} "-DFLAGS=${consumer_flags}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
 set_tests_properties(install.find_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

@@ -1,7 +1,7 @@
 // ralign-client: drives ralign-server from the command line.
 //
 //   ralign-client track --server 127.0.0.1:50051 --mesh grid.msh
-//                       --frames pitching.jsonl --out-dir out [--report report.json]
+//                       --frames pitching.jsonl [--out-dir out] [--report report.json]
 //   ralign-client health --server 127.0.0.1:50051
 //
 // Both take --tls-ca CA.pem (TLS; --tls alone trusts the system's roots),
@@ -9,13 +9,20 @@
 // --token-file (default: $RALIGN_TOKEN) for servers that require a bearer token.
 //
 // track streams one curve document a line (explicit coupling: frame k is
-// window k), applies each step's displacements to its own copy of the mesh
-// and writes it as out/step_NNNN.vtu, in the input's node order.
+// window k, each step the converged iteration of its window, so it is
+// committed at once), applies each step's displacements to its own copy of
+// the mesh and writes it as out/step_NNNN.vtu, in the input's node order (no
+// files without --out-dir: a long run may want the report alone).
+// It prints "session ID" first. --session ID goes on with a session that
+// exists (after a restart of the client or of the server), from the server's
+// committed mesh; --from K and --to K run frames K.. K only; --keep-session
+// leaves the session open at the end.
 //
 // Exit codes: 0 every step aligned (health: SERVING), 1 some step not
 // aligned (health: not serving) or the server failed, 2 bad input or usage,
 // 3 server unreachable.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -61,6 +68,9 @@ struct TrackArgs {
   Transport transport;
   std::string server = "127.0.0.1:50051";
   std::string mesh, frames, out_dir, report;
+  std::string session;  // go on with this session
+  long first = 0, last = -1;
+  bool keep_session = false;
   long deadline_ms = 120000;
 };
 
@@ -117,6 +127,9 @@ nlohmann::json step_json(std::size_t index, const ralign::CurveDocument& frame,
                       {"pinned_total", c.pinned_total},
                       {"gaps", gaps}});
   }
+  nlohmann::json warnings = nlohmann::json::array();
+  for (const ralign::QualityWarning& w : r.warnings)
+    warnings.push_back({{"triangle", w.triangle}, {"quality", w.quality}, {"why", w.why}});
   return {{"index", index},
           {"step", frame.step},
           {"time", frame.time},
@@ -127,6 +140,9 @@ nlohmann::json step_json(std::size_t index, const ralign::CurveDocument& frame,
           {"iterations", r.iterations},
           {"forced_projections", r.forced_projections},
           {"extractions", r.extractions},
+          {"meetings", r.meetings},
+          {"snaps", r.snaps.size()},
+          {"warnings", warnings},
           {"warm_start", r.warm_start},
           {"fell_back_to_cold", r.fell_back_to_cold},
           {"compute_seconds", r.seconds},
@@ -157,7 +173,7 @@ int track(const TrackArgs& a) {
   try {
     read = ralign::io::read_mesh(a.mesh);
     frames = ralign::io::read_curve_stream(a.frames);
-    std::filesystem::create_directories(a.out_dir);
+    if (!a.out_dir.empty()) std::filesystem::create_directories(a.out_dir);
   } catch (const std::exception& e) {
     std::cerr << "ralign-client: " << e.what() << "\n";
     return kBadInput;
@@ -177,19 +193,43 @@ int track(const TrackArgs& a) {
   }
   ralign::Client client(options);
   try {
-    client.open(read.mesh);
+    if (a.session.empty()) {
+      client.open(read.mesh);
+    } else {
+      client.attach(a.session);
+    }
   } catch (const ralign::ClientError& e) {
     return exit_for(e);
   }
+  std::cout << "session " << client.session_id() << std::endl;
+  struct KeepSession {  // however track ends, before the client closes the session
+    ralign::Client& client;
+    bool on;
+    ~KeepSession() {
+      if (on) client.detach();
+    }
+  } keep{client, a.keep_session};
 
   ralign::Mesh own = read.mesh;  // our copy, moved by the server's displacements
+  if (client.base().size() != 3 * own.nodes.size()) {
+    std::cerr << "ralign-client: session " << client.session_id() << " has "
+              << client.base().size() / 3 << " nodes, " << a.mesh << " " << own.nodes.size()
+              << "\n";
+    return kBadInput;
+  }
+  for (std::size_t i = 0; i < own.nodes.size(); ++i) {
+    own.nodes[i] =
+        ralign::Vec3(client.base()[3 * i], client.base()[3 * i + 1], client.base()[3 * i + 2]);
+  }
   std::vector<ralign::Vec3> base = own.nodes;
   nlohmann::json steps = nlohmann::json::array();
   bool all_aligned = true;
-  for (std::size_t k = 0; k < frames.size(); ++k) {
+  const std::size_t end =
+      a.last < 0 ? frames.size() : std::min(frames.size(), static_cast<std::size_t>(a.last) + 1);
+  for (std::size_t k = static_cast<std::size_t>(a.first); k < end; ++k) {
     ralign::Step s;
     try {
-      s = client.advance(frames[k].curves, static_cast<long>(k), 0);
+      s = client.advance(frames[k].curves, static_cast<long>(k), 0, true);
     } catch (const ralign::ClientError& e) {
       write_report(a, steps);
       return exit_for(e);
@@ -201,12 +241,21 @@ int track(const TrackArgs& a) {
     char name[32];
     std::snprintf(name, sizeof name, "step_%04zu.vtu", k);
     try {
-      ralign::io::write_mesh((std::filesystem::path(a.out_dir) / name).string(), own);
+      if (!a.out_dir.empty())
+        ralign::io::write_mesh((std::filesystem::path(a.out_dir) / name).string(), own);
     } catch (const std::exception& e) {
       std::cerr << "ralign-client: " << e.what() << "\n";
       return kBadInput;
     }
-    if (s.aligned()) base = own.nodes;  // the next window starts here
+    // The next window starts at the committed positions themselves: base +
+    // displacement can be off by a rounding, which would add up over the
+    // windows (and a run resumed from the server's committed mesh would not
+    // write the same files).
+    if (s.committed) {
+      for (std::size_t i = 0; i < base.size(); ++i) {
+        base[i] = ralign::Vec3(s.positions[3 * i], s.positions[3 * i + 1], s.positions[3 * i + 2]);
+      }
+    }
     all_aligned = all_aligned && s.aligned();
     steps.push_back(step_json(k, frames[k], s));
     std::cout << name << ": " << status_name(s.status) << ", " << s.moved.size()
@@ -243,8 +292,15 @@ int main(int argc, char** argv) {
   track_cmd->add_option("--server", t.server, "server address")->capture_default_str();
   track_cmd->add_option("--mesh", t.mesh, "reference mesh (.msh .vtk .vtu .obj .off)")->required();
   track_cmd->add_option("--frames", t.frames, "curve documents, one a line")->required();
-  track_cmd->add_option("--out-dir", t.out_dir, "where step_NNNN.vtu go")->required();
+  track_cmd->add_option("--out-dir", t.out_dir, "where step_NNNN.vtu go (none without it)");
   track_cmd->add_option("--report", t.report, "per-step reports as JSON");
+  track_cmd->add_option("--session", t.session,
+                        "go on with this session (from its committed mesh) instead of opening one");
+  track_cmd->add_option("--from", t.first, "first frame to send (its index is its window)")
+      ->check(CLI::NonNegativeNumber);
+  track_cmd->add_option("--to", t.last, "last frame to send (default: the last one)")
+      ->check(CLI::NonNegativeNumber);
+  track_cmd->add_flag("--keep-session", t.keep_session, "leave the session open at the end");
   track_cmd->add_option("--deadline-ms", t.deadline_ms, "deadline of every call")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -28,7 +28,7 @@ void add_alignment_options(CLI::App* cmd, ralign::AlignOptions& o) {
       ->check(CLI::IsMember({1, 2}))
       ->capture_default_str();
   cmd->add_flag("--slide-boundary", o.slide_boundary,
-                "Let boundary nodes slide along straight boundary edges");
+                "Let boundary nodes slide along the boundary (corners stay)");
   cmd->add_option("--smoothing", o.smoothing,
                   "local: the sweeps' own smoothing; global: then the whole mesh's objective "
                   "to convergence")
@@ -42,6 +42,10 @@ void add_alignment_options(CLI::App* cmd, ralign::AlignOptions& o) {
                   "chains from the reference mesh every step (the answer does not depend on "
                   "the path)")
       ->transform(CLI::CheckedTransformer(ralign::chain_names(), CLI::ignore_case));
+  cmd->add_option("--min-quality", o.min_quality,
+                  "A result below this minimum quality is not aligned (exit 1)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
 }
 
 void add_align(CLI::App& app, ralign::cli::AlignArgs& a) {
@@ -62,7 +66,7 @@ void add_track(CLI::App& app, ralign::cli::TrackArgs& a) {
       "track", "Align a stream of curve documents (.jsonl, a time step a line), warm-started");
   cmd->add_option("--mesh", a.mesh, "Reference mesh (.msh, .vtk, .vtu, .obj, .off)")->required();
   cmd->add_option("--frames", a.frames, "Curve documents, one a line (.jsonl)")->required();
-  cmd->add_option("--out-dir", a.out_dir, "Where step_NNNN.vtu go")->required();
+  cmd->add_option("--out-dir", a.out_dir, "Where step_NNNN.vtu go (none are written without it)");
   cmd->add_option("--report", a.report, "JSON reports of every step");
   add_alignment_options(cmd, a.options);
 }
@@ -79,6 +83,8 @@ void add_demo(CLI::App& app, ralign::cli::DemoArgs& a) {
   cmd->add_option("--out-dir", a.out_dir, "Output folder")->capture_default_str();
   cmd->add_flag("--surface", a.surface,
                 "Curves on surfaces instead: a terrain with contour curves, a sphere cap");
+  cmd->add_option("--data-dir", a.data_dir,
+                  "Where turek_hron.msh and square.msh are (default: installed, or the sources')");
 }
 
 void set_up_logging(const std::string& level) {

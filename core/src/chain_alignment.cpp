@@ -61,7 +61,8 @@ std::vector<ChainLink> first_guess(const Problem& p, const MeshState& s, const C
 std::vector<char> chain_candidates(const std::vector<NodeRole>& role) {
   std::vector<char> out(role.size());
   for (size_t v = 0; v < role.size(); ++v)
-    out[v] = role[v] != NodeRole::Fixed && role[v] != NodeRole::OnBoundary;
+    out[v] = role[v] != NodeRole::Fixed && role[v] != NodeRole::OnBoundary &&
+             role[v] != NodeRole::OnWall;
   return out;
 }
 

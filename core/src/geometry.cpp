@@ -13,7 +13,7 @@ std::unique_ptr<Geometry> make_geometry(const ReferenceMesh& ref, const CurvePla
   const bool tilted = std::abs(n.x()) > 1e-12 || std::abs(n.y()) > 1e-12;
   std::unique_ptr<Geometry> g;
   if (ref.planar && !tilted)
-    g = std::make_unique<PlaneGeometry>(ref);
+    g = std::make_unique<PlaneGeometry>(ref, tuning);
   else
     g = std::make_unique<SurfaceGeometry>(ref, PlaneFrame::from(plane), tuning);
   g->target = target;

@@ -20,7 +20,7 @@ using Eigen::VectorXd;
 // so (untangling: the mesh is valid).
 template <class Done>
 int newton(const GlobalObjective& obj, VectorXd& u, std::vector<Vec2>& x, double& f, int max_steps,
-           double tolerance, bool exact, bool& converged, Done done) {
+           double tolerance, bool exact, const StopCheck* stop, bool& converged, Done done) {
   VectorXd g, d;
   Eigen::SparseMatrix<double> H;
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt;
@@ -28,6 +28,7 @@ int newton(const GlobalObjective& obj, VectorXd& u, std::vector<Vec2>& x, double
   converged = false;
   int steps = 0;
   for (; steps < max_steps && !done(x); ++steps) {
+    poll_stop(stop, "between global Newton steps");
     // The exact Hessian where it is positive definite (near a minimum:
     // quadratic convergence), else each triangle's projected one.
     f = obj.hessian(u, x, g, H, !exact);
@@ -108,7 +109,7 @@ GlobalStats smooth_globally(const Problem& p, MeshState& s, const std::vector<At
       obj.set_untangling(std::sqrt(e * (e - r)));
       double fd = obj.value(x);
       const int steps =
-          newton(obj, u, x, fd, 1, 0.0, t.exact_hessian, converged,
+          newton(obj, u, x, fd, 1, 0.0, t.exact_hessian, p.stop, converged,
                  [&](const std::vector<Vec2>& y) { return obj.min_sigma_ratio(y) > 0; });
       st.iterations += steps;
       if (steps == 0) break;  // no descent left
@@ -123,8 +124,8 @@ GlobalStats smooth_globally(const Problem& p, MeshState& s, const std::vector<At
   }
   double f = obj.value(x);
   st.energy_before = f;
-  st.iterations += newton(obj, u, x, f, t.max_iterations, t.tolerance, t.exact_hessian, converged,
-                          [](const std::vector<Vec2>&) { return false; });
+  st.iterations += newton(obj, u, x, f, t.max_iterations, t.tolerance, t.exact_hessian, p.stop,
+                          converged, [](const std::vector<Vec2>&) { return false; });
   st.converged = converged;
   st.energy_after = f;
   obj.write(u, s);

@@ -10,6 +10,17 @@
 #include "ralign/prescribed_points.hpp"
 
 namespace ralign {
+
+CurvePlace point_place(const Curve& curve, int c, int p) {
+  // The pinned points are the first pins, in curve.pinned's order.
+  const auto at = std::find(curve.pinned.begin(), curve.pinned.end(), p);
+  if (at != curve.pinned.end())
+    return pin_place(curve, c, static_cast<int>(at - curve.pinned.begin()));
+  const int S = curve.num_segments();
+  if (!curve.closed && p == S) return {c, S - 1, 1.0, -1};
+  return {c, p, 0.0, -1};
+}
+
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -8,8 +8,10 @@
 #include "ralign/global_smoothing.hpp"
 #include "ralign/problem.hpp"
 #include "ralign/projecting_smoothing.hpp"
+#include "ralign/quality_warnings.hpp"
 #include "ralign/step_motion.hpp"
 #include "ralign/sweep.hpp"
+#include "ralign/wall_nodes.hpp"
 #include "ralign/warm_start.hpp"
 
 namespace ralign {
@@ -57,7 +59,20 @@ AlignmentState to_state(const Problem& p, MeshState&& s, std::vector<Curve>&& cu
   return out;
 }
 
-void set_status(AlignReport& r) {
+std::string describe_warnings(const std::vector<QualityWarning>& w) {
+  std::ostringstream s;
+  for (const QualityWarning& q : w) {
+    s << "triangle " << q.triangle << " has quality " << q.quality << " at (" << q.where.x() << ", "
+      << q.where.y() << ")";
+    if (!q.why.empty()) s << ", " << q.why;
+    s << "; ";
+  }
+  return s.str();
+}
+
+// Aligned only with every curve covered, nothing inverted and the minimum
+// quality at the floor or above; an aligned result with slivers says so.
+void set_status(AlignReport& r, double min_quality) {
   if (r.quality_after.inverted > 0) {
     r.status = AlignStatus::Rejected;
     r.message = "no untangled mesh could be reached (" + std::to_string(r.quality_after.inverted) +
@@ -65,15 +80,26 @@ void set_status(AlignReport& r) {
   } else if (!fully_covered(r.curves)) {
     r.status = AlignStatus::Incomplete;
     r.message = describe_gaps(r.curves);
+  } else if (r.quality_after.min < min_quality) {
+    r.status = AlignStatus::Incomplete;
+    r.message = "minimum quality " + std::to_string(r.quality_after.min) + " is below the floor " +
+                std::to_string(min_quality) + ": " + describe_warnings(r.warnings);
   } else {
     r.status = AlignStatus::Aligned;
+    if (!r.warnings.empty()) r.message = "aligned, with slivers: " + describe_warnings(r.warnings);
   }
 }
 
-// Reference chains (plane meshes): aligned when every curve is covered
+// Reference chains (plane meshes; curves that neither meet another curve
+// or the boundary nor run along it): aligned when every curve is covered
 // and nothing is inverted; otherwise s is back at the start.
 bool run_on_reference_chains(const Problem& p, MeshState& s, RunStats& st) {
   if (!s.pos3.empty()) return false;
+  for (const Curve& c : p.curves) {  // meetings, boundary pins, wall runs: projecting/smoothing's
+    if (!c.wall_runs.empty() || c.pins.size() != c.pinned.size()) return false;
+    for (const CurvePin& pin : c.pins)
+      if (pin.boundary_loop >= 0) return false;
+  }
   const ReferenceChains chains =
       reference_chains(p.ref, p.curves, p.index, chain_candidates(p.start.role), p.tuning());
   if (!chains.failure.empty()) return false;
@@ -94,6 +120,7 @@ RunStats run(const Problem& p, MeshState& s, Schedule& sched, bool warm) {
   } else {
     sched.activate_all();
   }
+  assign_wall_nodes(p, s);
   st = run_projecting_smoothing(p, s, sched);
   if (p.options.smoothing == Smoothing::Global && st.inverted == 0) smooth_globally(p, s);
   return st;
@@ -103,10 +130,11 @@ RunStats run(const Problem& p, MeshState& s, Schedule& sched, bool warm) {
 
 Alignment solve_from(const ReferenceMesh& ref, const AlignOptions& options,
                      const Geometry& geometry, std::vector<Curve> curves,
-                     const AlignmentState& start, bool warm) {
+                     const AlignmentState& start, bool warm, const StopCheck& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   const SegmentIndex index(curves);
-  const Problem p(ref, options, geometry, curves, index, start);
+  Problem p(ref, options, geometry, curves, index, start);
+  p.stop = &stop;
   MeshState s = mesh_state_from(start);
   geometry.load(s, start.positions);
   Schedule sched(ref.num_nodes());
@@ -122,6 +150,7 @@ Alignment solve_from(const ReferenceMesh& ref, const AlignOptions& options,
   r.curves = curve_reports(p, s);
   std::vector<double> q = qualities_of(p, s, start.triangle_quality);
   r.quality_after = summarize_quality(q);
+  r.warnings = quality_warnings(p, s, q, r.quality_after.min, options.min_quality);
   const std::vector<int> touched = s.touched_nodes;  // the only nodes that can have moved
   out.state = to_state(p, std::move(s), std::move(curves));
   out.state.quality = r.quality_after;
@@ -130,7 +159,7 @@ Alignment solve_from(const ReferenceMesh& ref, const AlignOptions& options,
   for (int v : touched) r.nodes_moved += out.state.positions[v] != start.positions[v];
   set_motion(largest_node_move(start.positions, out.state.positions, touched),
              largest_curve_move(start.curves, out.state.curves), r);
-  set_status(r);
+  set_status(r, options.min_quality);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

@@ -268,6 +268,17 @@ TEST_F(RalignCommand, TrackRejectsAFrameWhoseCurveLeavesTheMeshAndGoesOn) {
   EXPECT_EQ(report["steps"][3]["warm_start"], true);
 }
 
+// Without --out-dir only the report is written (the soak's 10,000 steps).
+TEST_F(RalignCommand, TrackWithoutOutDirWritesTheReportAlone) {
+  write_frames("frames.jsonl", moving_disc(3));
+  const RunResult r = run("track --mesh grid.msh --frames frames.jsonl --report report.json");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(nlohmann::json::parse(read_text(dir_ / "report.json"))["aligned"], 3);
+  EXPECT_NE(r.out.find("step_0002.vtu: aligned"), std::string::npos) << r.out;
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_NE(e.path().extension(), ".vtu") << e.path();
+}
+
 TEST_F(RalignCommand, TrackRefusesAMalformedStreamNamingTheLine) {
   write_frames("frames.jsonl", moving_disc(2));
   write_text(dir_ / "frames.jsonl", read_text(dir_ / "frames.jsonl") +
@@ -278,4 +289,61 @@ TEST_F(RalignCommand, TrackRefusesAMalformedStreamNamingTheLine) {
 }
 
 }  // namespace
+}  // namespace ralign::e2e
+
+namespace ralign::e2e {
+namespace {
+
+// Two prescribed points a twentieth of an element apart (on the 30 x 30
+// grid): aligned, with slivers the report names; --min-quality turns that
+// into exit 1 with the message.
+CurveSpec close_pair() {
+  CurveSpec c;
+  c.id = "pair";
+  c.points = {{0.3, 0.3}, {0.5, 0.52}, {0.5017, 0.52}, {0.7, 0.7}};
+  c.prescribed = {1, 2};
+  return c;
+}
+
+}  // namespace
+
+TEST_F(RalignCommand, SliversAreWarnedOfAndAQualityFloorFailsTheRun) {
+  write_curves("pair.json", {close_pair()});
+  RunResult r = run("align --mesh grid.msh --curves pair.json --out out.vtu --report report.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("warning: triangle"), std::string::npos) << r.out;
+  const nlohmann::json report = nlohmann::json::parse(read_text(dir_ / "report.json"));
+  ASSERT_FALSE(report["warnings"].empty());
+  EXPECT_NE(report["warnings"][0]["why"].get<std::string>().find("prescribed point"),
+            std::string::npos);
+
+  r = run("align --mesh grid.msh --curves pair.json --out out.vtu --min-quality 0.3");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("below the floor"), std::string::npos) << r.out;
+}
+
+}  // namespace ralign::e2e
+
+namespace ralign::e2e {
+
+// ralign track on the project's Turek-Hron mesh: the flag's FSI2-like swing
+// as a .jsonl stream, 41 steps, every one aligned (exit 0) and none with a
+// sliver warning in the JSON report.
+TEST_F(RalignCommand, TrackTheTurekHronFlag) {
+  std::vector<std::vector<CurveSpec>> frames;
+  for (int k = 0; k <= 40; ++k) frames.push_back({turek_hron_flag(turek_hron_deflection(k))});
+  write_frames("flag.jsonl", frames);
+  const std::string mesh = std::string(RALIGN_SOURCE_DIR) + "/examples/meshes/turek_hron.msh";
+  const RunResult r = run("track --mesh " + quote(mesh) +
+                          " --frames flag.jsonl --out-dir steps --report steps.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("41 of 41 steps aligned"), std::string::npos) << r.out;
+  const nlohmann::json report = nlohmann::json::parse(read_text(dir_ / "steps.json"));
+  ASSERT_EQ(report["steps"].size(), 41u);
+  for (const nlohmann::json& s : report["steps"]) {
+    EXPECT_TRUE(s["warnings"].empty()) << s["index"];
+    EXPECT_GE(s["quality_after"]["min"].get<double>(), 0.3) << s["index"];
+  }
+}
+
 }  // namespace ralign::e2e

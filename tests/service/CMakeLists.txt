@@ -26,8 +26,9 @@ add_executable(ralign_service_tests ${service_test_sources}
 target_include_directories(ralign_service_tests SYSTEM PRIVATE ${gen})
 # client/src/convert.hpp: curves and reports to and from messages.
 target_include_directories(ralign_service_tests PRIVATE ${PROJECT_SOURCE_DIR}/client/src)
+# ralign_server_parts: the memory estimate the admission test checks against.
 target_link_libraries(ralign_service_tests PRIVATE
-  ralign::client ralign::proto ralign::cases ralign::io ralign::core gRPC::grpc++
+  ralign::client ralign_server_parts ralign::proto ralign::cases ralign::io ralign::core gRPC::grpc++
   nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_definitions(ralign_service_tests PRIVATE
   RALIGN_SERVER_BINARY="$<TARGET_FILE:ralign-server>"
@@ -37,19 +38,3 @@ target_compile_definitions(ralign_service_tests PRIVATE
 add_dependencies(ralign_service_tests ralign-server ralign-client)
 gtest_discover_tests(ralign_service_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 300 LABELS service)
-
-# The Python example, against a server it starts itself. Debian's python3
-# carries grpcio and protobuf; another python3 first on PATH may not.
-find_program(RALIGN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
-if(NOT RALIGN_PYTHON3)
-  find_program(RALIGN_PYTHON3 python3)
-endif()
-if(RALIGN_PYTHON3)
-  add_test(NAME service.python_track_pitching
-    COMMAND ${RALIGN_PYTHON3} ${PROJECT_SOURCE_DIR}/examples/python/track_pitching.py
-      --start-server $<TARGET_FILE:ralign-server>
-      --proto-dir ${PROJECT_SOURCE_DIR}/proto)
-  # 77: grpcio or protoc missing.
-  set_tests_properties(service.python_track_pitching PROPERTIES
-    TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS service)
-endif()

@@ -6,7 +6,9 @@
 // solve() is pure: it never changes the aligner. align() and advance() commit
 // the new state only when every curve is aligned, so a step that cannot be
 // aligned leaves the aligner as it was. Which solves a step runs is
-// step_policy.hpp's; a single solve is single_solve.hpp's.
+// step_policy.hpp's; a single solve is single_solve.hpp's. Each takes an
+// optional StopCheck, polled before every solve and every sweep: when it
+// returns true the call throws Cancelled and nothing is committed.
 #pragma once
 
 #include <vector>
@@ -19,6 +21,7 @@
 #include "ralign/report.hpp"
 #include "ralign/single_solve.hpp"
 #include "ralign/step_policy.hpp"
+#include "ralign/stop_check.hpp"
 
 namespace ralign {
 
@@ -30,11 +33,14 @@ class Aligner {
 
   // Cold: from the reference mesh. Warm: from the committed state, with the
   // fall-backs of step_policy.hpp. Throws CurveError for a malformed
-  // document or a curve leaving the mesh.
-  Alignment solve(const std::vector<CurveSpec>& curves, Start start) const;
+  // document or a curve leaving the mesh, Cancelled when `stop` says so.
+  Alignment solve(const std::vector<CurveSpec>& curves, Start start,
+                  const StopCheck& stop = {}) const;
 
-  AlignReport align(const std::vector<CurveSpec>& curves);    // solve(Cold) + commit if aligned
-  AlignReport advance(const std::vector<CurveSpec>& curves);  // solve(Warm) + commit if aligned
+  // solve(Cold) + commit if aligned.
+  AlignReport align(const std::vector<CurveSpec>& curves, const StopCheck& stop = {});
+  // solve(Warm) + commit if aligned.
+  AlignReport advance(const std::vector<CurveSpec>& curves, const StopCheck& stop = {});
 
   void commit(AlignmentState state);
   void reset();  // back to the reference mesh, no alignment

@@ -43,6 +43,9 @@ struct AlignOptions {
   Smoothing smoothing = Smoothing::Local;
   Target target = Target::Ideal;
   Chain chain = Chain::Projected;
+  // A result whose minimum quality is below this is not aligned (Incomplete,
+  // the message names the worst triangles); 0 = no floor.
+  double min_quality = 0;
   Tuning tuning;  // the constants set by measurement (not in the CLI or the protocol)
 };
 

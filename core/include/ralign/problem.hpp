@@ -14,6 +14,7 @@
 #include "ralign/reference_mesh.hpp"
 #include "ralign/segment_index.hpp"
 #include "ralign/spline.hpp"
+#include "ralign/stop_check.hpp"
 
 namespace ralign {
 
@@ -26,6 +27,7 @@ struct Problem {
   const AlignmentState& start;
   std::vector<int> start_curve_nodes;  // on a curve in the starting state
   double move_tolerance;               // the geometry's "has moved" tolerance, in element sizes
+  const StopCheck* stop = nullptr;     // the caller's cancellation, polled before every sweep
 
   Problem(const ReferenceMesh& ref, const AlignOptions& options, const Geometry& geometry,
           const std::vector<Curve>& curves, const SegmentIndex& index, const AlignmentState& start);

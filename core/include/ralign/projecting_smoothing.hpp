@@ -22,6 +22,7 @@ struct RunStats {
   int inverted = 0;
 };
 
+// Throws Cancelled when p.stop says so before a sweep.
 RunStats run_projecting_smoothing(const Problem& p, MeshState& s, Schedule& sched);
 
 }  // namespace ralign

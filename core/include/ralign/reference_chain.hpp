@@ -34,6 +34,10 @@
 
 namespace ralign {
 
+// Curve place of point p of curve c (segment p, t = 0; the last point of
+// an open curve is the end of the last segment), with its pin if pinned.
+CurvePlace point_place(const Curve& curve, int c, int p);
+
 struct ChainLink {
   int node = -1;
   double key = 0;  // curve key (segment + t) of the closest point to its reference position

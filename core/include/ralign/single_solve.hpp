@@ -11,6 +11,7 @@
 #include "ralign/reference_mesh.hpp"
 #include "ralign/report.hpp"
 #include "ralign/spline.hpp"
+#include "ralign/stop_check.hpp"
 
 namespace ralign {
 
@@ -23,9 +24,9 @@ struct Alignment {
 // on-curve nodes of `start` carried to the moved curves, only what changed
 // active. The curves have passed geometry.check_curves. The state returned
 // is never tangled when the start was not; its status says whether every
-// curve is covered.
+// curve is covered. Throws Cancelled when `stop` says so before a sweep.
 Alignment solve_from(const ReferenceMesh& ref, const AlignOptions& options,
                      const Geometry& geometry, std::vector<Curve> curves,
-                     const AlignmentState& start, bool warm);
+                     const AlignmentState& start, bool warm, const StopCheck& stop = {});
 
 }  // namespace ralign

@@ -26,7 +26,7 @@ struct Tuning {
   // The vertex mover (local_optimizer): a few Newton steps a visit.
   struct Move {
     int iterations = 3;            // Newton steps per visit (the sweep revisits)
-    double step_tolerance = 1e-6;  // stop below this step, relative to the local size
+    double step_tolerance = 1e-3;  // stop below this step, relative to the local size
   } move;
 
   // h(sigma) of the vertex mover, after the paper's ref. [9]: delta^2 =
@@ -63,6 +63,23 @@ struct Tuning {
     int max_path = 6;            // longest free path across a gap that is repaired
     double min_eps_scale = 0.1;  // floor of the relaxed epsilon (and of a forced node's)
   } gaps;
+
+  // Where curves touch (curve_network.hpp). A pinned point (end, corner,
+  // prescribed) within boundary_snap element sizes of the domain boundary
+  // is moved onto it: a quarter of an element takes in the chord error of
+  // a curved wall's polygon (h^2 / 8R, a hundredth of an element on the
+  // Turek-Hron cylinder) and a point given just inside, and no node could
+  // take a place closer to the wall than that without a sliver. One within
+  // junction_snap element sizes of another curve (or of its pinned point)
+  // is moved onto it: the curves meet there (T, shared point, Y).
+  double boundary_snap = 0.25;
+  double junction_snap = 0.1;
+  // A curve runs along the boundary where it stays within wall_tolerance
+  // element sizes of it for at least wall_min_run element sizes; the
+  // boundary nodes there interpolate it, and the places where it leaves the
+  // boundary are pins.
+  double wall_tolerance = 0.1;
+  double wall_min_run = 0.5;
 
   // A pinned point (end, corner, prescribed) is taken by the best node
   // within this many element sizes of it: one and a half reaches every
@@ -135,6 +152,13 @@ struct Tuning {
     // for the global phase's first guess (its answer does not depend on it).
     int spread_rings = 4;
   } chains;
+  // A triangle below sliver_fraction of the reference mesh's minimum
+  // quality is a sliver the report warns of (at most max_warnings of them,
+  // the worst). A quarter leaves the NACA0012's unavoidable 0.39 at its
+  // trailing edge (the grid is 0.866 everywhere) unwarned, and catches a
+  // 0.027 in a mesh that starts above 0.7.
+  double sliver_fraction = 0.25;
+  int max_warnings = 5;
 
   // The time-stepping policy: a warm step that aligns but ends below this
   // fraction of the minimum quality it started from is compared with a cold
