@@ -204,8 +204,10 @@ void register_all() {
     for (const Smoothing sm : {Smoothing::Local, Smoothing::Global}) {
       const std::string name = std::string("tmop_circle/") + (slide ? "sliding" : "fixed") +
                                (sm == Smoothing::Global ? "/global" : "/local");
-      benchmark::RegisterBenchmark(name.c_str(), tmop_circle,
-                                   options(sm, Target::Ideal, Chain::Projected, slide))
+      AlignOptions o = options(sm, Target::Ideal, Chain::Projected, slide);
+      benchmark::RegisterBenchmark(name.c_str(), tmop_circle, o)->Unit(benchmark::kMillisecond);
+      o.n = 2;  // |K'eta|_2: the worst triangles weigh more
+      benchmark::RegisterBenchmark((name + "/n2").c_str(), tmop_circle, o)
           ->Unit(benchmark::kMillisecond);
     }
   const struct {
@@ -216,8 +218,6 @@ void register_all() {
       {"pitching/global", options(Smoothing::Global, Target::Ideal, Chain::Projected, false)},
       {"pitching/chain_reference",
        options(Smoothing::Local, Target::Ideal, Chain::Reference, false)},
-      {"pitching/chain_reference_global",
-       options(Smoothing::Global, Target::Ideal, Chain::Reference, false)},
   };
   for (const auto& s : streams)
     benchmark::RegisterBenchmark(s.name, pitching, s.o)

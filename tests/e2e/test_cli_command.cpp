@@ -347,3 +347,48 @@ TEST_F(RalignCommand, TrackTheTurekHronFlag) {
 }
 
 }  // namespace ralign::e2e
+
+namespace ralign::e2e {
+
+// The mesh-motion options: written back in the report as given, a wrong
+// value refused naming the flag; track reports every step's motion.
+TEST_F(RalignCommand, MeshMotionOptionsRoundTripThroughTheReport) {
+  const RunResult r =
+      run("align --mesh grid.msh --curves disc.json --out out.vtu --report report.json "
+          "--smoothing global --target reference --chain reference");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const nlohmann::json options = nlohmann::json::parse(read_text(dir_ / "report.json"))["options"];
+  EXPECT_EQ(options["smoothing"], "global");
+  EXPECT_EQ(options["target"], "reference");
+  EXPECT_EQ(options["chain"], "reference");
+  const nlohmann::json defaults = [&] {
+    EXPECT_EQ(
+        run("align --mesh grid.msh --curves disc.json --out out.vtu --report d.json").exit_code, 0);
+    return nlohmann::json::parse(read_text(dir_ / "d.json"))["options"];
+  }();
+  EXPECT_EQ(defaults["smoothing"], "local");
+  EXPECT_EQ(defaults["target"], "ideal");
+  EXPECT_EQ(defaults["chain"], "projected");
+  for (const char* bad : {"--smoothing everywhere", "--target square", "--chain nearest"})
+    expect_bad_input(
+        run(std::string("align --mesh grid.msh --curves disc.json --out o.vtu ") + bad),
+        {std::string(bad).substr(0, std::string(bad).find(' '))});
+}
+
+TEST_F(RalignCommand, TrackReportsEachStepsMotion) {
+  write_frames("frames.jsonl", moving_disc(4));  // the disc moves 0.01 a step
+  const RunResult r = run("track --mesh grid.msh --frames frames.jsonl --report report.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("largest node move"), std::string::npos) << r.out;
+  const nlohmann::json steps = nlohmann::json::parse(read_text(dir_ / "report.json"))["steps"];
+  ASSERT_EQ(steps.size(), 4u);
+  for (int k = 1; k < 4; ++k) {
+    const nlohmann::json& s = steps[k];
+    EXPECT_NEAR(s["largest_curve_move"].get<double>(), 0.01, 1e-12) << k;
+    EXPECT_GT(s["largest_node_move"].get<double>(), 0.0) << k;
+    EXPECT_NEAR(s["motion_ratio"].get<double>(), s["largest_node_move"].get<double>() / 0.01, 1e-9)
+        << k;
+  }
+}
+
+}  // namespace ralign::e2e

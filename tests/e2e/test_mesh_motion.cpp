@@ -1,0 +1,153 @@
+// The mesh-motion options (AlignOptions::smoothing, target, chain) on the
+// cases of the FSI issue, and the motion figures every step reports:
+//   - the global phase never inverts and raises the minimum on TMOP's
+//     circle case (64 x 64 grid, circle r = 0.25 through 24 points); with
+//     the boundary sliding it passes TMOP's mean;
+//   - reference chains give back the same mesh after a periodic motion;
+//   - reference targets keep a graded mesh's grading, ideal ones do not;
+//   - largest node move, largest curve move and their ratio are those of
+//     the states;
+//   - the global phase answers the caller's StopCheck.
+// Figures (and the targets not met) are bench/fsi_targets.cpp's.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "e2e_support.hpp"
+#include "ralign/demo_cases.hpp"
+#include "ralign/quality.hpp"
+
+namespace ralign::e2e {
+namespace {
+
+AlignOptions with(Smoothing smoothing, Target target, Chain chain) {
+  AlignOptions o;
+  o.smoothing = smoothing;
+  o.target = target;
+  o.chain = chain;
+  return o;
+}
+
+double largest_move(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  double m = 0;
+  for (size_t v = 0; v < a.size(); ++v) m = std::max(m, (a[v] - b[v]).norm());
+  return m;
+}
+
+TEST(MeshMotion, GlobalPhaseRaisesTheMinimumOnTheTmopCircleAndNeverInverts) {
+  const Mesh grid = triangulated_grid(64, 64, 0, 1, 0, 1);
+  const std::vector<CurveSpec> curves = {circle("circle", {0.5, 0.5}, 0.25, 24, 0.0)};
+  const Figures local = align_and_check("tmop circle, local", grid, curves);
+  const Figures global = align_and_check("tmop circle, global", grid, curves,
+                                         with(Smoothing::Global, Target::Ideal, Chain::Projected));
+  EXPECT_GT(global.min_quality, local.min_quality);
+
+  // Sliding boundary: the whole mesh shears towards equilateral triangles.
+  AlignOptions sliding = with(Smoothing::Global, Target::Ideal, Chain::Projected);
+  sliding.slide_boundary = true;
+  Aligner aligner(grid, sliding);
+  const AlignReport r = aligner.align(curves);
+  ASSERT_EQ(r.status, AlignStatus::Aligned) << r.message;
+  for (const CurveReport& c : r.curves) EXPECT_EQ(c.coverage, 1.0);
+  EXPECT_EQ(summarize_quality(aligner.current_mesh()).inverted, 0);  // recounted
+  EXPECT_GE(r.quality_after.mean, 0.976);                            // TMOP's best mean
+}
+
+// A circle moved out and back again: the mesh at the end is the one at the
+// start (warm steps all the way), to within the global phase's tolerance.
+TEST(MeshMotion, ReferenceChainsGiveBackTheSameMeshAfterACycle) {
+  const Mesh grid = triangulated_grid(32, 32, 0, 1, 0, 1);
+  const double h = 1.0 / 32;
+  const auto at = [](int k) {
+    return std::vector<CurveSpec>{circle("c", {0.45 + 0.012 * k, 0.5}, 0.2, 24, 0.0)};
+  };
+  Aligner aligner(grid, with(Smoothing::Local, Target::Ideal, Chain::Reference));
+  ASSERT_EQ(aligner.align(at(0)).status, AlignStatus::Aligned);
+  const std::vector<Vec3> start = aligner.state().positions;
+  double moved = 0;
+  for (int k : {1, 2, 3, 4, 5, 6, 5, 4, 3, 2, 1, 0}) {
+    const AlignReport r = aligner.advance(at(k));
+    ASSERT_EQ(r.status, AlignStatus::Aligned) << "step to " << k << ": " << r.message;
+    EXPECT_EQ(r.quality_after.inverted, 0);
+    moved = std::max(moved, largest_move(start, aligner.state().positions));
+  }
+  EXPECT_GT(moved, h);  // the mesh did move on the way (the circle: 0.072)
+  EXPECT_LT(largest_move(start, aligner.state().positions), 1e-3 * h);
+  expect_aligned("reference chains after the cycle", grid, aligner, aligner.advance(at(0)));
+}
+
+// Mean |log(area / reference area)| over the triangles whose centroid is
+// farther than `away` from the circle (centre c, radius r).
+double grading_change(const Mesh& ref, const Mesh& now, const Vec2& c, double r, double away) {
+  const auto area = [](const Mesh& m, const Triangle& t) {
+    const Vec2 a = m.xy(t[0]), b = m.xy(t[1]), d = m.xy(t[2]);
+    return 0.5 * ((b - a).x() * (d - a).y() - (b - a).y() * (d - a).x());
+  };
+  double sum = 0;
+  int count = 0;
+  for (const Triangle& t : ref.triangles) {
+    const Vec2 g = (ref.xy(t[0]) + ref.xy(t[1]) + ref.xy(t[2])) / 3;
+    if (std::abs((g - c).norm() - r) <= away) continue;
+    sum += std::abs(std::log(area(now, t) / area(ref, t)));
+    ++count;
+  }
+  return sum / count;
+}
+
+TEST(MeshMotion, ReferenceTargetsKeepAGradedMeshsGrading) {
+  const Mesh channel = graded_channel();
+  double change[2] = {0, 0};
+  for (const Target target : {Target::Ideal, Target::Reference}) {
+    Aligner aligner(channel, with(Smoothing::Local, target, Chain::Projected));
+    for (int k = 0; k <= 5; ++k) {
+      const Vec2 c(0.9 + 0.02 * k, 0.4);
+      const std::vector<CurveSpec> curves = {circle("c", c, 0.12, 24, 0.0)};
+      const AlignReport r = k == 0 ? aligner.align(curves) : aligner.advance(curves);
+      expect_aligned(target == Target::Ideal ? "graded, ideal" : "graded, reference", channel,
+                     aligner, r);
+      double& worst = change[target == Target::Reference];
+      worst = std::max(worst, grading_change(channel, aligner.current_mesh(), c, 0.12, 0.15));
+    }
+  }
+  std::printf("[ figures  ] graded channel: mean |log area ratio| ideal %.4f, reference %.4f\n",
+              change[0], change[1]);
+  EXPECT_GT(change[0], 0.1);   // the ideal target equalises the rows
+  EXPECT_LT(change[1], 0.02);  // the reference target keeps them
+}
+
+// The figures are those of the states: the largest move of a node between
+// the committed state and the step's, of a curve point, and their ratio.
+TEST(MeshMotion, EveryStepReportsItsMotion) {
+  const Mesh grid = triangulated_grid(24, 24, 0, 1, 0, 1);
+  for (const Chain chain : {Chain::Projected, Chain::Reference}) {
+    Aligner aligner(grid, with(Smoothing::Local, Target::Ideal, chain));
+    ASSERT_EQ(aligner.align({circle("c", {0.5, 0.5}, 0.25, 24, 0.0)}).status, AlignStatus::Aligned);
+    const std::vector<Vec3> before = aligner.state().positions;
+    const AlignReport r = aligner.advance({circle("c", {0.52, 0.5}, 0.25, 24, 0.0)});
+    ASSERT_EQ(r.status, AlignStatus::Aligned) << r.message;
+    EXPECT_NEAR(r.largest_curve_move, 0.02, 1e-12);
+    EXPECT_NEAR(r.largest_node_move, largest_move(before, aligner.state().positions), 1e-12);
+    EXPECT_GT(r.largest_node_move, 0.0);
+    EXPECT_NEAR(r.motion_ratio, r.largest_node_move / r.largest_curve_move, 1e-9);
+  }
+}
+
+// The global phase polls the caller's StopCheck between its Newton steps:
+// stopping one poll after the last one a local run makes cancels it there.
+TEST(MeshMotion, TheGlobalPhaseCanBeCancelled) {
+  const Mesh grid = triangulated_grid(32, 32, 0, 1, 0, 1);
+  const std::vector<CurveSpec> curves = {circle("c", {0.5, 0.5}, 0.25, 24, 0.0)};
+  int polls = 0;
+  const StopCheck count = [&] { return ++polls, false; };
+  const Aligner local(grid);
+  ASSERT_EQ(local.solve(curves, Start::Cold, count).report.status, AlignStatus::Aligned);
+  const int local_polls = polls;
+  const Aligner global(grid, with(Smoothing::Global, Target::Ideal, Chain::Projected));
+  polls = 0;
+  const StopCheck late = [&] { return ++polls > local_polls; };
+  EXPECT_THROW(global.solve(curves, Start::Cold, late), Cancelled);
+}
+
+}  // namespace
+}  // namespace ralign::e2e
