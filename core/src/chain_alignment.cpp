@@ -136,7 +136,7 @@ void place_chains(const Problem& p, MeshState& s, const ReferenceChains& chains,
     }
   }
   spread(p, s, moved);
-  const int reach = p.tuning().global.reach;
+  const int reach = p.tuning().chains.reach;
   if (reach < 0) return;
   const std::vector<char> band = moving_nodes(p, s, reach);
   for (int v = 0; v < s.num_nodes(); ++v)
@@ -200,7 +200,7 @@ RunStats align_to_chains(const Problem& p, MeshState& s, const ReferenceChains& 
   bool smoothed = false;
   for (const auto* links : {&warm, &cold}) {
     place_chains(p, s, chains, *links);
-    const GlobalStats g = smooth_globally(p, s, pulls);
+    const GlobalStats g = smooth_globally(p, s, p.tuning().chains.reach, pulls);
     st.iterations += g.iterations;
     smoothed = g.dofs > 0;
     if (smoothed) break;

@@ -81,10 +81,15 @@ int newton(const GlobalObjective& obj, VectorXd& u, std::vector<Vec2>& x, double
 }  // namespace
 
 GlobalStats smooth_globally(const Problem& p, MeshState& s, const std::vector<Attraction>& pulls) {
+  return smooth_globally(p, s, p.tuning().global.reach, pulls);
+}
+
+GlobalStats smooth_globally(const Problem& p, MeshState& s, int reach,
+                            const std::vector<Attraction>& pulls) {
   GlobalStats st;
   if (!s.pos3.empty()) return st;  // surfaces: the local phase only
   const Tuning::Global& t = p.tuning().global;
-  GlobalObjective obj(p, s, t.reach, p.options.target == Target::Reference);
+  GlobalObjective obj(p, s, reach, p.options.target == Target::Reference);
   if (obj.size() == 0) return st;
   obj.set_attractions(pulls);
   VectorXd u = obj.start();

@@ -24,7 +24,10 @@ struct GlobalStats {
 // Plane meshes whose state is valid; a surface, or a tangled state, is left
 // as it is (dofs = 0).
 // `pulls`: free nodes drawn towards the curves (global_objective.hpp).
+// The band is Tuning::Global::reach, or `reach` rings of a curve node.
 GlobalStats smooth_globally(const Problem& p, MeshState& s,
                             const std::vector<Attraction>& pulls = {});
+GlobalStats smooth_globally(const Problem& p, MeshState& s, int reach,
+                            const std::vector<Attraction>& pulls);
 
 }  // namespace ralign

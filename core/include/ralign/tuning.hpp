@@ -148,6 +148,11 @@ struct Tuning {
     double pin_cost = 1.0;
     double watch = 0.5;  // margin below which a node off the chain is reported near
     double pull = 0.0;   // weight of the pull of a node at a hand-over towards the curve
+    // The global phase after placing the chains moves the nodes within this
+    // many rings of a chain node (< 0: the whole mesh); the others are put
+    // back at the reference. Pitching NACA0012: 3 rings 6.9 ms a step, worst
+    // min q 0.396; the whole mesh 146 ms, 0.399; 2 rings 0.328, 1 ring 0.030.
+    int reach = 3;
     // The chain nodes' moves are spread over this many rings of free nodes
     // for the global phase's first guess (its answer does not depend on it).
     int spread_rings = 4;
