@@ -9,8 +9,11 @@ namespace ralign::server {
 namespace {
 
 // Version of the formats below; a record of another version is refused.
-// 2: curve pins and wall runs, min_quality; 3: smoothing, target, chain.
+// 2: curve pins and wall runs, min_quality; 3: smoothing, target, chain
+// (only the options differ: version 2 records are read, their options
+// with the default smoothing, target and chain).
 constexpr std::uint32_t kFormatVersion = 3;
+constexpr std::uint32_t kOldestReadable = 2;
 
 // Types stored as their bytes in one block: numbers, and fixed arrays of
 // numbers without padding.
@@ -92,15 +95,15 @@ class Reader {
  public:
   Reader(std::string_view bytes, std::string_view tag) : in_(bytes), tag_(tag) {
     std::string got;
-    std::uint32_t version = 0;
     get(got);
     if (got != tag) fail("not a " + std::string(tag) + " record");
-    get(version);
-    if (version != kFormatVersion) {
-      fail("format version " + std::to_string(version) + ", this server reads version " +
-           std::to_string(kFormatVersion));
+    get(version_);
+    if (version_ < kOldestReadable || version_ > kFormatVersion) {
+      fail("format version " + std::to_string(version_) + ", this server reads versions " +
+           std::to_string(kOldestReadable) + " to " + std::to_string(kFormatVersion));
     }
   }
+  std::uint32_t version() const { return version_; }
   void done() const {
     if (at_ != in_.size()) fail(std::to_string(in_.size() - at_) + " bytes left over");
   }
@@ -202,6 +205,7 @@ class Reader {
   std::string_view in_;
   std::string_view tag_;
   std::size_t at_ = 0;
+  std::uint32_t version_ = 0;
 };
 
 constexpr std::string_view kStateTag = "ralign.AlignmentState";
@@ -271,7 +275,7 @@ AlignOptions decode_options(std::string_view bytes) {
   (void)tuning;
   r.get(n), r.get(epsilon), r.get(max_iterations), r.get(slide_boundary), r.get(feature_angle),
       r.get(tolerance), r.get(surface_tolerance), r.get(min_quality);
-  r.get(smoothing), r.get(target), r.get(chain);
+  if (r.version() >= 3) r.get(smoothing), r.get(target), r.get(chain);
   r.done();
   return o;
 }

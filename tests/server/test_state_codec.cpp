@@ -143,6 +143,19 @@ TEST(StateCodec, MeshAndOptionsRoundTrip) {
   EXPECT_EQ(b.smoothing, Smoothing::Global);
   EXPECT_EQ(b.target, Target::Reference);
   EXPECT_EQ(b.chain, Chain::Reference);
+
+  // A version 2 record (before smoothing, target and chain) is read with
+  // their defaults: a session stored by the previous server survives.
+  std::string v2 = encode_options(o);
+  v2.resize(v2.size() - 3);  // the three option bytes
+  v2[8 + std::string("ralign.AlignOptions").size()] = 2;
+  const AlignOptions old = decode_options(v2);
+  EXPECT_TRUE(same_bits(old.min_quality, 0.3));
+  EXPECT_EQ(old.smoothing, Smoothing::Local);
+  EXPECT_EQ(old.target, Target::Ideal);
+  EXPECT_EQ(old.chain, Chain::Projected);
+  v2[8 + std::string("ralign.AlignOptions").size()] = 1;
+  EXPECT_THROW(decode_options(v2), CodecError);
 }
 
 TEST(StateCodec, DamagedRecordsAreRefusedSayingWhat) {
