@@ -7,6 +7,8 @@
 //   - reference targets keep a graded mesh's grading, ideal ones do not;
 //   - largest node move, largest curve move and their ratio are those of
 //     the states;
+//   - the Turek-Hron flag aligns under all of them (chain=reference hands
+//     curves that meet the boundary to projecting/smoothing);
 //   - the global phase answers the caller's StopCheck.
 // Figures (and the targets not met) are bench/fsi_targets.cpp's.
 #include <gtest/gtest.h>
@@ -16,6 +18,7 @@
 
 #include "e2e_support.hpp"
 #include "ralign/demo_cases.hpp"
+#include "ralign/io/mesh_io.hpp"
 #include "ralign/quality.hpp"
 
 namespace ralign::e2e {
@@ -130,6 +133,23 @@ TEST(MeshMotion, EveryStepReportsItsMotion) {
     EXPECT_NEAR(r.largest_node_move, largest_move(before, aligner.state().positions), 1e-12);
     EXPECT_GT(r.largest_node_move, 0.0);
     EXPECT_NEAR(r.motion_ratio, r.largest_node_move / r.largest_curve_move, 1e-9);
+  }
+}
+
+// The Turek-Hron flag (its curve meets the cylinder's wall) under every
+// mesh-motion option: chain=reference hands it to projecting/smoothing, and
+// every step aligns, untangled, as with the defaults.
+TEST(MeshMotion, TheTurekHronFlagAlignsUnderEveryOption) {
+  const Mesh mesh =
+      io::read_mesh(std::string(RALIGN_SOURCE_DIR) + "/examples/meshes/turek_hron.msh").mesh;
+  Aligner aligner(mesh, with(Smoothing::Global, Target::Reference, Chain::Reference));
+  for (int k = 0; k <= 5; ++k) {  // the tip swinging out to 0.057
+    const std::vector<CurveSpec> flag = {turek_hron_flag(turek_hron_deflection(k))};
+    const AlignReport r = k == 0 ? aligner.align(flag) : aligner.advance(flag);
+    ASSERT_EQ(r.status, AlignStatus::Aligned) << "step " << k << ": " << r.message;
+    for (const CurveReport& c : r.curves) EXPECT_EQ(c.coverage, 1.0) << k;
+    EXPECT_EQ(summarize_quality(aligner.current_mesh()).inverted, 0) << k;
+    EXPECT_GE(r.quality_after.min, 0.3) << k;
   }
 }
 
