@@ -125,6 +125,7 @@ class StepReport:
     forced_projections: int = 0
     warm_start: bool = False
     fell_back_to_cold: bool = False
+    relaxed_epsilon: bool = False  # solved with epsilon relaxed: the given one left a curve uncovered
     compute_seconds: float = 0.0   # the server's compute time of the solve
     # The step's motion (mesh units): the largest node move, the largest move
     # of a curve point, and their ratio (0 when the curves did not move).
@@ -191,7 +192,7 @@ def step_report(r):
                       quality_after=_quality(r.quality_after), iterations=r.iterations,
                       nodes_moved=r.nodes_moved, forced_projections=r.forced_projections,
                       warm_start=r.warm_start, fell_back_to_cold=r.fell_back_to_cold,
-                      compute_seconds=r.compute_seconds,
+                      relaxed_epsilon=r.relaxed_epsilon, compute_seconds=r.compute_seconds,
                       largest_node_move=r.largest_node_move,
                       largest_curve_move=r.largest_curve_move, motion_ratio=r.motion_ratio)
 
