@@ -9,7 +9,11 @@ namespace ralign::server {
 namespace {
 
 // Version of the formats below; a record of another version is refused.
-constexpr std::uint32_t kFormatVersion = 2;  // 2: curve pins and wall runs, min_quality
+// 2: curve pins and wall runs, min_quality; 3: smoothing, target, chain
+// (only the options differ: version 2 records are read, their options
+// with the default smoothing, target and chain).
+constexpr std::uint32_t kFormatVersion = 3;
+constexpr std::uint32_t kOldestReadable = 2;
 
 // Types stored as their bytes in one block: numbers, and fixed arrays of
 // numbers without padding.
@@ -34,6 +38,9 @@ class Writer {
   }
   void put(bool v) { put(static_cast<std::uint8_t>(v)); }
   void put(NodeRole r) { put(static_cast<std::uint8_t>(r)); }
+  void put(Smoothing v) { put(static_cast<std::uint8_t>(v)); }
+  void put(Target v) { put(static_cast<std::uint8_t>(v)); }
+  void put(Chain v) { put(static_cast<std::uint8_t>(v)); }
   void put(const std::string& s) {
     put(static_cast<std::uint64_t>(s.size()));
     bytes(s.data(), s.size());
@@ -88,15 +95,15 @@ class Reader {
  public:
   Reader(std::string_view bytes, std::string_view tag) : in_(bytes), tag_(tag) {
     std::string got;
-    std::uint32_t version = 0;
     get(got);
     if (got != tag) fail("not a " + std::string(tag) + " record");
-    get(version);
-    if (version != kFormatVersion) {
-      fail("format version " + std::to_string(version) + ", this server reads version " +
-           std::to_string(kFormatVersion));
+    get(version_);
+    if (version_ < kOldestReadable || version_ > kFormatVersion) {
+      fail("format version " + std::to_string(version_) + ", this server reads versions " +
+           std::to_string(kOldestReadable) + " to " + std::to_string(kFormatVersion));
     }
   }
+  std::uint32_t version() const { return version_; }
   void done() const {
     if (at_ != in_.size()) fail(std::to_string(in_.size() - at_) + " bytes left over");
   }
@@ -117,6 +124,9 @@ class Reader {
     if (b > static_cast<std::uint8_t>(NodeRole::OnWall)) fail("node role " + std::to_string(b));
     r = static_cast<NodeRole>(b);
   }
+  void get(Smoothing& v) { v = option(Smoothing::Global, "smoothing"); }
+  void get(Target& v) { v = option(Target::Reference, "target"); }
+  void get(Chain& v) { v = option(Chain::Reference, "chain"); }
   void get(std::string& s) {
     s.resize(count(1));
     bytes(s.data(), s.size());
@@ -175,6 +185,14 @@ class Reader {
     }
     return static_cast<std::size_t>(n);
   }
+  // An option's enum, stored as a byte: refused past its last value.
+  template <class E>
+  E option(E last, const char* name) {
+    std::uint8_t b = 0;
+    get(b);
+    if (b > static_cast<std::uint8_t>(last)) fail(std::string(name) + " " + std::to_string(b));
+    return static_cast<E>(b);
+  }
   void bytes(void* p, std::size_t n) {
     if (n > in_.size() - at_) fail("truncated at byte " + std::to_string(at_));
     if (n) std::memcpy(p, in_.data() + at_, n);
@@ -187,6 +205,7 @@ class Reader {
   std::string_view in_;
   std::string_view tag_;
   std::size_t at_ = 0;
+  std::uint32_t version_ = 0;
 };
 
 constexpr std::string_view kStateTag = "ralign.AlignmentState";
@@ -240,10 +259,11 @@ std::string encode_options(const AlignOptions& o) {
   Writer w(kOptionsTag);
   // The tuning is not set through the protocol: a session always has the defaults.
   const auto& [n, epsilon, max_iterations, slide_boundary, feature_angle, tolerance,
-               surface_tolerance, min_quality, tuning] = o;
+               surface_tolerance, smoothing, target, chain, min_quality, tuning] = o;
   (void)tuning;
   w.put(n), w.put(epsilon), w.put(max_iterations), w.put(slide_boundary), w.put(feature_angle),
       w.put(tolerance), w.put(surface_tolerance), w.put(min_quality);
+  w.put(smoothing), w.put(target), w.put(chain);
   return w.take();
 }
 
@@ -251,10 +271,11 @@ AlignOptions decode_options(std::string_view bytes) {
   Reader r(bytes, kOptionsTag);
   AlignOptions o;
   auto& [n, epsilon, max_iterations, slide_boundary, feature_angle, tolerance, surface_tolerance,
-         min_quality, tuning] = o;
+         smoothing, target, chain, min_quality, tuning] = o;
   (void)tuning;
   r.get(n), r.get(epsilon), r.get(max_iterations), r.get(slide_boundary), r.get(feature_angle),
       r.get(tolerance), r.get(surface_tolerance), r.get(min_quality);
+  if (r.version() >= 3) r.get(smoothing), r.get(target), r.get(chain);
   r.done();
   return o;
 }

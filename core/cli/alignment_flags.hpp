@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "ralign/option_names.hpp"
 #include "ralign/options.hpp"
 
 namespace ralign::cli {
@@ -21,6 +22,19 @@ inline void add_alignment_options(CLI::App* cmd, AlignOptions& o) {
       ->capture_default_str();
   cmd->add_flag("--slide-boundary", o.slide_boundary,
                 "Let boundary nodes slide along the boundary (corners stay)");
+  cmd->add_option("--smoothing", o.smoothing,
+                  "local: the sweeps' own smoothing; global: then the whole mesh's objective "
+                  "to convergence")
+      ->transform(CLI::CheckedTransformer(smoothing_names(), CLI::ignore_case));
+  cmd->add_option("--target", o.target,
+                  "ideal: equilateral triangles; reference: each triangle's reference shape "
+                  "(keeps a graded mesh's grading)")
+      ->transform(CLI::CheckedTransformer(target_names(), CLI::ignore_case));
+  cmd->add_option("--chain", o.chain,
+                  "projected: the paper's projection, carried by warm starts; reference: "
+                  "chains from the reference mesh every step (the answer does not depend on "
+                  "the path)")
+      ->transform(CLI::CheckedTransformer(chain_names(), CLI::ignore_case));
   cmd->add_option("--min-quality", o.min_quality,
                   "A result below this minimum quality is not aligned (exit 1)")
       ->check(CLI::Range(0.0, 1.0))

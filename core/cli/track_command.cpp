@@ -83,7 +83,8 @@ int run_track(const TrackArgs& args) {
     ++counts[r.status == AlignStatus::Aligned ? 0 : r.status == AlignStatus::Incomplete ? 1 : 2];
     if (report) report->append(step_json(k, frames[k], r));
     std::cout << step_name(k) << ": " << to_string(r.status) << ", " << r.nodes_moved
-              << " nodes moved, min quality " << r.quality_after.min
+              << " nodes moved, min quality " << r.quality_after.min << ", largest node move "
+              << r.largest_node_move << " (curves " << r.largest_curve_move << ")"
               << (r.warm_start ? "" : " (cold)")
               << (r.message.empty() ? "" : " (" + r.message + ")") << '\n';
   }

@@ -5,6 +5,7 @@
 #include "ralign/curve_network.hpp"
 #include "ralign/errors.hpp"
 #include "ralign/geometry.hpp"
+#include "ralign/step_motion.hpp"
 
 namespace ralign {
 namespace {
@@ -38,7 +39,7 @@ Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start,
                          const StopCheck& stop) const {
   check_curves(specs);
   const std::unique_ptr<Geometry> geometry =
-      make_geometry(ref_, common_plane(specs), options_.tuning);
+      make_geometry(ref_, common_plane(specs), options_.tuning, options_.target);
   const CurveNetwork net = connect_curves(specs, ref_, geometry->is_plane(), options_.tuning);
   const std::vector<Curve>& curves = net.curves;
   geometry->check_curves(curves);
@@ -50,7 +51,11 @@ Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start,
     options.epsilon *= epsilon_scale;
     return solve_from(ref_, options, *geometry, curves, w ? state_ : reference_state_, w, stop);
   };
-  Alignment a = solve_step(solve, warm ? Start::Warm : Start::Cold, options_.tuning);
+  Alignment a = solve_step(solve, warm ? Start::Warm : Start::Cold, options_.tuning,
+                           options_.chain != Chain::Reference);
+  if (a.report.fell_back_to_cold)  // measured from the committed state, not the reference
+    set_motion(largest_node_move(state_.positions, a.state.positions),
+               largest_curve_move(state_.curves, a.state.curves), a.report);
   a.report.snaps = net.snaps;
   a.report.meetings = net.meetings;
   return a;

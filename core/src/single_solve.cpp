@@ -3,10 +3,13 @@
 #include <chrono>
 #include <sstream>
 
+#include "ralign/chain_alignment.hpp"
 #include "ralign/coverage.hpp"
+#include "ralign/global_smoothing.hpp"
 #include "ralign/problem.hpp"
 #include "ralign/projecting_smoothing.hpp"
 #include "ralign/quality_warnings.hpp"
+#include "ralign/step_motion.hpp"
 #include "ralign/sweep.hpp"
 #include "ralign/wall_nodes.hpp"
 #include "ralign/warm_start.hpp"
@@ -87,6 +90,42 @@ void set_status(AlignReport& r, double min_quality) {
   }
 }
 
+// Reference chains (plane meshes; curves that neither meet another curve
+// or the boundary nor run along it): aligned when every curve is covered
+// and nothing is inverted; otherwise s is back at the start.
+bool run_on_reference_chains(const Problem& p, MeshState& s, RunStats& st) {
+  if (!s.pos3.empty()) return false;
+  for (const Curve& c : p.curves) {  // meetings, boundary pins, wall runs: projecting/smoothing's
+    if (!c.wall_runs.empty() || c.pins.size() != c.pinned.size()) return false;
+    for (const CurvePin& pin : c.pins)
+      if (pin.boundary_loop >= 0) return false;
+  }
+  const ReferenceChains chains =
+      reference_chains(p.ref, p.curves, p.index, chain_candidates(p.start.role), p.tuning());
+  if (!chains.failure.empty()) return false;
+  st = align_to_chains(p, s, chains);
+  if (st.covered && st.inverted == 0) return true;
+  s = mesh_state_from(p.start);
+  p.geometry.load(s, p.start.positions);
+  return false;
+}
+
+// The run of a solve: on reference chains, or projecting/smoothing (warm:
+// from the carried curve nodes), then the global phase if asked for.
+RunStats run(const Problem& p, MeshState& s, Schedule& sched, bool warm) {
+  RunStats st;
+  if (p.options.chain == Chain::Reference && run_on_reference_chains(p, s, st)) return st;
+  if (warm) {
+    carry_to_moved_curves(p, s, sched);
+  } else {
+    sched.activate_all();
+  }
+  assign_wall_nodes(p, s);
+  st = run_projecting_smoothing(p, s, sched);
+  if (p.options.smoothing == Smoothing::Global && st.inverted == 0) smooth_globally(p, s);
+  return st;
+}
+
 }  // namespace
 
 Alignment solve_from(const ReferenceMesh& ref, const AlignOptions& options,
@@ -103,13 +142,7 @@ Alignment solve_from(const ReferenceMesh& ref, const AlignOptions& options,
   AlignReport& r = out.report;
   r.quality_before = start.has_quality ? start.quality : summarize_quality(qualities_of(p, s, {}));
   r.warm_start = warm;
-  if (warm) {
-    carry_to_moved_curves(p, s, sched);
-  } else {
-    sched.activate_all();
-  }
-  assign_wall_nodes(p, s);
-  const RunStats st = run_projecting_smoothing(p, s, sched);
+  const RunStats st = run(p, s, sched, warm);
   r.iterations = st.iterations;
   r.iterations_to_cover = st.iterations_to_cover;
   r.forced_projections = st.forced;
@@ -124,6 +157,8 @@ Alignment solve_from(const ReferenceMesh& ref, const AlignOptions& options,
   out.state.has_quality = true;
   out.state.triangle_quality = std::move(q);
   for (int v : touched) r.nodes_moved += out.state.positions[v] != start.positions[v];
+  set_motion(largest_node_move(start.positions, out.state.positions, touched),
+             largest_curve_move(start.curves, out.state.curves), r);
   set_status(r, options.min_quality);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

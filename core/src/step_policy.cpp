@@ -20,13 +20,14 @@ double covered_length(const AlignReport& r) {
   return sum;
 }
 
-// Warm first, cold when it fails or dips; epsilon as given.
-Alignment warm_or_cold(const SolveFrom& solve, Start start, const Tuning& tuning) {
+// Warm first, cold when it fails or (guard) dips; epsilon as given.
+Alignment warm_or_cold(const SolveFrom& solve, Start start, const Tuning& tuning, bool guard) {
   Alignment warm = solve(start, 1.0);
   if (start == Start::Cold) return warm;
   const AlignReport& r = warm.report;
   const bool failed = r.status != AlignStatus::Aligned;
-  const bool dipped = !failed && r.quality_after.min < tuning.quality_guard * r.quality_before.min;
+  const bool dipped =
+      guard && !failed && r.quality_after.min < tuning.quality_guard * r.quality_before.min;
   if (!failed && !dipped) return warm;
   Alignment cold = solve(Start::Cold, 1.0);
   const bool cold_better = cold.report.status == AlignStatus::Aligned &&
@@ -45,8 +46,8 @@ Alignment warm_or_cold(const SolveFrom& solve, Start start, const Tuning& tuning
 
 }  // namespace
 
-Alignment solve_step(const SolveFrom& solve, Start start, const Tuning& tuning) {
-  Alignment best = warm_or_cold(solve, start, tuning);
+Alignment solve_step(const SolveFrom& solve, Start start, const Tuning& tuning, bool guard) {
+  Alignment best = warm_or_cold(solve, start, tuning, guard);
   if (best.report.status != AlignStatus::Incomplete || tuning.relaxed_epsilon >= 1) return best;
   Alignment relaxed = solve(Start::Cold, tuning.relaxed_epsilon);
   // Kept when it covers more and leaves no sliver (no quality warning).
@@ -58,8 +59,10 @@ Alignment solve_step(const SolveFrom& solve, Start start, const Tuning& tuning) 
     return best;
   }
   relaxed.report.relaxed_epsilon = true;
-  if (start == Start::Warm) relaxed = as_fallback(std::move(relaxed), best);
-  else relaxed.report.seconds += best.report.seconds;
+  if (start == Start::Warm)
+    relaxed = as_fallback(std::move(relaxed), best);
+  else
+    relaxed.report.seconds += best.report.seconds;
   return relaxed;
 }
 

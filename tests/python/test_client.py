@@ -74,6 +74,26 @@ class OpenTest(ServerTest):
         self.assertTrue(caught.exception.bad_input)
         self.assertIn("epsilon", str(caught.exception))
 
+    def test_mesh_motion_options_reach_the_server(self):
+        options = ralign.AlignOptions(smoothing="global", target="reference", chain="reference")
+        proto = options.to_proto()
+        self.assertEqual((proto.smoothing, proto.target, proto.chain),
+                         (pb.Options.GLOBAL, pb.Options.REFERENCE, pb.Options.REFERENCE_CHAIN))
+        with self.assertRaisesRegex(ValueError, "smoothing"):
+            ralign.AlignOptions(smoothing="everywhere").to_proto()
+        client = self.client(options=options)
+        client.open(mesh=grid(16))
+        self.assertTrue(client.advance(circle(radius=0.25)).aligned)
+        step = client.advance(circle(cx=0.52, radius=0.25))
+        self.assertTrue(step.aligned)
+        # The motion figures: the curve moved 0.02; the largest node move is
+        # the largest displacement the step returned.
+        self.assertAlmostEqual(step.report.largest_curve_move, 0.02, places=9)
+        self.assertAlmostEqual(step.report.largest_node_move,
+                               np.linalg.norm(step.displacement, axis=1).max(), places=9)
+        self.assertAlmostEqual(step.report.motion_ratio,
+                               step.report.largest_node_move / 0.02, places=6)
+
     def test_an_unreachable_server(self):
         with ralign.LocalServer() as gone:
             address = gone.address

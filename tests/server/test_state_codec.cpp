@@ -127,6 +127,9 @@ TEST(StateCodec, MeshAndOptionsRoundTrip) {
   o.surface_tolerance = 1e-5;
   o.tolerance = 0.07;
   o.min_quality = 0.3;
+  o.smoothing = Smoothing::Global;
+  o.target = Target::Reference;
+  o.chain = Chain::Reference;
   EXPECT_EQ(encode_options(decode_options(encode_options(o))), encode_options(o));
   const AlignOptions b = decode_options(encode_options(o));
   EXPECT_EQ(b.n, 2);
@@ -137,6 +140,22 @@ TEST(StateCodec, MeshAndOptionsRoundTrip) {
   EXPECT_TRUE(same_bits(b.surface_tolerance, 1e-5));
   EXPECT_TRUE(same_bits(b.tolerance, 0.07));
   EXPECT_TRUE(same_bits(b.min_quality, 0.3));
+  EXPECT_EQ(b.smoothing, Smoothing::Global);
+  EXPECT_EQ(b.target, Target::Reference);
+  EXPECT_EQ(b.chain, Chain::Reference);
+
+  // A version 2 record (before smoothing, target and chain) is read with
+  // their defaults: a session stored by the previous server survives.
+  std::string v2 = encode_options(o);
+  v2.resize(v2.size() - 3);  // the three option bytes
+  v2[8 + std::string("ralign.AlignOptions").size()] = 2;
+  const AlignOptions old = decode_options(v2);
+  EXPECT_TRUE(same_bits(old.min_quality, 0.3));
+  EXPECT_EQ(old.smoothing, Smoothing::Local);
+  EXPECT_EQ(old.target, Target::Ideal);
+  EXPECT_EQ(old.chain, Chain::Projected);
+  v2[8 + std::string("ralign.AlignOptions").size()] = 1;
+  EXPECT_THROW(decode_options(v2), CodecError);
 }
 
 TEST(StateCodec, DamagedRecordsAreRefusedSayingWhat) {

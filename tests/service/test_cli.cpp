@@ -116,7 +116,8 @@ TEST_F(CliTest, TrackSendsTheAlignmentOptions) {
   EXPECT_EQ(report["incomplete"], 3);
   for (const auto& st : report["steps"]) EXPECT_EQ(st["status"], "incomplete");
 
-  std::tie(code, report) = track({"--max-iterations", "40", "--epsilon", "0.25", "--slide-boundary"});
+  std::tie(code, report) = track({"--max-iterations", "40", "--epsilon", "0.25", "--slide-boundary",
+                                  "--smoothing", "global", "--target", "reference"});
   EXPECT_EQ(code, 0);
   EXPECT_EQ(report["aligned"], 3);
   EXPECT_EQ(track({"--epsilon", "2"}).first, 2);  // out of range: refused before connecting

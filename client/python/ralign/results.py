@@ -35,11 +35,35 @@ class AlignOptions:
     tolerance: float = 0.0      # a move below tolerance * local size does not wake neighbours
     feature_angle: float = 0.0  # surfaces: nodes on edges sharper than this (degrees) stay fixed
     surface_tolerance: float = 0.0
+    min_quality: float = 0.0    # a result below this minimum quality is not aligned; 0 = no floor
+    smoothing: str = ""         # "local" or "global" ("" = the server's default)
+    target: str = ""            # "ideal" or "reference" (keeps a graded mesh's grading)
+    chain: str = ""             # "projected" or "reference" (the mesh depends on the curves only)
 
     def to_proto(self):
         return pb.Options(n=self.n, epsilon=self.epsilon, max_iterations=self.max_iterations,
                           slide_boundary=self.slide_boundary, tolerance=self.tolerance,
-                          feature_angle=self.feature_angle, surface_tolerance=self.surface_tolerance)
+                          feature_angle=self.feature_angle, surface_tolerance=self.surface_tolerance,
+                          min_quality=self.min_quality,
+                          smoothing=_choice(self.smoothing, "smoothing", _SMOOTHING),
+                          target=_choice(self.target, "target", _TARGET),
+                          chain=_choice(self.chain, "chain", _CHAIN))
+
+
+_SMOOTHING = {"": pb.Options.SMOOTHING_UNSPECIFIED, "local": pb.Options.LOCAL,
+              "global": pb.Options.GLOBAL}
+_TARGET = {"": pb.Options.TARGET_UNSPECIFIED, "ideal": pb.Options.IDEAL,
+           "reference": pb.Options.REFERENCE}
+_CHAIN = {"": pb.Options.CHAIN_UNSPECIFIED, "projected": pb.Options.PROJECTED,
+          "reference": pb.Options.REFERENCE_CHAIN}
+
+
+def _choice(value, name, choices):
+    try:
+        return choices[value.lower()]
+    except (KeyError, AttributeError):
+        raise ValueError("AlignOptions.%s must be one of %s, got %r"
+                         % (name, ", ".join(repr(k) for k in choices if k), value)) from None
 
 
 @dataclass
@@ -103,6 +127,11 @@ class StepReport:
     fell_back_to_cold: bool = False
     relaxed_epsilon: bool = False  # solved with epsilon relaxed: the given one left a curve uncovered
     compute_seconds: float = 0.0   # the server's compute time of the solve
+    # The step's motion (mesh units): the largest node move, the largest move
+    # of a curve point, and their ratio (0 when the curves did not move).
+    largest_node_move: float = 0.0
+    largest_curve_move: float = 0.0
+    motion_ratio: float = 0.0
 
     @property
     def coverage(self):
@@ -163,7 +192,9 @@ def step_report(r):
                       quality_after=_quality(r.quality_after), iterations=r.iterations,
                       nodes_moved=r.nodes_moved, forced_projections=r.forced_projections,
                       warm_start=r.warm_start, fell_back_to_cold=r.fell_back_to_cold,
-                      relaxed_epsilon=r.relaxed_epsilon, compute_seconds=r.compute_seconds)
+                      relaxed_epsilon=r.relaxed_epsilon, compute_seconds=r.compute_seconds,
+                      largest_node_move=r.largest_node_move,
+                      largest_curve_move=r.largest_curve_move, motion_ratio=r.motion_ratio)
 
 
 def session_mesh(response):

@@ -6,6 +6,29 @@
 
 namespace ralign {
 
+// After projecting/smoothing has aligned the curves, the rest of the mesh:
+//   Local   as the paper: only the nodes the sweeps visit are smoothed,
+//           each in its own star, until they stop moving.
+//   Global  then the objective of the whole mesh (or of a band, Tuning::
+//           Global::reach) is minimised to convergence, every movable node
+//           at once: free nodes in the plane, on-curve nodes along their
+//           curves, boundary nodes along the boundary (global_smoothing.hpp).
+enum class Smoothing { Local, Global };
+// What each triangle is made to look like:
+//   Ideal      the equilateral triangle (the paper's objective, eq. 3).
+//   Reference  the triangle's own shape in the reference mesh, so a graded
+//              or stretched mesh keeps its grading.
+enum class Target { Ideal, Reference };
+// Which nodes take the curves:
+//   Projected  the paper's projection (nearest node first, where admissible),
+//              carried from step to step by the warm start.
+//   Reference  the cheapest chain of nodes near each curve in the reference
+//              mesh (reference_chain.hpp), decided afresh every step and
+//              smoothed globally (chain_alignment.hpp): the mesh a step
+//              returns depends on the curves only, not on the path.
+//              Plane meshes; a step it cannot align is projected instead.
+enum class Chain { Projected, Reference };
+
 struct AlignOptions {
   int n = 1;                // exponent of |K'_eta|_n, eq. (1)/(3): 1 or 2
   double epsilon = 0.3;     // admissibility: sigma_m > epsilon * sigma_ref of the local mesh (4.2)
@@ -17,6 +40,9 @@ struct AlignOptions {
   // surface_tolerance keeps the mean quality from dropping.
   double tolerance = 3e-2;
   double surface_tolerance = 3e-3;
+  Smoothing smoothing = Smoothing::Local;
+  Target target = Target::Ideal;
+  Chain chain = Chain::Projected;
   // A result whose minimum quality is below this is not aligned (Incomplete,
   // the message names the worst triangles); 0 = no floor.
   double min_quality = 0;

@@ -24,7 +24,9 @@ enum class Start { Cold, Warm };
 // the reference state (Cold), with AlignOptions::epsilon times the scale.
 using SolveFrom = std::function<Alignment(Start, double epsilon_scale)>;
 
-// Warm only when there is a committed alignment to start from.
-Alignment solve_step(const SolveFrom& solve, Start start, const Tuning& tuning);
+// Warm only when there is a committed alignment to start from. `guard`:
+// compare a warm step that dipped with a cold alignment (pointless when the
+// answer does not depend on the start, AlignOptions::chain = Reference).
+Alignment solve_step(const SolveFrom& solve, Start start, const Tuning& tuning, bool guard = true);
 
 }  // namespace ralign

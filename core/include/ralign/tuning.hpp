@@ -118,6 +118,45 @@ struct Tuning {
     int max_band = 12;
   } warm;
 
+  // The global phase (Smoothing::Global, global_smoothing.hpp): projected
+  // Newton on the whole objective, to convergence.
+  struct Global {
+    // Movable nodes within this many rings of a curve node move (< 0: every
+    // movable node of the mesh).
+    int reach = -1;
+    int max_iterations = 50;  // Newton steps
+    // Converged when no node moves more than this (element sizes) in a step.
+    double tolerance = 1e-4;
+    // Untangling: delta^2 = e (e - sigma_min) with e this fraction of each
+    // triangle's reference det S (the local rule's untangle_delta, mesh-wide).
+    double untangle = 1e-2;
+    // Newton's matrix: the exact Hessian where it is positive definite (else
+    // each triangle's PSD projection), or always the projection.
+    bool exact_hessian = true;
+  } global;
+
+  // The chains of reference_chain.hpp (the coherent hand-over).
+  struct Chains {
+    // lambda of the node cost (d / h)^2 + lambda: what one more chain node
+    // costs; keeps a chain to long edges rather than a staircase of short ones.
+    double node_cost = 0.25;
+    // Nodes farther than this (element sizes) from the curve never take it.
+    double corridor = 1.5;
+    int rings = 2;  // rings around the triangles the curve crosses that are looked at
+    // A pinned point goes to a node by pin_cost * (d / h)^2 + lambda, d the
+    // distance from the point to the node's reference position.
+    double pin_cost = 1.0;
+    double watch = 0.5;  // margin below which a node off the chain is reported near
+    double pull = 0.0;   // weight of the pull of a node at a hand-over towards the curve
+    // The global phase after placing the chains moves the nodes within this
+    // many rings of a chain node (< 0: the whole mesh); the others are put
+    // back at the reference. Pitching NACA0012: 3 rings 6.9 ms a step, worst
+    // min q 0.396; the whole mesh 146 ms, 0.399; 2 rings 0.328, 1 ring 0.030.
+    int reach = 3;
+    // The chain nodes' moves are spread over this many rings of free nodes
+    // for the global phase's first guess (its answer does not depend on it).
+    int spread_rings = 4;
+  } chains;
   // A triangle below sliver_fraction of the reference mesh's minimum
   // quality is a sliver the report warns of (at most max_warnings of them,
   // the worst). A quarter leaves the NACA0012's unavoidable 0.39 at its
