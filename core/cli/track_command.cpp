@@ -63,11 +63,11 @@ int run_track(const TrackArgs& args) {
   Aligner aligner(in.mesh, args.options);
   std::optional<JsonStream> report;  // opened first: a path that cannot be written fails at once
   if (!args.report.empty())
-    report.emplace(args.report,
-                   nlohmann::json{{"mesh", args.mesh},
-                                  {"frames", args.frames},
-                                  {"options", options_json(args.options)}},
-                   "steps");
+    report.emplace(
+        args.report,
+        nlohmann::json{
+            {"mesh", args.mesh}, {"frames", args.frames}, {"options", options_json(args.options)}},
+        "steps");
   int counts[3] = {0, 0, 0};  // aligned, incomplete, rejected
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const Alignment a = solve_frame(aligner, frames[k], k, args.frames);

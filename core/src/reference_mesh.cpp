@@ -69,7 +69,8 @@ AlignmentState reference_state(const ReferenceMesh& ref, const AlignOptions& opt
   if (!ref.planar) {
     const std::vector<char> feature = feature_nodes(ref.mesh, ref.topo, options.feature_angle);
     for (int v = 0; v < nv; ++v)
-      if (feature[v] || ref.topo.is_boundary_node[v] || rest_role(ref, options, v) == NodeRole::Fixed)
+      if (feature[v] || ref.topo.is_boundary_node[v] ||
+          rest_role(ref, options, v) == NodeRole::Fixed)
         s.role[v] = NodeRole::Fixed;
     return s;
   }

@@ -168,7 +168,8 @@ TEST(StepPolicy, AnIncompleteStepTriesARelaxedEpsilon) {
   FakeSolves fine{covering(AlignStatus::Aligned, 1.0), covering(AlignStatus::Aligned, 1.0)};
   solve_step(fine.fn(), Start::Cold, t);
   EXPECT_EQ(fine.calls.size(), 1u);
-  FakeSolves refused{result(AlignStatus::Rejected, 0, 0, 1), result(AlignStatus::Rejected, 0, 0, 1)};
+  FakeSolves refused{result(AlignStatus::Rejected, 0, 0, 1),
+                     result(AlignStatus::Rejected, 0, 0, 1)};
   solve_step(refused.fn(), Start::Cold, t);
   EXPECT_EQ(refused.calls.size(), 1u);
   Tuning off;

@@ -101,15 +101,21 @@ TEST_F(CliTest, TrackSendsTheAlignmentOptions) {
   io::write_mesh((dir.path / "grid.vtu").string(), grid_mesh(20));
   write_frames(dir.path / "frames.jsonl", moving_circle(3));
   const auto track = [&](std::vector<std::string> extra) {
-    std::vector<std::string> args = {RALIGN_CLIENT_BINARY, "track", "--server",
-                                     server_->address(), "--mesh",
-                                     (dir.path / "grid.vtu").string(), "--frames",
-                                     (dir.path / "frames.jsonl").string(), "--report",
+    std::vector<std::string> args = {RALIGN_CLIENT_BINARY,
+                                     "track",
+                                     "--server",
+                                     server_->address(),
+                                     "--mesh",
+                                     (dir.path / "grid.vtu").string(),
+                                     "--frames",
+                                     (dir.path / "frames.jsonl").string(),
+                                     "--report",
                                      (dir.path / "report.json").string()};
     args.insert(args.end(), extra.begin(), extra.end());
     const ProcessResult r = run_process(args);
     std::ifstream in(dir.path / "report.json");
-    return std::make_pair(r.exit_code, r.exit_code == 2 ? nlohmann::json() : nlohmann::json::parse(in));
+    return std::make_pair(r.exit_code,
+                          r.exit_code == 2 ? nlohmann::json() : nlohmann::json::parse(in));
   };
   auto [code, report] = track({"--min-quality", "0.99"});
   EXPECT_EQ(code, 1);

@@ -38,8 +38,8 @@ std::vector<double> node_sizes(const Mesh& mesh, const Topology& topo);
 
 // The role node v goes back to when it leaves a curve: free inside, fixed
 // or moving along its loop (options.slide_boundary, not a corner) on the
-// boundary of a plane mesh; fixed for a node in no triangle. (A surface's boundary and feature nodes are
-// fixed from the start and never join a curve.)
+// boundary of a plane mesh; fixed for a node in no triangle. (A surface's boundary and feature
+// nodes are fixed from the start and never join a curve.)
 NodeRole rest_role(const ReferenceMesh& ref, const AlignOptions& options, int v);
 
 // The cold start: reference positions; boundary nodes fixed, or with
