@@ -3,14 +3,19 @@
 namespace ralign {
 namespace {
 
+// A result kept, with the time of another solve the step ran.
+Alignment plus_time(Alignment kept, const Alignment& other) {
+  kept.report.seconds += other.report.seconds;
+  return kept;
+}
+
 // The cold result of a warm step: reported as a warm step that fell back,
 // its quality "before" that of the state the step started from.
 Alignment as_fallback(Alignment cold, const Alignment& warm) {
   cold.report.warm_start = true;
   cold.report.fell_back_to_cold = true;
-  cold.report.seconds += warm.report.seconds;
   cold.report.quality_before = warm.report.quality_before;
-  return cold;
+  return plus_time(std::move(cold), warm);
 }
 
 // Arc length of the curves interpolated by mesh edges.
@@ -18,6 +23,13 @@ double covered_length(const AlignReport& r) {
   double sum = 0;
   for (const CurveReport& c : r.curves) sum += c.coverage * c.length;
   return sum;
+}
+
+// Whether r covers more of the curves than base: an aligned result does; an
+// incomplete one when it covers more arc length; a rejected one never.
+bool covers_more(const AlignReport& r, const AlignReport& base) {
+  return r.status == AlignStatus::Aligned ||
+         (r.status == AlignStatus::Incomplete && covered_length(r) > covered_length(base));
 }
 
 // Warm first, cold when it fails or (guard) dips; epsilon as given.
@@ -34,13 +46,8 @@ Alignment warm_or_cold(const SolveFrom& solve, Start start, const Tuning& tuning
                            cold.report.quality_after.min > r.quality_after.min;
   // Neither aligns: the one that covers more (a cold solve can run out of
   // sweeps before it covers anything, where the warm one missed an element).
-  const bool cold_worse = r.status == AlignStatus::Incomplete &&
-                          cold.report.status != AlignStatus::Aligned &&
-                          covered_length(cold.report) <= covered_length(r);
-  if ((dipped && !cold_better) || (failed && cold_worse)) {
-    warm.report.seconds += cold.report.seconds;
-    return warm;
-  }
+  const bool cold_worse = r.status == AlignStatus::Incomplete && !covers_more(cold.report, r);
+  if ((dipped && !cold_better) || (failed && cold_worse)) return plus_time(std::move(warm), cold);
   return as_fallback(std::move(cold), warm);
 }
 
@@ -51,19 +58,11 @@ Alignment solve_step(const SolveFrom& solve, Start start, const Tuning& tuning, 
   if (best.report.status != AlignStatus::Incomplete || tuning.relaxed_epsilon >= 1) return best;
   Alignment relaxed = solve(Start::Cold, tuning.relaxed_epsilon);
   // Kept when it covers more and leaves no sliver (no quality warning).
-  const bool covers_more = relaxed.report.status == AlignStatus::Aligned ||
-                           (relaxed.report.status == AlignStatus::Incomplete &&
-                            covered_length(relaxed.report) > covered_length(best.report));
-  if (!covers_more || !relaxed.report.warnings.empty()) {
-    best.report.seconds += relaxed.report.seconds;
-    return best;
-  }
+  if (!covers_more(relaxed.report, best.report) || !relaxed.report.warnings.empty())
+    return plus_time(std::move(best), relaxed);
   relaxed.report.relaxed_epsilon = true;
-  if (start == Start::Warm)
-    relaxed = as_fallback(std::move(relaxed), best);
-  else
-    relaxed.report.seconds += best.report.seconds;
-  return relaxed;
+  return start == Start::Warm ? as_fallback(std::move(relaxed), best)
+                              : plus_time(std::move(relaxed), best);
 }
 
 }  // namespace ralign
