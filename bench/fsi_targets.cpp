@@ -201,15 +201,17 @@ void register_all() {
   using ralign::Smoothing;
   using ralign::Target;
   for (const bool slide : {false, true})
-    for (const Smoothing sm : {Smoothing::Local, Smoothing::Global}) {
-      const std::string name = std::string("tmop_circle/") + (slide ? "sliding" : "fixed") +
-                               (sm == Smoothing::Global ? "/global" : "/local");
-      AlignOptions o = options(sm, Target::Ideal, Chain::Projected, slide);
-      benchmark::RegisterBenchmark(name.c_str(), tmop_circle, o)->Unit(benchmark::kMillisecond);
-      o.n = 2;  // |K'eta|_2: the worst triangles weigh more
-      benchmark::RegisterBenchmark((name + "/n2").c_str(), tmop_circle, o)
-          ->Unit(benchmark::kMillisecond);
-    }
+    for (const Chain ch : {Chain::Projected, Chain::Reference})
+      for (const Smoothing sm : {Smoothing::Local, Smoothing::Global}) {
+        const std::string name = std::string("tmop_circle/") + (slide ? "sliding" : "fixed") +
+                                 (ch == Chain::Reference ? "/chain_reference" : "") +
+                                 (sm == Smoothing::Global ? "/global" : "/local");
+        AlignOptions o = options(sm, Target::Ideal, ch, slide);
+        benchmark::RegisterBenchmark(name.c_str(), tmop_circle, o)->Unit(benchmark::kMillisecond);
+        o.n = 2;  // |K'eta|_2: the worst triangles weigh more
+        benchmark::RegisterBenchmark((name + "/n2").c_str(), tmop_circle, o)
+            ->Unit(benchmark::kMillisecond);
+      }
   const struct {
     const char* name;
     AlignOptions o;

@@ -68,6 +68,12 @@ std::vector<char> chain_candidates(const std::vector<NodeRole>& role) {
 
 namespace {
 
+// How far from the chains the global phase moves nodes: the band of
+// Tuning::chains.reach, or with smoothing = global the whole mesh.
+int chain_reach(const Problem& p) {
+  return p.options.smoothing == Smoothing::Global ? -1 : p.tuning().chains.reach;
+}
+
 // A better first guess: the chain nodes' moves spread over the free nodes
 // around them (Jacobi on the graph Laplacian, zero at the edge of the
 // rings), so the mesh is not left behind where the curves moved.
@@ -136,7 +142,7 @@ void place_chains(const Problem& p, MeshState& s, const ReferenceChains& chains,
     }
   }
   spread(p, s, moved);
-  const int reach = p.tuning().chains.reach;
+  const int reach = chain_reach(p);
   if (reach < 0) return;
   const std::vector<char> band = moving_nodes(p, s, reach);
   for (int v = 0; v < s.num_nodes(); ++v)
@@ -200,7 +206,7 @@ RunStats align_to_chains(const Problem& p, MeshState& s, const ReferenceChains& 
   bool smoothed = false;
   for (const auto* links : {&warm, &cold}) {
     place_chains(p, s, chains, *links);
-    const GlobalStats g = smooth_globally(p, s, p.tuning().chains.reach, pulls);
+    const GlobalStats g = smooth_globally(p, s, chain_reach(p), pulls);
     st.iterations += g.iterations;
     smoothed = g.dofs > 0;
     if (smoothed) break;

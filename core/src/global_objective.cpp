@@ -325,27 +325,40 @@ double GlobalObjective::gradient(const Eigen::VectorXd& u, const std::vector<Vec
 }
 
 void GlobalObjective::build_pattern() {
-  // Every pair of moving nodes of a triangle couples their degrees of freedom.
-  std::vector<Eigen::Triplet<double>> entries;
-  auto couple = [&](int a, int b) {
-    for (int r = 0; r < dofs_of(kind_[a]); ++r)
-      for (int c = 0; c < dofs_of(kind_[b]); ++c)
-        entries.emplace_back(dof_[a] + r, dof_[b] + c, 0.0);
-  };
-  for (int i = 0; i < num_moving_; ++i) couple(i, i);
+  // Every pair of moving nodes of a triangle couples their degrees of
+  // freedom. Built column by column from each node's sorted neighbours
+  // (dofs grow with the local index), which is what the slots are found in.
+  std::vector<std::vector<int>> adj(num_moving_);
+  for (int i = 0; i < num_moving_; ++i) adj[i].push_back(i);
   for (const Tri& t : tris_)
     for (int a : t.v)
       for (int b : t.v)
-        if (a < num_moving_ && b < num_moving_) couple(a, b);
+        if (a != b && a < num_moving_ && b < num_moving_) adj[b].push_back(a);
+  for (auto& column : adj) {
+    std::sort(column.begin(), column.end());
+    column.erase(std::unique(column.begin(), column.end()), column.end());
+  }
+  std::vector<int> outer(num_dofs_ + 1, 0), inner;
+  for (int b = 0; b < num_moving_; ++b) {
+    for (int c = 0; c < dofs_of(kind_[b]); ++c) {
+      for (int a : adj[b])
+        for (int r = 0; r < dofs_of(kind_[a]); ++r) inner.push_back(dof_[a] + r);
+      outer[dof_[b] + c + 1] = static_cast<int>(inner.size());
+    }
+  }
   pattern_.resize(num_dofs_, num_dofs_);
-  pattern_.setFromTriplets(entries.begin(), entries.end());
-  pattern_.makeCompressed();
-  // Where entry (row, col) is in the value array; a free node's two rows
-  // are consecutive in every column.
-  auto slot = [&](int row, int col) {
-    const int* begin = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[col];
-    const int* end = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[col + 1];
-    return static_cast<int>(std::lower_bound(begin, end, row) - pattern_.innerIndexPtr());
+  pattern_.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), pattern_.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), pattern_.innerIndexPtr());
+  std::fill(pattern_.valuePtr(), pattern_.valuePtr() + inner.size(), 0.0);
+  // Where entry (row of node a, column c of node b) is in the value array.
+  auto slot = [&](int a, int b, int c) {
+    int offset = 0;
+    for (int w : adj[b]) {
+      if (w == a) break;
+      offset += dofs_of(kind_[w]);
+    }
+    return outer[dof_[b] + c] + offset;
   };
   slots_.assign(tris_.size() * 18, -1);
   for (size_t f = 0; f < tris_.size(); ++f)
@@ -354,12 +367,11 @@ void GlobalObjective::build_pattern() {
         const int ia = tris_[f].v[a], ib = tris_[f].v[b];
         if (ia >= num_moving_ || ib >= num_moving_) continue;
         for (int c = 0; c < dofs_of(kind_[ib]); ++c)
-          slots_[18 * f + 6 * a + 2 * b + c] = slot(dof_[ia], dof_[ib] + c);
+          slots_[18 * f + 6 * a + 2 * b + c] = slot(ia, ib, c);
       }
   diagonal_slots_.resize(num_moving_);
   for (int i = 0; i < num_moving_; ++i)
-    diagonal_slots_[i] = {slot(dof_[i], dof_[i]),
-                          kind_[i] == Kind::Free ? slot(dof_[i], dof_[i] + 1) : -1};
+    diagonal_slots_[i] = {slot(i, i, 0), kind_[i] == Kind::Free ? slot(i, i, 1) : -1};
 }
 
 double GlobalObjective::hessian(const Eigen::VectorXd& u, const std::vector<Vec2>& x,

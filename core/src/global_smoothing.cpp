@@ -1,5 +1,6 @@
 #include "ralign/global_smoothing.hpp"
 
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <cmath>
 #include <cstdio>
@@ -12,42 +13,88 @@ namespace {
 
 using Eigen::VectorXd;
 
-// Newton on the objective from u: each step solves with the Hessian (the
-// exact one if positive definite, else the PSD-projected one) and backtracks (Armijo) from the full
-// step. The barrier (+infinity at an inverted triangle, or anywhere while untangling's delta > 0
-// keeps it finite) and the curve order test keep every accepted point admissible. Stops when a step
-// moves no node more than `tolerance` element sizes, when no descent is left, or when `done` says
-// so (untangling: the mesh is valid).
+// The Newton direction d = -H^-1 g at u, by one of Tuning::Global's two
+// solvers. Returns false when it has none (a failed factorisation).
+class NewtonDirection {
+ public:
+  explicit NewtonDirection(const Tuning::Global& t) : t_(t) {}
+
+  bool solve(const GlobalObjective& obj, const VectorXd& u, const std::vector<Vec2>& x, double& f,
+             VectorXd& g, VectorXd& d) {
+    if (t_.cg_forcing > 0) return conjugate_gradients(obj, u, x, f, g, d);
+    return cholesky(obj, u, x, f, g, d);
+  }
+
+ private:
+  bool conjugate_gradients(const GlobalObjective& obj, const VectorXd& u,
+                           const std::vector<Vec2>& x, double& f, VectorXd& g, VectorXd& d) {
+    f = obj.hessian(u, x, g, H_, true);
+    if (!cg_ready_) {
+      cg_.setTolerance(t_.cg_forcing);
+      cg_.setMaxIterations(t_.cg_max_iterations);
+      cg_ready_ = true;
+    }
+    cg_.compute(H_);
+    d = -cg_.solve(g);
+    return true;  // a truncated CG still gives a descent direction
+  }
+
+  bool cholesky(const GlobalObjective& obj, const VectorXd& u, const std::vector<Vec2>& x,
+                double& f, VectorXd& g, VectorXd& d) {
+    // The exact Hessian where it is positive definite (near a minimum:
+    // quadratic convergence), else each triangle's projected one.
+    f = obj.hessian(u, x, g, H_, !t_.exact_hessian);
+    if (!analysed_) llt_.analyzePattern(H_);
+    analysed_ = true;
+    llt_.factorize(H_);
+    if (t_.exact_hessian && llt_.info() != Eigen::Success) {
+      f = obj.hessian(u, x, g, H_, true);
+      llt_.factorize(H_);
+    }
+    // Rounding can leave a pivot of the (semi-definite, badly scaled)
+    // projected Hessian non-positive: shift its diagonal, a little more each try.
+    const VectorXd diagonal = H_.diagonal();
+    for (double shift = 1e-8; llt_.info() != Eigen::Success && shift < 1; shift *= 100) {
+      for (int k = 0; k < H_.rows(); ++k) H_.coeffRef(k, k) = (1 + shift) * diagonal[k] + 1e-300;
+      llt_.factorize(H_);
+    }
+    if (llt_.info() != Eigen::Success) return false;
+    d = -llt_.solve(g);
+    return true;
+  }
+
+  const Tuning::Global& t_;
+  Eigen::SparseMatrix<double> H_;
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt_;
+  bool analysed_ = false;
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg_;
+  bool cg_ready_ = false;
+};
+
+// Newton on the objective from u: each step takes NewtonDirection's
+// direction and backtracks (Armijo) from the full step. The barrier
+// (+infinity at an inverted triangle, or anywhere while untangling's
+// delta > 0 keeps it finite) and the curve order test keep every accepted
+// point admissible. Stops when a step moves no node more than `tolerance`
+// element sizes, when no descent is left, or when `done` says so
+// (untangling: the mesh is valid).
 template <class Done>
-int newton(const GlobalObjective& obj, VectorXd& u, std::vector<Vec2>& x, double& f, int max_steps,
-           double tolerance, bool exact, const StopCheck* stop, bool& converged, Done done) {
+int newton(const GlobalObjective& obj, const Tuning::Global& t, VectorXd& u, std::vector<Vec2>& x,
+           double& f, int max_steps, double tolerance, const StopCheck* stop, bool& converged,
+           Done done) {
   VectorXd g, d;
-  Eigen::SparseMatrix<double> H;
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt;
+  NewtonDirection direction(t);
   std::vector<Vec2> trial_x, before;
   converged = false;
   int steps = 0;
   for (; steps < max_steps && !done(x); ++steps) {
     poll_stop(stop, "between global Newton steps");
-    // The exact Hessian where it is positive definite (near a minimum:
-    // quadratic convergence), else each triangle's projected one.
-    f = obj.hessian(u, x, g, H, !exact);
-    if (steps == 0) llt.analyzePattern(H);
-    llt.factorize(H);
-    if (exact && llt.info() != Eigen::Success) {
-      f = obj.hessian(u, x, g, H, true);
-      llt.factorize(H);
+    if (!direction.solve(obj, u, x, f, g, d)) {
+      converged = true;  // no descent left
+      break;
     }
-    // Rounding can leave a pivot of the (semi-definite, badly scaled)
-    // projected Hessian non-positive: shift its diagonal, a little more each try.
-    const VectorXd diagonal = H.diagonal();
-    for (double shift = 1e-8; llt.info() != Eigen::Success && shift < 1; shift *= 100) {
-      for (int k = 0; k < H.rows(); ++k) H.coeffRef(k, k) = (1 + shift) * diagonal[k] + 1e-300;
-      llt.factorize(H);
-    }
-    d = -llt.solve(g);
     const double slope = g.dot(d);
-    if (llt.info() != Eigen::Success || !d.allFinite() || !(slope < 0)) {
+    if (!d.allFinite() || !(slope < 0)) {
       converged = true;  // no descent left
       break;
     }
@@ -114,7 +161,7 @@ GlobalStats smooth_globally(const Problem& p, MeshState& s, int reach,
       obj.set_untangling(std::sqrt(e * (e - r)));
       double fd = obj.value(x);
       const int steps =
-          newton(obj, u, x, fd, 1, 0.0, t.exact_hessian, p.stop, converged,
+          newton(obj, t, u, x, fd, 1, 0.0, p.stop, converged,
                  [&](const std::vector<Vec2>& y) { return obj.min_sigma_ratio(y) > 0; });
       st.iterations += steps;
       if (steps == 0) break;  // no descent left
@@ -129,8 +176,8 @@ GlobalStats smooth_globally(const Problem& p, MeshState& s, int reach,
   }
   double f = obj.value(x);
   st.energy_before = f;
-  st.iterations += newton(obj, u, x, f, t.max_iterations, t.tolerance, t.exact_hessian, p.stop,
-                          converged, [](const std::vector<Vec2>&) { return false; });
+  st.iterations += newton(obj, t, u, x, f, t.max_iterations, t.tolerance, p.stop, converged,
+                          [](const std::vector<Vec2>&) { return false; });
   st.converged = converged;
   st.energy_after = f;
   obj.write(u, s);

@@ -77,9 +77,17 @@ struct Power {
   double value, d1, d2;  // Phi, dPhi/df, d2Phi/df2
 };
 
+// f^k by multiplication: n is a small integer, and std::pow was an eighth
+// of the global phase's time.
+double ipow(double f, int k) {
+  double r = 1.0;
+  for (int i = 0; i < k; ++i) r *= f;
+  return r;
+}
+
 Power power(double f, int n) {
   if (n == 1) return {f, 1.0, 0.0};
-  return {std::pow(f, n), n * std::pow(f, n - 1), n * (n - 1.0) * std::pow(f, n - 2)};
+  return {ipow(f, n), n * ipow(f, n - 1), n * (n - 1.0) * ipow(f, n - 2)};
 }
 
 }  // namespace
@@ -105,7 +113,7 @@ double triangle_energy(const TriangleTarget& t, const Vec2* p, int n, double del
   if (delta == 0.0 && !(D > 0.0)) return std::numeric_limits<double>::infinity();
   const double h = delta == 0.0 ? D : 0.5 * (D + std::sqrt(D * D + 4 * delta * delta));
   const double f = (j.P * j.P + j.Q * j.Q + j.U * j.U + j.V * j.V) / (2 * h);
-  return n == 1 ? f : std::pow(f, n);
+  return n == 1 ? f : ipow(f, n);
 }
 
 namespace {
@@ -117,8 +125,10 @@ struct Parts {
 
 Parts parts(const Jacobian& j) {
   Parts q{0.5 * (j.P + j.V), 0.5 * (j.U - j.Q), 0.5 * (j.P - j.V), 0.5 * (j.U + j.Q), 0, 0};
-  q.rho = std::hypot(q.z1, q.z2);
-  q.tau = std::hypot(q.w1, q.w2);
+  // sqrt rather than std::hypot (a twentieth of the global phase): S's
+  // entries are element-sized, far from overflow.
+  q.rho = std::sqrt(q.z1 * q.z1 + q.z2 * q.z2);
+  q.tau = std::sqrt(q.w1 * q.w1 + q.w2 * q.w2);
   return q;
 }
 
