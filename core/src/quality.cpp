@@ -46,30 +46,76 @@ std::vector<double> triangle_qualities(const Mesh& mesh) {
   return q;
 }
 
+namespace {
+
+// The histogram bin of a quality; -1 for an inverted or not finite one
+// (an overflow upstream: no valid triangle, and never an index).
+int bin_of(double v) {
+  if (!(v > 0) || !std::isfinite(v)) return -1;
+  return static_cast<int>(std::min(v, 0.99) * 10.0);
+}
+
+void count_in(QualitySummary& s, double v, int k) {
+  const int b = bin_of(v);
+  if (b < 0) {
+    s.inverted += k;
+  } else {
+    s.histogram[b] += k;
+  }
+}
+
+// min, max and mean of q. Branch-free in four independent lanes, so that
+// it pipelines (and vectorises where it can): a warm step on a large mesh
+// scans every triangle's quality.
+void scan_extremes(const std::vector<double>& q, QualitySummary& s) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  double lo[4] = {inf, inf, inf, inf}, hi[4] = {-inf, -inf, -inf, -inf}, sum[4] = {0, 0, 0, 0};
+  int nan[4] = {0, 0, 0, 0};
+  const size_t n = q.size();
+  size_t i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (int k = 0; k < 4; ++k) {
+      const double v = q[i + k];
+      sum[k] += v;
+      nan[k] |= v != v;
+      lo[k] = v < lo[k] ? v : lo[k];
+      hi[k] = v > hi[k] ? v : hi[k];
+    }
+  for (; i < n; ++i) {
+    const double v = q[i];
+    sum[0] += v;
+    nan[0] |= v != v;
+    lo[0] = v < lo[0] ? v : lo[0];
+    hi[0] = v > hi[0] ? v : hi[0];
+  }
+  s.min = std::min(std::min(lo[0], lo[1]), std::min(lo[2], lo[3]));
+  s.max = std::max(std::max(hi[0], hi[1]), std::max(hi[2], hi[3]));
+  s.mean = ((sum[0] + sum[1]) + (sum[2] + sum[3])) / static_cast<double>(n);
+  // The comparisons pass a NaN by; the summary must not hide one.
+  if (nan[0] | nan[1] | nan[2] | nan[3])
+    s.min = s.max = s.mean = std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
 QualitySummary summarize_quality(const std::vector<double>& q) {
   QualitySummary s;
   s.count = static_cast<int>(q.size());
   if (q.empty()) return s;
-  s.min = std::numeric_limits<double>::infinity();
-  s.max = -s.min;
-  double sum = 0;
-  bool nan = false;
-  for (double v : q) {
-    sum += v;
-    nan = nan || std::isnan(v);
-    s.min = std::min(s.min, v);
-    s.max = std::max(s.max, v);
-    // Not finite (an overflow upstream): no valid triangle, and no bin, so
-    // that it never becomes an index.
-    if (!(v > 0) || !std::isfinite(v)) {
-      ++s.inverted;
-    } else {
-      ++s.histogram[static_cast<int>(std::min(v, 0.99) * 10.0)];
-    }
+  for (double v : q) count_in(s, v, 1);
+  scan_extremes(q, s);
+  return s;
+}
+
+QualitySummary summarize_quality(const std::vector<double>& q, const QualitySummary& before,
+                                 const std::vector<std::pair<double, double>>& changes) {
+  QualitySummary s = before;
+  if (q.empty()) return s;
+  for (const auto& [from, to] : changes) {
+    count_in(s, from, -1);
+    count_in(s, to, 1);
   }
-  s.mean = sum / static_cast<double>(q.size());
-  // std::min and std::max pass a NaN by; the summary must not hide one.
-  if (nan) s.min = s.max = s.mean = std::numeric_limits<double>::quiet_NaN();
+  scan_extremes(q, s);
   return s;
 }
 

@@ -17,19 +17,32 @@
 namespace ralign {
 namespace {
 
-// Quality of every triangle: from the starting state's where the run left
-// a triangle's nodes in place, when that saves work.
-std::vector<double> qualities_of(const Problem& p, const MeshState& s,
-                                 const std::vector<double>& start) {
+// Quality of every triangle, and its summary: from the starting state's
+// where the run left a triangle's nodes in place, when that saves work.
+struct Qualities {
+  std::vector<double> q;
+  QualitySummary summary;
+};
+
+Qualities qualities_of(const Problem& p, const MeshState& s, const AlignmentState& start) {
   const int nt = p.ref.mesh.num_triangles();
-  if (static_cast<int>(start.size()) == nt && s.few_touched()) {
-    std::vector<double> q = start;
-    for (int f : touched_triangles(p, s)) q[f] = p.geometry.quality(s, f);
-    return q;
+  Qualities out;
+  if (start.has_quality && static_cast<int>(start.triangle_quality.size()) == nt &&
+      s.few_touched()) {
+    out.q = start.triangle_quality;
+    std::vector<std::pair<double, double>> changes;
+    for (int f : touched_triangles(p, s)) {
+      const double to = p.geometry.quality(s, f);
+      changes.push_back({out.q[f], to});
+      out.q[f] = to;
+    }
+    out.summary = summarize_quality(out.q, start.quality, changes);
+    return out;
   }
-  std::vector<double> q(nt);
-  for (int f = 0; f < nt; ++f) q[f] = p.geometry.quality(s, f);
-  return q;
+  out.q.resize(nt);
+  for (int f = 0; f < nt; ++f) out.q[f] = p.geometry.quality(s, f);
+  out.summary = summarize_quality(out.q);
+  return out;
 }
 
 std::string describe_gaps(const std::vector<CurveReport>& reports) {
@@ -47,10 +60,16 @@ std::string describe_gaps(const std::vector<CurveReport>& reports) {
 }
 
 // The state a run leaves: its positions in space, roles, places, curves.
+// Positions are the start's but for the touched nodes, when few are.
 AlignmentState to_state(const Problem& p, MeshState&& s, std::vector<Curve>&& curves) {
   AlignmentState out;
-  out.positions.resize(s.num_nodes());
-  for (int v = 0; v < s.num_nodes(); ++v) out.positions[v] = p.geometry.position(s, v);
+  if (s.few_touched() && p.start.positions.size() == static_cast<size_t>(s.num_nodes())) {
+    out.positions = p.start.positions;
+    for (int v : s.touched_nodes) out.positions[v] = p.geometry.position(s, v);
+  } else {
+    out.positions.resize(s.num_nodes());
+    for (int v = 0; v < s.num_nodes(); ++v) out.positions[v] = p.geometry.position(s, v);
+  }
   out.role = std::move(s.role);
   out.place = std::move(s.place);
   out.extra_places = std::move(s.extra_places);
@@ -140,7 +159,7 @@ Alignment solve_from(const ReferenceMesh& ref, const AlignOptions& options,
   Schedule sched(ref.num_nodes());
   Alignment out;
   AlignReport& r = out.report;
-  r.quality_before = start.has_quality ? start.quality : summarize_quality(qualities_of(p, s, {}));
+  r.quality_before = start.has_quality ? start.quality : qualities_of(p, s, {}).summary;
   r.warm_start = warm;
   const RunStats st = run(p, s, sched, warm);
   r.iterations = st.iterations;
@@ -148,8 +167,9 @@ Alignment solve_from(const ReferenceMesh& ref, const AlignOptions& options,
   r.forced_projections = st.forced;
   r.extractions = st.extracted;
   r.curves = curve_reports(p, s);
-  std::vector<double> q = qualities_of(p, s, start.triangle_quality);
-  r.quality_after = summarize_quality(q);
+  Qualities qs = qualities_of(p, s, start);
+  std::vector<double>& q = qs.q;
+  r.quality_after = qs.summary;
   r.warnings = quality_warnings(p, s, q, r.quality_after.min, options.min_quality);
   const std::vector<int> touched = s.touched_nodes;  // the only nodes that can have moved
   out.state = to_state(p, std::move(s), std::move(curves));

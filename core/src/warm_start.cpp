@@ -89,18 +89,19 @@ std::vector<int> free_rings(const Problem& p, const MeshState& s, const std::vec
 // motion of many element sizes does not tangle the mesh at once.
 void spread(const Problem& p, MeshState& s, const std::vector<int>& free_band,
             const std::vector<int>& depth, std::vector<Vec2>& disp, int iterations) {
-  std::vector<Vec2> next(disp);
+  std::vector<Vec2> next(free_band.size());  // the band's alone: the mesh may be large
   for (int it = 0; it < iterations; ++it) {
-    for (int v : free_band) {
+    for (size_t i = 0; i < free_band.size(); ++i) {
+      const int v = free_band[i];
       Vec2 sum = Vec2::Zero();
       int n = 0;
       for (const int* w = p.topo().neighbours_begin(v); w != p.topo().neighbours_end(v); ++w) {
         sum += depth[*w] >= 0 ? disp[*w] : Vec2::Zero();
         ++n;
       }
-      next[v] = n ? Vec2(sum / n) : Vec2::Zero();
+      next[i] = n ? Vec2(sum / n) : Vec2::Zero();
     }
-    for (int v : free_band) disp[v] = next[v];
+    for (size_t i = 0; i < free_band.size(); ++i) disp[free_band[i]] = next[i];
   }
   for (int v : free_band) p.geometry.place(s, v, s.pos[v] + disp[v]);
 }

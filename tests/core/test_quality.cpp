@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "ralign/demo_cases.hpp"
 #include "ralign/quality.hpp"
@@ -72,4 +74,29 @@ TEST(Quality, NonFiniteValuesAreCountedButNeverBinned) {
   const QualitySummary no_nan = summarize_quality({0.5, inf});
   EXPECT_EQ(no_nan.inverted, 1);
   EXPECT_EQ(no_nan.min, 0.5);
+}
+
+// A warm step updates the summary from the triangles it changed: the
+// figures must be those of summarizing every triangle again, including
+// when the changed triangle held the minimum or becomes inverted.
+TEST(Quality, SummaryFromChangesEqualsTheFullSummary) {
+  std::vector<double> q;
+  for (int i = 0; i < 1001; ++i) q.push_back(0.3 + 0.6 * std::fmod(0.618034 * i, 1.0));
+  q[17] = 0.05;  // the minimum
+  const QualitySummary before = summarize_quality(q);
+  const std::vector<std::pair<int, double>> edits = {{17, 0.8}, {400, -0.1}, {999, 1.0}, {3, 0.45}};
+  std::vector<std::pair<double, double>> changes;
+  for (const auto& [f, to] : edits) {
+    changes.push_back({q[f], to});
+    q[f] = to;
+  }
+  const QualitySummary full = summarize_quality(q), changed = summarize_quality(q, before, changes);
+  EXPECT_EQ(changed.count, full.count);
+  EXPECT_EQ(changed.inverted, 1);
+  EXPECT_EQ(changed.inverted, full.inverted);
+  EXPECT_EQ(changed.histogram, full.histogram);
+  EXPECT_EQ(changed.min, -0.1);
+  EXPECT_EQ(changed.min, full.min);
+  EXPECT_EQ(changed.max, full.max);
+  EXPECT_EQ(changed.mean, full.mean);
 }

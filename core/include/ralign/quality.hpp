@@ -7,6 +7,7 @@
 // the plane; the paper reports it, so it has its own function.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "ralign/mesh.hpp"
@@ -35,6 +36,11 @@ struct QualitySummary {
 };
 
 QualitySummary summarize_quality(const std::vector<double>& q);
+// The summary of q from `before`, the summary of q as it was before the
+// triangles of `changes` (their qualities, from -> to) changed: the same
+// figures as summarize_quality(q) without binning every triangle again.
+QualitySummary summarize_quality(const std::vector<double>& q, const QualitySummary& before,
+                                 const std::vector<std::pair<double, double>>& changes);
 QualitySummary summarize_quality(const Mesh& mesh);
 
 }  // namespace ralign
