@@ -3,6 +3,8 @@
 //   - the global phase never inverts and raises the minimum on TMOP's
 //     circle case (64 x 64 grid, circle r = 0.25 through 24 points); with
 //     the boundary sliding it passes TMOP's mean;
+//   - reference chains pass TMOP's fixed-boundary minimum, and under the
+//     global phase its sliding mean;
 //   - reference chains give back the same mesh after a periodic motion;
 //   - reference targets keep a graded mesh's grading, ideal ones do not;
 //   - largest node move, largest curve move and their ratio are those of
@@ -55,6 +57,31 @@ TEST(MeshMotion, GlobalPhaseRaisesTheMinimumOnTheTmopCircleAndNeverInverts) {
   for (const CurveReport& c : r.curves) EXPECT_EQ(c.coverage, 1.0);
   EXPECT_EQ(summarize_quality(aligner.current_mesh()).inverted, 0);  // recounted
   EXPECT_GE(r.quality_after.mean, 0.976);                            // TMOP's best mean
+}
+
+// Reference chains take the grid's long edges where the circle runs along
+// its diagonals (projection takes a staircase there): with the boundary
+// fixed they pass TMOP's minimum (0.603); with smoothing = global the whole
+// mesh moves under them (not only their band), so sliding passes TMOP's
+// mean as well.
+TEST(MeshMotion, ReferenceChainsPassTmopsFixedBoundaryMinimum) {
+  const Mesh grid = triangulated_grid(64, 64, 0, 1, 0, 1);
+  const std::vector<CurveSpec> curves = {circle("circle", {0.5, 0.5}, 0.25, 24, 0.0)};
+  AlignOptions fixed = with(Smoothing::Local, Target::Ideal, Chain::Reference);
+  fixed.n = 2;
+  const Figures f = align_and_check("tmop circle, reference chains", grid, curves, fixed);
+  EXPECT_GE(f.min_quality, 0.603);
+
+  AlignOptions sliding = with(Smoothing::Global, Target::Ideal, Chain::Reference);
+  sliding.n = 2;
+  sliding.slide_boundary = true;
+  Aligner aligner(grid, sliding);
+  const AlignReport r = aligner.align(curves);
+  ASSERT_EQ(r.status, AlignStatus::Aligned) << r.message;
+  for (const CurveReport& c : r.curves) EXPECT_EQ(c.coverage, 1.0);
+  EXPECT_EQ(summarize_quality(aligner.current_mesh()).inverted, 0);
+  EXPECT_GE(r.quality_after.mean, 0.976);
+  EXPECT_GT(r.quality_after.min, f.min_quality);  // the whole mesh helps the minimum too
 }
 
 // A circle moved out and back again: the mesh at the end is the one at the
