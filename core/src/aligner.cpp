@@ -32,32 +32,40 @@ Aligner::Aligner(Mesh reference, AlignOptions options)
 
 void Aligner::set_options(const AlignOptions& o) {
   options_ = o;
+  work_.reset();
   reference_state_ = reference_state(ref_, options_);  // roles follow slide_boundary, feature_angle
+}
+
+Aligner::Prepared Aligner::prepare(const std::vector<CurveSpec>& specs) const {
+  check_curves(specs);
+  Prepared out;
+  out.plane = common_plane(specs);
+  out.geometry = make_geometry(ref_, out.plane, options_.tuning, options_.target);
+  out.net = connect_curves(specs, ref_, out.geometry->is_plane(), options_.tuning);
+  out.geometry->check_curves(out.net.curves);
+  return out;
 }
 
 Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start,
                          const StopCheck& stop) const {
-  check_curves(specs);
-  const std::unique_ptr<Geometry> geometry =
-      make_geometry(ref_, common_plane(specs), options_.tuning, options_.target);
-  const CurveNetwork net = connect_curves(specs, ref_, geometry->is_plane(), options_.tuning);
-  const std::vector<Curve>& curves = net.curves;
-  geometry->check_curves(curves);
+  const Prepared prep = prepare(specs);
+  const std::vector<Curve>& curves = prep.net.curves;
   const bool warm = start == Start::Warm && state_.aligned;
   const SolveFrom solve = [&](Start from, double epsilon_scale) {
     const bool w = from == Start::Warm;
     poll_stop(&stop, w ? "before a warm solve" : "before a cold solve");
     AlignOptions options = options_;
     options.epsilon *= epsilon_scale;
-    return solve_from(ref_, options, *geometry, curves, w ? state_ : reference_state_, w, stop);
+    return solve_from(ref_, options, *prep.geometry, curves, w ? state_ : reference_state_, w,
+                      stop);
   };
   Alignment a = solve_step(solve, warm ? Start::Warm : Start::Cold, options_.tuning,
                            options_.chain != Chain::Reference);
   if (a.report.fell_back_to_cold)  // measured from the committed state, not the reference
     set_motion(largest_node_move(state_.positions, a.state.positions),
                largest_curve_move(state_.curves, a.state.curves), a.report);
-  a.report.snaps = net.snaps;
-  a.report.meetings = net.meetings;
+  a.report.snaps = prep.net.snaps;
+  a.report.meetings = prep.net.meetings;
   return a;
 }
 
@@ -68,14 +76,43 @@ AlignReport Aligner::align(const std::vector<CurveSpec>& curves, const StopCheck
 }
 
 AlignReport Aligner::advance(const std::vector<CurveSpec>& curves, const StopCheck& stop) {
+  // A warm step the policy keeps as it is runs in place on the committed
+  // state: a large mesh costs what the step moves, not copies of the mesh.
+  // Any other step (or a fall-back) is solve()'s, after the attempt.
+  double attempt = 0;
+  if (state_.aligned && options_.chain == Chain::Projected) {
+    const Prepared prep = prepare(curves);
+    if (!work_ || !(work_plane_ == prep.plane)) {
+      work_ = mesh_state_from(state_);
+      prep.geometry->load(*work_, state_.positions);
+      work_plane_ = prep.plane;
+    }
+    poll_stop(&stop, "before a warm solve");
+    const KeepTest keep = [&](const AlignReport& r) { return warm_is_final(r, options_.tuning); };
+    InPlaceResult r = advance_in_place(ref_, options_, *prep.geometry, prep.net.curves, state_,
+                                       *work_, keep, stop);
+    if (r.kept) {
+      r.report.snaps = prep.net.snaps;
+      r.report.meetings = prep.net.meetings;
+      return r.report;
+    }
+    attempt = r.report.seconds;
+  }
   Alignment a = solve(curves, Start::Warm, stop);
+  a.report.seconds += attempt;
   if (a.report.status == AlignStatus::Aligned) commit(std::move(a.state));
   return a.report;
 }
 
-void Aligner::commit(AlignmentState state) { state_ = std::move(state); }
+void Aligner::commit(AlignmentState state) {
+  state_ = std::move(state);
+  work_.reset();
+}
 
-void Aligner::reset() { state_ = reference_state_; }
+void Aligner::reset() {
+  state_ = reference_state_;
+  work_.reset();
+}
 
 Mesh Aligner::current_mesh() const {
   Mesh m = ref_.mesh;

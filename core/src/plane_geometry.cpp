@@ -44,6 +44,8 @@ void PlaneGeometry::load(MeshState& s, const std::vector<Vec3>& positions) const
   s.face.clear();
 }
 
+void PlaneGeometry::load_node(MeshState& s, int v, const Vec3& x) const { s.pos[v] = x.head<2>(); }
+
 Vec3 PlaneGeometry::position(const MeshState& s, int v) const {
   return {s.pos[v].x(), s.pos[v].y(), ref_.mesh.nodes[v].z()};
 }

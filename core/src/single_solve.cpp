@@ -145,6 +145,89 @@ RunStats run(const Problem& p, MeshState& s, Schedule& sched, bool warm) {
   return st;
 }
 
+// The run of a solve on s (p.start loaded) and the report's figures of the
+// run itself.
+AlignReport run_and_report(const Problem& p, MeshState& s, bool warm) {
+  Schedule sched(p.ref.num_nodes());
+  AlignReport r;
+  r.quality_before = p.start.has_quality ? p.start.quality : qualities_of(p, s, {}).summary;
+  r.warm_start = warm;
+  const RunStats st = run(p, s, sched, warm);
+  r.iterations = st.iterations;
+  r.iterations_to_cover = st.iterations_to_cover;
+  r.forced_projections = st.forced;
+  r.extractions = st.extracted;
+  r.curves = curve_reports(p, s);
+  return r;
+}
+
+// The rest of the report from the qualities after the run (q, summarised):
+// warnings, the nodes moved and the motion, the status.
+void finish_report(const Problem& p, const MeshState& s, const std::vector<double>& q,
+                   const QualitySummary& after, AlignReport& r) {
+  r.quality_after = after;
+  r.warnings = quality_warnings(p, s, q, after.min, p.options.min_quality);
+  double node_move = 0;  // the touched nodes are the only ones that can have moved
+  for (int v : s.touched_nodes) {
+    const Vec3 d = p.geometry.position(s, v) - p.start.positions[v];
+    r.nodes_moved += !d.isZero(0.0);
+    node_move = std::max(node_move, d.norm());
+  }
+  set_motion(node_move, largest_curve_move(p.start.curves, p.curves), r);
+  set_status(r, p.options.min_quality);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool same_place(const CurvePlace& a, const CurvePlace& b) {
+  return a.curve == b.curve && a.segment == b.segment && a.t == b.t && a.pin == b.pin;
+}
+
+// The nodes where a working state differs from the state it was loaded
+// from: the touched ones (every move touches), and those whose role or
+// curve place changed without a move. Role assignments do not touch: a wall
+// node released by assign_wall_nodes, a forced node that becomes on-curve
+// where it is. The scan reads the roles only, a byte a node.
+std::vector<int> changed_nodes(const MeshState& s, const AlignmentState& from) {
+  std::vector<int> out = s.touched_nodes;
+  for (int v = 0; v < s.num_nodes(); ++v) {
+    if (s.touched[v]) continue;
+    const bool curve = is_curve_role(s.role[v]) || is_curve_role(from.role[v]);
+    if (s.role[v] != from.role[v] || (curve && !same_place(s.place[v], from.place[v])))
+      out.push_back(v);
+  }
+  return out;
+}
+
+void forget_touches(MeshState& s) {
+  for (int v : s.touched_nodes) s.touched[v] = 0;
+  s.touched_nodes.clear();
+}
+
+// Puts the working state back as `state` has it.
+void undo(const Problem& p, MeshState& work, const AlignmentState& state) {
+  for (int v : changed_nodes(work, state)) {
+    p.geometry.load_node(work, v, state.positions[v]);
+    work.role[v] = state.role[v];
+    work.place[v] = state.place[v];
+  }
+  work.extra_places = state.extra_places;
+  forget_touches(work);
+}
+
+// Writes the working state's changes into `state`.
+void write_back(const Problem& p, MeshState& work, AlignmentState& state) {
+  for (int v : changed_nodes(work, state)) {
+    state.positions[v] = p.geometry.position(work, v);
+    state.role[v] = work.role[v];
+    state.place[v] = work.place[v];
+  }
+  state.extra_places = work.extra_places;
+  forget_touches(work);
+}
+
 }  // namespace
 
 Alignment solve_from(const ReferenceMesh& ref, const AlignOptions& options,
@@ -156,31 +239,65 @@ Alignment solve_from(const ReferenceMesh& ref, const AlignOptions& options,
   p.stop = &stop;
   MeshState s = mesh_state_from(start);
   geometry.load(s, start.positions);
-  Schedule sched(ref.num_nodes());
   Alignment out;
-  AlignReport& r = out.report;
-  r.quality_before = start.has_quality ? start.quality : qualities_of(p, s, {}).summary;
-  r.warm_start = warm;
-  const RunStats st = run(p, s, sched, warm);
-  r.iterations = st.iterations;
-  r.iterations_to_cover = st.iterations_to_cover;
-  r.forced_projections = st.forced;
-  r.extractions = st.extracted;
-  r.curves = curve_reports(p, s);
+  out.report = run_and_report(p, s, warm);
   Qualities qs = qualities_of(p, s, start);
-  std::vector<double>& q = qs.q;
-  r.quality_after = qs.summary;
-  r.warnings = quality_warnings(p, s, q, r.quality_after.min, options.min_quality);
-  const std::vector<int> touched = s.touched_nodes;  // the only nodes that can have moved
+  finish_report(p, s, qs.q, qs.summary, out.report);
   out.state = to_state(p, std::move(s), std::move(curves));
-  out.state.quality = r.quality_after;
+  out.state.quality = qs.summary;
   out.state.has_quality = true;
-  out.state.triangle_quality = std::move(q);
-  for (int v : touched) r.nodes_moved += out.state.positions[v] != start.positions[v];
-  set_motion(largest_node_move(start.positions, out.state.positions, touched),
-             largest_curve_move(start.curves, out.state.curves), r);
-  set_status(r, options.min_quality);
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.state.triangle_quality = std::move(qs.q);
+  out.report.seconds = seconds_since(t0);
+  return out;
+}
+
+InPlaceResult advance_in_place(const ReferenceMesh& ref, const AlignOptions& options,
+                               const Geometry& geometry, std::vector<Curve> curves,
+                               AlignmentState& state, MeshState& work, const KeepTest& keep,
+                               const StopCheck& stop) {
+  const auto t0 = std::chrono::steady_clock::now();
+  InPlaceResult out;
+  const int nt = ref.mesh.num_triangles();
+  if (!state.has_quality || static_cast<int>(state.triangle_quality.size()) != nt) return out;
+  const SegmentIndex index(curves);
+  Problem p(ref, options, geometry, curves, index, state);
+  p.stop = &stop;
+  try {
+    out.report = run_and_report(p, work, true);
+  } catch (...) {  // cancelled: nothing of the step stays
+    undo(p, work, state);
+    throw;
+  }
+  out.ran = true;
+  if (!work.few_touched()) {  // a step that moved most of the mesh: solve_from's way
+    undo(p, work, state);
+    out.report.seconds = seconds_since(t0);
+    return out;
+  }
+  // The qualities are updated where the step moved nodes, and put back if
+  // the step is not kept.
+  std::vector<double>& q = state.triangle_quality;
+  std::vector<std::pair<int, double>> before;
+  std::vector<std::pair<double, double>> changes;
+  for (int f : touched_triangles(p, work)) {
+    const double to = geometry.quality(work, f);
+    before.push_back({f, q[f]});
+    changes.push_back({q[f], to});
+    q[f] = to;
+  }
+  const QualitySummary after = summarize_quality(q, state.quality, changes);
+  finish_report(p, work, q, after, out.report);
+  out.report.seconds = seconds_since(t0);
+  if (!keep(out.report)) {
+    for (const auto& [f, was] : before) q[f] = was;
+    undo(p, work, state);
+    return out;
+  }
+  write_back(p, work, state);
+  state.curves = std::move(curves);
+  state.quality = after;
+  state.aligned = true;
+  out.kept = true;
   return out;
 }
 

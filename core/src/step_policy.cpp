@@ -32,26 +32,35 @@ bool covers_more(const AlignReport& r, const AlignReport& base) {
          (r.status == AlignStatus::Incomplete && covered_length(r) > covered_length(base));
 }
 
+// Whether an aligned warm result dipped below the guard.
+bool dipped(const AlignReport& r, const Tuning& tuning, bool guard) {
+  return guard && r.status == AlignStatus::Aligned &&
+         r.quality_after.min < tuning.quality_guard * r.quality_before.min;
+}
+
 // Warm first, cold when it fails or (guard) dips; epsilon as given.
 Alignment warm_or_cold(const SolveFrom& solve, Start start, const Tuning& tuning, bool guard) {
   Alignment warm = solve(start, 1.0);
   if (start == Start::Cold) return warm;
+  if (warm_is_final(warm.report, tuning, guard)) return warm;
   const AlignReport& r = warm.report;
   const bool failed = r.status != AlignStatus::Aligned;
-  const bool dipped =
-      guard && !failed && r.quality_after.min < tuning.quality_guard * r.quality_before.min;
-  if (!failed && !dipped) return warm;
+  const bool dip = dipped(r, tuning, guard);
   Alignment cold = solve(Start::Cold, 1.0);
   const bool cold_better = cold.report.status == AlignStatus::Aligned &&
                            cold.report.quality_after.min > r.quality_after.min;
   // Neither aligns: the one that covers more (a cold solve can run out of
   // sweeps before it covers anything, where the warm one missed an element).
   const bool cold_worse = r.status == AlignStatus::Incomplete && !covers_more(cold.report, r);
-  if ((dipped && !cold_better) || (failed && cold_worse)) return plus_time(std::move(warm), cold);
+  if ((dip && !cold_better) || (failed && cold_worse)) return plus_time(std::move(warm), cold);
   return as_fallback(std::move(cold), warm);
 }
 
 }  // namespace
+
+bool warm_is_final(const AlignReport& warm, const Tuning& tuning, bool guard) {
+  return warm.status == AlignStatus::Aligned && !dipped(warm, tuning, guard);
+}
 
 Alignment solve_step(const SolveFrom& solve, Start start, const Tuning& tuning, bool guard) {
   Alignment best = warm_or_cold(solve, start, tuning, guard);

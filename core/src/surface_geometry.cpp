@@ -97,6 +97,12 @@ void SurfaceGeometry::load(MeshState& s, const std::vector<Vec3>& positions) con
   }
 }
 
+void SurfaceGeometry::load_node(MeshState& s, int v, const Vec3& x) const {
+  s.pos3[v] = x;
+  s.face[v] = surface_.face_of_node(v);
+  s.pos[v] = surface_.plane().to_plane(x);
+}
+
 Vec3 SurfaceGeometry::position(const MeshState& s, int v) const { return s.pos3[v]; }
 
 Vec2 SurfaceGeometry::to_curve_plane(const Vec3& x) const { return surface_.plane().to_plane(x); }

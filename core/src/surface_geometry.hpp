@@ -15,6 +15,7 @@ class SurfaceGeometry final : public Geometry {
   bool place(MeshState& s, int v, const Chart& c, const Vec2& x) const override;
   void put(MeshState& s, int v, const Vec3& x) const override;
   void load(MeshState& s, const std::vector<Vec3>& positions) const override;
+  void load_node(MeshState& s, int v, const Vec3& x) const override;
   Vec3 position(const MeshState& s, int v) const override;
   Vec2 to_curve_plane(const Vec3& x) const override;
   double quality(const MeshState& s, int f) const override;

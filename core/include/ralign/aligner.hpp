@@ -11,11 +11,16 @@
 // returns true the call throws Cancelled and nothing is committed.
 #pragma once
 
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include "ralign/alignment_state.hpp"
+#include "ralign/curve_network.hpp"
 #include "ralign/curve_spec.hpp"
+#include "ralign/geometry.hpp"
 #include "ralign/mesh.hpp"
+#include "ralign/mesh_state.hpp"
 #include "ralign/options.hpp"
 #include "ralign/reference_mesh.hpp"
 #include "ralign/report.hpp"
@@ -39,7 +44,9 @@ class Aligner {
 
   // solve(Cold) + commit if aligned.
   AlignReport align(const std::vector<CurveSpec>& curves, const StopCheck& stop = {});
-  // solve(Warm) + commit if aligned.
+  // solve(Warm) + commit if aligned. A warm step that is final as it is
+  // (step_policy.hpp) runs in place on the committed state, with the same
+  // result: on a large mesh it costs what the step moves.
   AlignReport advance(const std::vector<CurveSpec>& curves, const StopCheck& stop = {});
 
   void commit(AlignmentState state);
@@ -60,6 +67,18 @@ class Aligner {
   AlignOptions options_;
   AlignmentState state_;
   AlignmentState reference_state_;  // reference_state(ref_, options_)
+  // state_ loaded for in-place warm steps (advance), built on first use and
+  // dropped whenever state_ is replaced; loaded for the curves' plane.
+  std::optional<MeshState> work_;
+  CurvePlane work_plane_;
+
+  // A document's curves checked and connected, and their geometry.
+  struct Prepared {
+    CurvePlane plane;
+    std::unique_ptr<Geometry> geometry;
+    CurveNetwork net;
+  };
+  Prepared prepare(const std::vector<CurveSpec>& specs) const;
 };
 
 }  // namespace ralign

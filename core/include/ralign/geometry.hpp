@@ -46,6 +46,9 @@ class Geometry {
   virtual void put(MeshState& s, int v, const Vec3& x) const = 0;
   // Node positions in space for a new state (fills pos, and pos3 and face).
   virtual void load(MeshState& s, const std::vector<Vec3>& positions) const = 0;
+  // One node's position as load gives it, touching nothing: to put a node of
+  // a working state back as a committed state has it.
+  virtual void load_node(MeshState& s, int v, const Vec3& x) const = 0;
   // Where v is in space.
   virtual Vec3 position(const MeshState& s, int v) const = 0;
   // A point of space in P's coordinates.

@@ -3,10 +3,12 @@
 // without the choice between warm and cold, which is step_policy.hpp's.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "ralign/alignment_state.hpp"
 #include "ralign/geometry.hpp"
+#include "ralign/mesh_state.hpp"
 #include "ralign/options.hpp"
 #include "ralign/reference_mesh.hpp"
 #include "ralign/report.hpp"
@@ -28,5 +30,23 @@ struct Alignment {
 Alignment solve_from(const ReferenceMesh& ref, const AlignOptions& options,
                      const Geometry& geometry, std::vector<Curve> curves,
                      const AlignmentState& start, bool warm, const StopCheck& stop = {});
+
+// A warm solve_from run in place, for a step on a large mesh that moves a
+// small part of it: `work` is `state` loaded (Geometry::load, no touches),
+// and only what the step changes is written. When `keep` accepts the
+// report, `state` becomes the result (as solve_from would give it, bit for
+// bit) and `work` stays its loaded image. Otherwise, or when the step moved
+// most of the mesh, both are put back as they were and `kept` is false;
+// `ran` says whether the solve ran (its report then tells why). On
+// Cancelled both are put back too. `state` needs its triangle qualities.
+using KeepTest = std::function<bool(const AlignReport&)>;
+struct InPlaceResult {
+  AlignReport report;
+  bool ran = false, kept = false;
+};
+InPlaceResult advance_in_place(const ReferenceMesh& ref, const AlignOptions& options,
+                               const Geometry& geometry, std::vector<Curve> curves,
+                               AlignmentState& state, MeshState& work, const KeepTest& keep,
+                               const StopCheck& stop = {});
 
 }  // namespace ralign

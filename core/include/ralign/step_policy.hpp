@@ -29,4 +29,8 @@ using SolveFrom = std::function<Alignment(Start, double epsilon_scale)>;
 // answer does not depend on the start, AlignOptions::chain = Reference).
 Alignment solve_step(const SolveFrom& solve, Start start, const Tuning& tuning, bool guard = true);
 
+// Whether a warm solve's result is the step's without another solve: it
+// aligned and (guard) did not dip.
+bool warm_is_final(const AlignReport& warm, const Tuning& tuning, bool guard = true);
+
 }  // namespace ralign
