@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <string>
 
 #include "ralign/prescribed_points.hpp"
@@ -88,7 +89,7 @@ std::vector<int> free_rings(const Problem& p, const MeshState& s, const std::vec
 // (Jacobi on the graph Laplacian, zero at the band's outer edge), so a
 // motion of many element sizes does not tangle the mesh at once.
 void spread(const Problem& p, MeshState& s, const std::vector<int>& free_band,
-            const std::vector<int>& depth, std::vector<Vec2>& disp, int iterations) {
+            const std::vector<int>& depth, Vec2* disp, int iterations) {
   std::vector<Vec2> next(free_band.size());  // the band's alone: the mesh may be large
   for (int it = 0; it < iterations; ++it) {
     for (size_t i = 0; i < free_band.size(); ++i) {
@@ -138,7 +139,9 @@ int carry_to_moved_curves(const Problem& p, MeshState& s, Schedule& sched) {
   const std::vector<Curve>& old_curves = p.start.curves;
   std::map<std::string, int> by_id;
   for (int c = 0; c < static_cast<int>(p.curves.size()); ++c) by_id[p.curves[c].id] = c;
-  std::vector<Vec2> disp(s.num_nodes(), Vec2::Zero());
+  // Read only at the carried nodes and the band, and set there first: not
+  // cleared for the whole mesh, which a large mesh would pay every step.
+  const std::unique_ptr<Vec2[]> disp(new Vec2[s.num_nodes()]);
   std::vector<int> carried, released;
   double max_move = 0;
   for (int v : p.start_curve_nodes) {
@@ -183,7 +186,8 @@ int carry_to_moved_curves(const Problem& p, MeshState& s, Schedule& sched) {
   const int rings = std::clamp(static_cast<int>(std::ceil(t.band_per_move * max_move)) + t.min_band,
                                t.min_band, t.max_band);
   const std::vector<int> band = free_rings(p, s, carried, rings, depth);
-  spread(p, s, band, depth, disp, 2 * rings);
+  for (int v : band) disp[v] = Vec2::Zero();  // the seeds (carried) are never in the band
+  spread(p, s, band, depth, disp.get(), 2 * rings);
   const double tol = p.move_tolerance;
   for (int v : carried)
     if (disp[v].norm() > tol * p.size(v)) sched.activate_around(p.topo(), v);
