@@ -48,11 +48,20 @@ Aligner::Prepared Aligner::prepare(const std::vector<CurveSpec>& specs) const {
 
 Alignment Aligner::solve(const std::vector<CurveSpec>& specs, Start start,
                          const StopCheck& stop) const {
-  const Prepared prep = prepare(specs);
+  return solve_prepared(prepare(specs), start, stop, std::nullopt);
+}
+
+Alignment Aligner::solve_prepared(const Prepared& prep, Start start, const StopCheck& stop,
+                                  std::optional<Alignment> first_warm) const {
   const std::vector<Curve>& curves = prep.net.curves;
   const bool warm = start == Start::Warm && state_.aligned;
   const SolveFrom solve = [&](Start from, double epsilon_scale) {
     const bool w = from == Start::Warm;
+    if (w && epsilon_scale == 1.0 && first_warm) {  // solved already
+      Alignment a = std::move(*first_warm);
+      first_warm.reset();
+      return a;
+    }
     poll_stop(&stop, w ? "before a warm solve" : "before a cold solve");
     AlignOptions options = options_;
     options.epsilon *= epsilon_scale;
@@ -76,30 +85,30 @@ AlignReport Aligner::align(const std::vector<CurveSpec>& curves, const StopCheck
 }
 
 AlignReport Aligner::advance(const std::vector<CurveSpec>& curves, const StopCheck& stop) {
-  // A warm step the policy keeps as it is runs in place on the committed
-  // state: a large mesh costs what the step moves, not copies of the mesh.
-  // Any other step (or a fall-back) is solve()'s, after the attempt.
-  double attempt = 0;
-  if (state_.aligned && options_.chain == Chain::Projected) {
-    const Prepared prep = prepare(curves);
-    if (!work_ || !(work_plane_ == prep.plane)) {
-      work_ = mesh_state_from(state_);
-      prep.geometry->load(*work_, state_.positions);
-      work_plane_ = prep.plane;
-    }
-    poll_stop(&stop, "before a warm solve");
-    const KeepTest keep = [&](const AlignReport& r) { return warm_is_final(r, options_.tuning); };
-    InPlaceResult r = advance_in_place(ref_, options_, *prep.geometry, prep.net.curves, state_,
-                                       *work_, keep, stop);
-    if (r.kept) {
-      r.report.snaps = prep.net.snaps;
-      r.report.meetings = prep.net.meetings;
-      return r.report;
-    }
-    attempt = r.report.seconds;
+  if (!state_.aligned || options_.chain != Chain::Projected) {
+    Alignment a = solve(curves, Start::Warm, stop);
+    if (a.report.status == AlignStatus::Aligned) commit(std::move(a.state));
+    return a.report;
   }
-  Alignment a = solve(curves, Start::Warm, stop);
-  a.report.seconds += attempt;
+  // The warm solve runs in place on the committed state: a step the policy
+  // keeps as it is costs what it moves, not copies of the mesh. Any other
+  // goes on through the policy from that warm result.
+  const Prepared prep = prepare(curves);
+  if (!work_ || !(work_plane_ == prep.plane)) {
+    work_ = mesh_state_from(state_);
+    prep.geometry->load(*work_, state_.positions);
+    work_plane_ = prep.plane;
+  }
+  poll_stop(&stop, "before a warm solve");
+  const KeepTest keep = [&](const AlignReport& r) { return warm_is_final(r, options_.tuning); };
+  InPlaceResult r =
+      advance_in_place(ref_, options_, *prep.geometry, prep.net.curves, state_, *work_, keep, stop);
+  if (r.kept) {
+    r.report.snaps = prep.net.snaps;
+    r.report.meetings = prep.net.meetings;
+    return r.report;
+  }
+  Alignment a = solve_prepared(prep, Start::Warm, stop, std::move(r.result));
   if (a.report.status == AlignStatus::Aligned) commit(std::move(a.state));
   return a.report;
 }

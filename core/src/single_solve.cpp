@@ -217,14 +217,22 @@ void undo(const Problem& p, MeshState& work, const AlignmentState& state) {
   forget_touches(work);
 }
 
-// Writes the working state's changes into `state`.
-void write_back(const Problem& p, MeshState& work, AlignmentState& state) {
-  for (int v : changed_nodes(work, state)) {
+// Writes the working state's changes into `state` (a result is aligned:
+// not tangled, whatever its status says); `done`: the working state is
+// then `state`'s image, its touches forgotten.
+void write_back(const Problem& p, MeshState& work, AlignmentState& state, bool done) {
+  const std::vector<int> changed = changed_nodes(work, state);
+  for (int v : changed) {
     state.positions[v] = p.geometry.position(work, v);
     state.role[v] = work.role[v];
     state.place[v] = work.place[v];
   }
   state.extra_places = work.extra_places;
+  state.aligned = true;
+  if (!done) return;
+  // As Geometry::load would give them (on a surface a node's face is its
+  // reference one again), so the next step starts where solve_from would.
+  for (int v : changed) p.geometry.load_node(work, v, state.positions[v]);
   forget_touches(work);
 }
 
@@ -257,8 +265,6 @@ InPlaceResult advance_in_place(const ReferenceMesh& ref, const AlignOptions& opt
                                const StopCheck& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   InPlaceResult out;
-  const int nt = ref.mesh.num_triangles();
-  if (!state.has_quality || static_cast<int>(state.triangle_quality.size()) != nt) return out;
   const SegmentIndex index(curves);
   Problem p(ref, options, geometry, curves, index, state);
   p.stop = &stop;
@@ -268,34 +274,49 @@ InPlaceResult advance_in_place(const ReferenceMesh& ref, const AlignOptions& opt
     undo(p, work, state);
     throw;
   }
-  out.ran = true;
-  if (!work.few_touched()) {  // a step that moved most of the mesh: solve_from's way
-    undo(p, work, state);
-    out.report.seconds = seconds_since(t0);
-    return out;
-  }
-  // The qualities are updated where the step moved nodes, and put back if
-  // the step is not kept.
+  // The qualities as solve_from finds them: updated where the step moved
+  // nodes (put back if the step is not kept), or all of them afresh.
   std::vector<double>& q = state.triangle_quality;
+  const bool in_place = state.has_quality &&
+                        q.size() == static_cast<size_t>(ref.mesh.num_triangles()) &&
+                        work.few_touched();
   std::vector<std::pair<int, double>> before;
-  std::vector<std::pair<double, double>> changes;
-  for (int f : touched_triangles(p, work)) {
-    const double to = geometry.quality(work, f);
-    before.push_back({f, q[f]});
-    changes.push_back({q[f], to});
-    q[f] = to;
+  Qualities fresh;
+  QualitySummary after;
+  if (in_place) {
+    std::vector<std::pair<double, double>> changes;
+    for (int f : touched_triangles(p, work)) {
+      const double to = geometry.quality(work, f);
+      before.push_back({f, q[f]});
+      changes.push_back({q[f], to});
+      q[f] = to;
+    }
+    after = summarize_quality(q, state.quality, changes);
+  } else {
+    fresh = qualities_of(p, work, {});
+    after = fresh.summary;
   }
-  const QualitySummary after = summarize_quality(q, state.quality, changes);
-  finish_report(p, work, q, after, out.report);
+  finish_report(p, work, in_place ? q : fresh.q, after, out.report);
   out.report.seconds = seconds_since(t0);
-  if (!keep(out.report)) {
+  if (!keep(out.report)) {  // the result as solve_from gives it, then all put back
+    Alignment a;
+    a.report = out.report;
+    a.state = state;
+    write_back(p, work, a.state, false);
+    a.state.curves = std::move(curves);
+    a.state.quality = after;
+    a.state.has_quality = true;
+    if (!in_place) a.state.triangle_quality = std::move(fresh.q);
     for (const auto& [f, was] : before) q[f] = was;
     undo(p, work, state);
+    out.result = std::move(a);
     return out;
   }
-  write_back(p, work, state);
+  write_back(p, work, state, true);
   state.curves = std::move(curves);
   state.quality = after;
+  state.has_quality = true;
+  if (!in_place) state.triangle_quality = std::move(fresh.q);
   state.aligned = true;
   out.kept = true;
   return out;

@@ -119,6 +119,16 @@ TEST(InPlaceSteps, StarWithCornersAndAFastCircle) {
       compare_stream("star and circle", triangulated_grid(50, 50, 0, 1, 0, 1), frames, sliding), 0);
 }
 
+// The global phase moves every node: the step's qualities are found afresh,
+// still in place.
+TEST(InPlaceSteps, GlobalSmoothingMovesTheWholeMesh) {
+  Frames frames;
+  for (int s = 0; s <= 5; ++s) frames.push_back({circle("c", {0.45 + 0.01 * s, 0.5}, 0.2, 24)});
+  AlignOptions global;
+  global.smoothing = Smoothing::Global;
+  EXPECT_EQ(compare_stream("global", triangulated_grid(30, 30, 0, 1, 0, 1), frames, global), 5);
+}
+
 TEST(InPlaceSteps, MovingContourOnATerrain) {
   Frames frames;
   for (int s = 0; s <= 6; ++s) frames.push_back({moved(terrain_curves()[0], {0.01 * s, 0.0})});

@@ -79,6 +79,10 @@ class Aligner {
     CurveNetwork net;
   };
   Prepared prepare(const std::vector<CurveSpec>& specs) const;
+  // solve() on prepared curves; first_warm, when given, is the warm solve's
+  // result already (advance's in-place attempt).
+  Alignment solve_prepared(const Prepared& prep, Start start, const StopCheck& stop,
+                           std::optional<Alignment> first_warm) const;
 };
 
 }  // namespace ralign

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "ralign/alignment_state.hpp"
@@ -35,14 +36,14 @@ Alignment solve_from(const ReferenceMesh& ref, const AlignOptions& options,
 // small part of it: `work` is `state` loaded (Geometry::load, no touches),
 // and only what the step changes is written. When `keep` accepts the
 // report, `state` becomes the result (as solve_from would give it, bit for
-// bit) and `work` stays its loaded image. Otherwise, or when the step moved
-// most of the mesh, both are put back as they were and `kept` is false;
-// `ran` says whether the solve ran (its report then tells why). On
-// Cancelled both are put back too. `state` needs its triangle qualities.
+// bit) and `work` stays its loaded image. Otherwise both are put back as
+// they were and `result` is solve_from's Alignment, for the step policy to
+// weigh. On Cancelled both are put back too.
 using KeepTest = std::function<bool(const AlignReport&)>;
 struct InPlaceResult {
   AlignReport report;
-  bool ran = false, kept = false;
+  bool kept = false;
+  std::optional<Alignment> result;  // when not kept
 };
 InPlaceResult advance_in_place(const ReferenceMesh& ref, const AlignOptions& options,
                                const Geometry& geometry, std::vector<Curve> curves,
