@@ -12,6 +12,6 @@ target_link_libraries(ralign_client PUBLIC ralign::core PRIVATE ralign::proto ra
 
 add_executable(ralign-client cli/main.cpp)
 target_link_libraries(ralign-client PRIVATE ralign::client ralign::io ralign::core
-  ralign_cli_flags CLI11::CLI11 nlohmann_json::nlohmann_json)
+  ralign_cli_flags ralign_cli_report CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS ralign-client RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_subdirectory(python)

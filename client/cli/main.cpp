@@ -28,12 +28,15 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "alignment_flags.hpp"
+#include "json_stream.hpp"
 #include "ralign/client.hpp"
 #include "ralign/io/curve_json.hpp"
 #include "ralign/io/mesh_io.hpp"
+#include "report_json.hpp"
 
 namespace {
 
@@ -101,74 +104,55 @@ const char* status_name(ralign::AlignStatus s) {
   }
 }
 
-nlohmann::json quality_json(const ralign::QualitySummary& q) {
-  return {{"count", q.count},
-          {"inverted", q.inverted},
-          {"min", q.min},
-          {"mean", q.mean},
-          {"max", q.max}};
-}
-
+// A step's entry in the report: the core's report of its solve
+// (report_json, as `ralign track` writes it), with the frame, the window
+// and what the server made of the step.
 nlohmann::json step_json(std::size_t index, const ralign::CurveDocument& frame,
                          const ralign::Step& s) {
-  const ralign::AlignReport& r = s.report;
-  nlohmann::json curves = nlohmann::json::array();
-  for (const ralign::CurveReport& c : r.curves) {
-    nlohmann::json gaps = nlohmann::json::array();
-    for (const ralign::CurveGap& g : c.gaps) {
-      gaps.push_back({{"from_node", g.from_node},
-                      {"to_node", g.to_node},
-                      {"arc_from", g.arc_from},
-                      {"arc_to", g.arc_to}});
-    }
-    curves.push_back({{"id", c.id},
-                      {"length", c.length},
-                      {"coverage", c.coverage},
-                      {"nodes_on_curve", c.nodes_on_curve},
-                      {"pinned_met", c.pinned_met},
-                      {"pinned_total", c.pinned_total},
-                      {"gaps", gaps}});
-  }
-  nlohmann::json warnings = nlohmann::json::array();
-  for (const ralign::QualityWarning& w : r.warnings)
-    warnings.push_back({{"triangle", w.triangle}, {"quality", w.quality}, {"why", w.why}});
-  return {{"index", index},
-          {"step", frame.step},
-          {"time", frame.time},
-          {"window", s.window},
-          {"status", status_name(s.status)},
-          {"message", s.message},
-          {"nodes_moved", s.moved.size()},
-          {"iterations", r.iterations},
-          {"forced_projections", r.forced_projections},
-          {"extractions", r.extractions},
-          {"meetings", r.meetings},
-          {"snaps", r.snaps.size()},
-          {"warnings", warnings},
-          {"warm_start", r.warm_start},
-          {"fell_back_to_cold", r.fell_back_to_cold},
-          {"relaxed_epsilon", r.relaxed_epsilon},
-          {"compute_seconds", r.seconds},
-          {"quality_before", quality_json(r.quality_before)},
-          {"quality_after", quality_json(r.quality_after)},
-          {"curves", curves}};
+  nlohmann::json j = ralign::cli::report_json(s.report);
+  j["index"] = index;
+  j["step"] = frame.step;
+  j["time"] = frame.time;
+  j["window"] = s.window;
+  j["status"] = status_name(s.status);
+  j["message"] = s.message;
+  j["nodes_moved"] = s.moved.size();
+  return j;
 }
 
-void write_report(const TrackArgs& a, const nlohmann::json& steps) {
-  if (a.report.empty()) return;
-  int counts[3] = {0, 0, 0};
-  for (const auto& s : steps) {
-    const std::string st = s["status"];
-    ++counts[st == "aligned" ? 0 : st == "incomplete" ? 1 : 2];
+// The report file, written as the steps come (nothing kept in memory) and
+// closed with the counts however track ends.
+class TrackReport {
+ public:
+  explicit TrackReport(const TrackArgs& a) {
+    if (a.report.empty()) return;
+    stream_.emplace(a.report,
+                    nlohmann::json{{"server", a.server},
+                                   {"mesh", a.mesh},
+                                   {"frames", a.frames},
+                                   {"options", ralign::cli::options_json(a.align)}},
+                    "steps");
   }
-  const nlohmann::json doc = {{"server", a.server},      {"mesh", a.mesh},
-                              {"frames", a.frames},      {"aligned", counts[0]},
-                              {"incomplete", counts[1]}, {"rejected", counts[2]},
-                              {"steps", steps}};
-  std::ofstream out(a.report);
-  out << doc.dump(2) << "\n";
-  if (!out) std::cerr << "ralign-client: cannot write " << a.report << "\n";
-}
+  ~TrackReport() {
+    try {
+      if (stream_)
+        stream_->finish(
+            {{"aligned", counts_[0]}, {"incomplete", counts_[1]}, {"rejected", counts_[2]}});
+    } catch (const std::exception& e) {
+      std::cerr << "ralign-client: " << e.what() << "\n";
+    }
+  }
+  void add(std::size_t index, const ralign::CurveDocument& frame, const ralign::Step& s) {
+    ++counts_[s.status == ralign::AlignStatus::Aligned      ? 0
+              : s.status == ralign::AlignStatus::Incomplete ? 1
+                                                            : 2];
+    if (stream_) stream_->append(step_json(index, frame, s));
+  }
+
+ private:
+  std::optional<ralign::cli::JsonStream> stream_;
+  int counts_[3] = {0, 0, 0};
+};
 
 int track(const TrackArgs& a) {
   ralign::io::ReadResult read;
@@ -183,6 +167,13 @@ int track(const TrackArgs& a) {
   }
   if (frames.empty()) {
     std::cerr << "ralign-client: " << a.frames << " holds no frame\n";
+    return kBadInput;
+  }
+  std::optional<TrackReport> report;  // opened first: a path that cannot be written fails at once
+  try {
+    report.emplace(a);
+  } catch (const std::exception& e) {
+    std::cerr << "ralign-client: " << e.what() << "\n";
     return kBadInput;
   }
 
@@ -226,7 +217,6 @@ int track(const TrackArgs& a) {
         ralign::Vec3(client.base()[3 * i], client.base()[3 * i + 1], client.base()[3 * i + 2]);
   }
   std::vector<ralign::Vec3> base = own.nodes;
-  nlohmann::json steps = nlohmann::json::array();
   bool all_aligned = true;
   const std::size_t end =
       a.last < 0 ? frames.size() : std::min(frames.size(), static_cast<std::size_t>(a.last) + 1);
@@ -235,8 +225,7 @@ int track(const TrackArgs& a) {
     try {
       s = client.advance(frames[k].curves, static_cast<long>(k), 0, true);
     } catch (const ralign::ClientError& e) {
-      write_report(a, steps);
-      return exit_for(e);
+      return exit_for(e);  // the report closes with the steps so far
     }
     for (std::size_t i = 0; i < own.nodes.size(); ++i) {
       const double* d = &s.displacement[3 * i];
@@ -261,12 +250,11 @@ int track(const TrackArgs& a) {
       }
     }
     all_aligned = all_aligned && s.aligned();
-    steps.push_back(step_json(k, frames[k], s));
+    report->add(k, frames[k], s);
     std::cout << name << ": " << status_name(s.status) << ", " << s.moved.size()
               << " nodes moved, min quality " << s.report.quality_after.min
               << (s.message.empty() ? "" : " (" + s.message + ")") << std::endl;
   }
-  write_report(a, steps);
   return all_aligned ? kAligned : kNotAligned;
 }
 

@@ -6,8 +6,6 @@ add_executable(ralign
   track_command.cpp
   quality_command.cpp
   demo_command.cpp
-  report_json.cpp
-  json_stream.cpp
   svg_picture.cpp
   output_fields.cpp
   text_summary.cpp
@@ -18,8 +16,13 @@ add_executable(ralign
 add_library(ralign_cli_flags INTERFACE)
 target_include_directories(ralign_cli_flags INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ralign_cli_flags INTERFACE ralign::core CLI11::CLI11)
+# The JSON reports (one shape for a step's report) and the streamed report
+# file, shared with ralign-client track.
+add_library(ralign_cli_report STATIC report_json.cpp json_stream.cpp)
+target_include_directories(ralign_cli_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ralign_cli_report PUBLIC ralign::core nlohmann_json::nlohmann_json)
 
-target_link_libraries(ralign PRIVATE ralign_cli_flags
+target_link_libraries(ralign PRIVATE ralign_cli_flags ralign_cli_report
   ralign::cases ralign::core ralign::io CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 
 # The meshes of the demo's Turek-Hron and junction cases (examples/meshes).

@@ -70,11 +70,25 @@ TEST_F(CliTest, TrackWritesEveryStepAndItsReport) {
   const nlohmann::json report = nlohmann::json::parse(in);
   ASSERT_EQ(report["steps"].size(), 5u);
   EXPECT_EQ(report["aligned"], 5);
+  EXPECT_EQ(report["options"]["smoothing"], "local");
   for (const auto& s : report["steps"]) {
     EXPECT_EQ(s["status"], "aligned");
     EXPECT_EQ(s["quality_after"]["inverted"], 0);
     EXPECT_EQ(s["curves"][0]["coverage"], 1.0);
+    // The shape of `ralign track`'s steps (report_json), with the window.
+    EXPECT_TRUE(s["snaps"].is_array());
+    EXPECT_GT(s["seconds"].get<double>(), 0);
+    EXPECT_TRUE(s.contains("motion_ratio") && s.contains("window"));
   }
+  EXPECT_GT(report["steps"][1]["largest_curve_move"].get<double>(), 0);
+
+  // A report that cannot be written is refused before any step.
+  const ProcessResult bad = run_process(
+      {RALIGN_CLIENT_BINARY, "track", "--server", server_->address(), "--mesh",
+       (dir.path / "grid.vtu").string(), "--frames", (dir.path / "frames.jsonl").string(),
+       "--report", (dir.path / "no such dir" / "report.json").string()});
+  EXPECT_EQ(bad.exit_code, 2) << bad.out;
+  EXPECT_EQ(bad.out.find("session "), std::string::npos) << bad.out;  // none was opened
 
   // The files hold what a client of our own computes for the same frames,
   // in the input's node order.
