@@ -206,9 +206,11 @@ void forget_touches(MeshState& s) {
   s.touched_nodes.clear();
 }
 
-// Puts the working state back as `state` has it.
-void undo(const Problem& p, MeshState& work, const AlignmentState& state) {
-  for (int v : changed_nodes(work, state)) {
+// Puts the working state back as `state` has it; `changed` is
+// changed_nodes(work, state).
+void undo(const Problem& p, MeshState& work, const AlignmentState& state,
+          const std::vector<int>& changed) {
+  for (int v : changed) {
     p.geometry.load_node(work, v, state.positions[v]);
     work.role[v] = state.role[v];
     work.place[v] = state.place[v];
@@ -217,11 +219,12 @@ void undo(const Problem& p, MeshState& work, const AlignmentState& state) {
   forget_touches(work);
 }
 
-// Writes the working state's changes into `state` (a result is aligned:
-// not tangled, whatever its status says); `done`: the working state is
-// then `state`'s image, its touches forgotten.
-void write_back(const Problem& p, MeshState& work, AlignmentState& state, bool done) {
-  const std::vector<int> changed = changed_nodes(work, state);
+// Writes the working state's changes (`changed`, as for undo) into `state`
+// (a result is aligned: not tangled, whatever its status says); `done`: the
+// working state is then `state`'s image, its touches forgotten. Allocates
+// nothing, so it cannot fail half-way.
+void write_back(const Problem& p, MeshState& work, AlignmentState& state,
+                const std::vector<int>& changed, bool done) {
   for (int v : changed) {
     state.positions[v] = p.geometry.position(work, v);
     state.role[v] = work.role[v];
@@ -271,7 +274,7 @@ InPlaceResult advance_in_place(const ReferenceMesh& ref, const AlignOptions& opt
   try {
     out.report = run_and_report(p, work, true);
   } catch (...) {  // cancelled: nothing of the step stays
-    undo(p, work, state);
+    undo(p, work, state, changed_nodes(work, state));
     throw;
   }
   // The qualities as solve_from finds them: updated where the step moved
@@ -283,36 +286,49 @@ InPlaceResult advance_in_place(const ReferenceMesh& ref, const AlignOptions& opt
   std::vector<std::pair<int, double>> before;
   Qualities fresh;
   QualitySummary after;
-  if (in_place) {
-    std::vector<std::pair<double, double>> changes;
-    for (int f : touched_triangles(p, work)) {
-      const double to = geometry.quality(work, f);
-      before.push_back({f, q[f]});
-      changes.push_back({q[f], to});
-      q[f] = to;
-    }
-    after = summarize_quality(q, state.quality, changes);
-  } else {
-    fresh = qualities_of(p, work, {});
-    after = fresh.summary;
-  }
-  finish_report(p, work, in_place ? q : fresh.q, after, out.report);
-  out.report.seconds = seconds_since(t0);
-  if (!keep(out.report)) {  // the result as solve_from gives it, then all put back
-    Alignment a;
-    a.report = out.report;
-    a.state = state;
-    write_back(p, work, a.state, false);
-    a.state.curves = std::move(curves);
-    a.state.quality = after;
-    a.state.has_quality = true;
-    if (!in_place) a.state.triangle_quality = std::move(fresh.q);
+  std::vector<int> changed;
+  // Whatever fails below (memory) leaves state and work as they were.
+  const auto put_back = [&] {
     for (const auto& [f, was] : before) q[f] = was;
-    undo(p, work, state);
-    out.result = std::move(a);
-    return out;
+    undo(p, work, state, changed.empty() ? changed_nodes(work, state) : changed);
+  };
+  try {
+    if (in_place) {
+      std::vector<std::pair<double, double>> changes;
+      const std::vector<int> faces = touched_triangles(p, work);
+      before.reserve(faces.size());
+      for (int f : faces) {
+        const double to = geometry.quality(work, f);
+        before.push_back({f, q[f]});
+        changes.push_back({q[f], to});
+        q[f] = to;
+      }
+      after = summarize_quality(q, state.quality, changes);
+    } else {
+      fresh = qualities_of(p, work, {});
+      after = fresh.summary;
+    }
+    finish_report(p, work, in_place ? q : fresh.q, after, out.report);
+    out.report.seconds = seconds_since(t0);
+    changed = changed_nodes(work, state);
+    if (!keep(out.report)) {  // the result as solve_from gives it, then all put back
+      Alignment a;
+      a.report = out.report;
+      a.state = state;
+      write_back(p, work, a.state, changed, false);
+      a.state.curves = std::move(curves);
+      a.state.quality = after;
+      a.state.has_quality = true;
+      if (!in_place) a.state.triangle_quality = std::move(fresh.q);
+      put_back();
+      out.result = std::move(a);
+      return out;
+    }
+  } catch (...) {
+    put_back();
+    throw;
   }
-  write_back(p, work, state, true);
+  write_back(p, work, state, changed, true);
   state.curves = std::move(curves);
   state.quality = after;
   state.has_quality = true;
