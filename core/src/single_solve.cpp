@@ -221,16 +221,17 @@ void undo(const Problem& p, MeshState& work, const AlignmentState& state,
 
 // Writes the working state's changes (`changed`, as for undo) into `state`
 // (a result is aligned: not tangled, whatever its status says); `done`: the
-// working state is then `state`'s image, its touches forgotten. Allocates
-// nothing, so it cannot fail half-way.
+// working state is then `state`'s image, its touches forgotten. Its one
+// allocation comes before any write, so it cannot fail half-way.
 void write_back(const Problem& p, MeshState& work, AlignmentState& state,
                 const std::vector<int>& changed, bool done) {
+  std::vector<std::pair<int, CurvePlace>> extra = work.extra_places;
   for (int v : changed) {
     state.positions[v] = p.geometry.position(work, v);
     state.role[v] = work.role[v];
     state.place[v] = work.place[v];
   }
-  state.extra_places = work.extra_places;
+  state.extra_places.swap(extra);
   state.aligned = true;
   if (!done) return;
   // As Geometry::load would give them (on a surface a node's face is its
