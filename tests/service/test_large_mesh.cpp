@@ -22,6 +22,10 @@ TEST_F(LargeMeshTest, TwoMillionNodesGoUpAndComeBackInParts) {
   ClientOptions o;
   o.server = server_->address();
   o.max_message_mb = 4;  // gRPC's default
+  // A test of sizes and parts, not of speed: under ThreadSanitizer opening
+  // the session takes 100-125 s (mesh checks, topology, locator), about the
+  // client's default deadline of 120 s.
+  o.deadline = std::chrono::minutes(10);
   Client client(o);
   const SessionInfo info = client.open(mesh);
   EXPECT_EQ(info.nodes, mesh.num_nodes());
