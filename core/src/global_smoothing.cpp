@@ -17,7 +17,10 @@ using Eigen::VectorXd;
 // solvers. Returns false when it has none (a failed factorisation).
 class NewtonDirection {
  public:
-  explicit NewtonDirection(const Tuning::Global& t) : t_(t) {}
+  explicit NewtonDirection(const Tuning::Global& t) : t_(t) {
+    cg_.setTolerance(t.cg_forcing);
+    cg_.setMaxIterations(t.cg_max_iterations);
+  }
 
   bool solve(const GlobalObjective& obj, const VectorXd& u, const std::vector<Vec2>& x, double& f,
              VectorXd& g, VectorXd& d) {
@@ -29,11 +32,6 @@ class NewtonDirection {
   bool conjugate_gradients(const GlobalObjective& obj, const VectorXd& u,
                            const std::vector<Vec2>& x, double& f, VectorXd& g, VectorXd& d) {
     f = obj.hessian(u, x, g, H_, true);
-    if (!cg_ready_) {
-      cg_.setTolerance(t_.cg_forcing);
-      cg_.setMaxIterations(t_.cg_max_iterations);
-      cg_ready_ = true;
-    }
     cg_.compute(H_);
     d = -cg_.solve(g);
     return true;  // a truncated CG still gives a descent direction
@@ -68,7 +66,6 @@ class NewtonDirection {
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt_;
   bool analysed_ = false;
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg_;
-  bool cg_ready_ = false;
 };
 
 // Newton on the objective from u: each step takes NewtonDirection's

@@ -24,19 +24,38 @@ struct Qualities {
   QualitySummary summary;
 };
 
+// Whether the start's qualities can be updated where the run moved nodes.
+bool updatable(const Problem& p, const MeshState& s, const AlignmentState& start) {
+  return start.has_quality &&
+         static_cast<int>(start.triangle_quality.size()) == p.ref.mesh.num_triangles() &&
+         s.few_touched();
+}
+
+// Updates q (the start's qualities) at the triangles of the touched nodes
+// and returns the summary; `before` gets each one's old value.
+QualitySummary update_qualities(const Problem& p, const MeshState& s,
+                                const QualitySummary& start_summary, std::vector<double>& q,
+                                std::vector<std::pair<int, double>>& before) {
+  const std::vector<int> faces = touched_triangles(p, s);
+  std::vector<std::pair<double, double>> changes;
+  before.reserve(faces.size());
+  changes.reserve(faces.size());
+  for (int f : faces) {
+    const double to = p.geometry.quality(s, f);
+    before.push_back({f, q[f]});
+    changes.push_back({q[f], to});
+    q[f] = to;
+  }
+  return summarize_quality(q, start_summary, changes);
+}
+
 Qualities qualities_of(const Problem& p, const MeshState& s, const AlignmentState& start) {
   const int nt = p.ref.mesh.num_triangles();
   Qualities out;
-  if (start.has_quality && static_cast<int>(start.triangle_quality.size()) == nt &&
-      s.few_touched()) {
+  if (updatable(p, s, start)) {
     out.q = start.triangle_quality;
-    std::vector<std::pair<double, double>> changes;
-    for (int f : touched_triangles(p, s)) {
-      const double to = p.geometry.quality(s, f);
-      changes.push_back({out.q[f], to});
-      out.q[f] = to;
-    }
-    out.summary = summarize_quality(out.q, start.quality, changes);
+    std::vector<std::pair<int, double>> before;
+    out.summary = update_qualities(p, s, start.quality, out.q, before);
     return out;
   }
   out.q.resize(nt);
@@ -281,9 +300,7 @@ InPlaceResult advance_in_place(const ReferenceMesh& ref, const AlignOptions& opt
   // The qualities as solve_from finds them: updated where the step moved
   // nodes (put back if the step is not kept), or all of them afresh.
   std::vector<double>& q = state.triangle_quality;
-  const bool in_place = state.has_quality &&
-                        q.size() == static_cast<size_t>(ref.mesh.num_triangles()) &&
-                        work.few_touched();
+  const bool in_place = updatable(p, work, state);
   std::vector<std::pair<int, double>> before;
   Qualities fresh;
   QualitySummary after;
@@ -295,16 +312,7 @@ InPlaceResult advance_in_place(const ReferenceMesh& ref, const AlignOptions& opt
   };
   try {
     if (in_place) {
-      std::vector<std::pair<double, double>> changes;
-      const std::vector<int> faces = touched_triangles(p, work);
-      before.reserve(faces.size());
-      for (int f : faces) {
-        const double to = geometry.quality(work, f);
-        before.push_back({f, q[f]});
-        changes.push_back({q[f], to});
-        q[f] = to;
-      }
-      after = summarize_quality(q, state.quality, changes);
+      after = update_qualities(p, work, state.quality, q, before);
     } else {
       fresh = qualities_of(p, work, {});
       after = fresh.summary;
