@@ -6,6 +6,8 @@
 #include <numeric>
 #include <tuple>
 
+#include "clamped_int.hpp"
+
 namespace ralign {
 namespace {
 
@@ -292,7 +294,7 @@ class Connector {
       for (int s = 0; s < c.num_segments(); ++s) {
         const double len = c.arc_start[s + 1] - c.arc_start[s];
         const double h = element_size_at(ref_, c.segments[s].eval(0.5));
-        const int k = std::clamp(static_cast<int>(std::ceil(8 * len / h)), 4, 256);
+        const int k = clamped_int(std::ceil(8 * len / h), 4, 256);
         for (int i = 0; i < k; ++i) {
           keys.push_back(s + double(i) / k);
           on.push_back(near_wall(c.segments[s].eval(double(i) / k)));

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <map>
+#include <sstream>
 #include <string>
 
 #include "ralign/errors.hpp"
@@ -43,10 +44,18 @@ void check_count(const CurveSpec& c, size_t index) {
   }
 }
 
+// Finite, and no larger than a mesh may be (kMaxCoordinate).
 void check_finite(const CurveSpec& c, size_t index) {
   for (size_t i = 0; i < c.points.size(); ++i) {
     if (!c.points[i].allFinite()) {
       fail(c, index, "point " + std::to_string(i) + " has a non-finite coordinate");
+    }
+    const double m = c.points[i].cwiseAbs().maxCoeff();
+    if (m > kMaxCoordinate) {
+      std::ostringstream s;
+      s << "point " << i << " has a coordinate of magnitude " << m << ", above " << kMaxCoordinate
+        << ": lengths to the fourth power would overflow";
+      fail(c, index, s.str());
     }
   }
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "clamped_int.hpp"
 #include "ralign/curve_search.hpp"
 
 namespace ralign {
@@ -71,8 +72,7 @@ void key_pieces(const Curve& c, double lo, double hi, std::vector<Piece>& out) {
 int sample_count(const Tuning::Search& t, const Curve& c, int s, double t0, double t1,
                  double size) {
   const double len = (c.arc_start[s + 1] - c.arc_start[s]) * (t1 - t0);
-  return std::clamp(static_cast<int>(std::ceil(t.samples_per_size * len / size)) + 1, t.min_samples,
-                    t.max_samples);
+  return clamped_int(std::ceil(t.samples_per_size * len / size) + 1, t.min_samples, t.max_samples);
 }
 
 // The segment search of one piece (eq. 7), restricted to sigma > eps.

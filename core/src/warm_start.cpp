@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "clamped_int.hpp"
 #include "ralign/prescribed_points.hpp"
 
 namespace ralign {
@@ -183,8 +184,8 @@ int carry_to_moved_curves(const Problem& p, MeshState& s, Schedule& sched) {
   for (int v : reset) p.geometry.put(s, v, p.ref.mesh.nodes[v]);
   drop_inadmissible(p, s, carried);
   // The carried nodes' motion is spread over a band that grows with it.
-  const int rings = std::clamp(static_cast<int>(std::ceil(t.band_per_move * max_move)) + t.min_band,
-                               t.min_band, t.max_band);
+  const int rings =
+      clamped_int(std::ceil(t.band_per_move * max_move) + t.min_band, t.min_band, t.max_band);
   const std::vector<int> band = free_rings(p, s, carried, rings, depth);
   for (int v : band) disp[v] = Vec2::Zero();  // the seeds (carried) are never in the band
   spread(p, s, band, depth, disp.get(), 2 * rings);

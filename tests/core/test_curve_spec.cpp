@@ -84,6 +84,13 @@ TEST(CurveSpec, RefusesNonFiniteCoordinate) {
   expect_refused({polyline("w", {{0, nan}, {1, 0}})}, "curve 'w': point 0 has a non-finite");
 }
 
+// As a mesh node is: past 1e30 the objective's powers of lengths overflow.
+TEST(CurveSpec, RefusesCoordinateAboveTheMeshLimit) {
+  expect_refused({polyline("far", {{0, 0}, {1, 0}, {1, -2e30}})},
+                 "curve 'far': point 2 has a coordinate of magnitude 2e+30, above 1e+30");
+  EXPECT_NO_THROW(check_curves({polyline("near", {{0, 0}, {1e30, 0}})}));
+}
+
 TEST(CurveSpec, RefusesRepeatedConsecutivePoint) {
   expect_refused({polyline("wing", {{0, 0}, {1, 0}, {2, 0}, {3, 1}, {4, 1}, {4, 1}, {5, 0}})},
                  "curve 'wing': points 4 and 5 coincide");

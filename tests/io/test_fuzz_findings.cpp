@@ -61,5 +61,20 @@ TEST(FuzzFindings, ObjMeshAtZ1e300IsRefused) {
             "fourth power would overflow");
 }
 
+// A curve ten billion element sizes long on a unit mesh (fuzz_server_request:
+// the wall-run search's sample count, a ratio of lengths, was cast to an int
+// past INT_MAX, undefined behaviour): refused, naming where it leaves the
+// mesh, and the mesh as it was.
+TEST(FuzzFindings, CurveTenBillionElementsLong) {
+  const ReadResult r = parse_mesh(obj_grid(""), MeshFormat::Obj, "grid.obj");
+  Aligner al(r.mesh);
+  CurveSpec c;
+  c.id = "long";
+  c.points = {{0.0, 0.0}, {0.5, 0.3}, {2.5e9, 0.0}};
+  const std::string error = test::error_of<CurveError>([&] { al.align({c}); });
+  EXPECT_EQ(error.rfind("curve 'long' leaves the mesh near (", 0), 0u) << error;
+  for (int v = 0; v < r.mesh.num_nodes(); ++v) EXPECT_EQ(al.state().positions[v], r.mesh.nodes[v]);
+}
+
 }  // namespace
 }  // namespace ralign::io

@@ -39,12 +39,6 @@ struct MeshIssue {
   std::string message;  // names the kind and the index
 };
 
-// The largest coordinate magnitude check_mesh accepts. The objective and
-// its derivatives take lengths to the fourth power and beyond (sigma^2 with
-// sigma an area), which overflow a double past about 1e77; a surface at
-// z = 1e300 gave NaN qualities.
-constexpr double kMaxCoordinate = 1e30;
-
 // Structural checks a reader must pass before a mesh is used: at least one
 // triangle, indices in range, finite coordinates of magnitude at most
 // kMaxCoordinate, no degenerate (repeated vertex or zero-area) triangle, no

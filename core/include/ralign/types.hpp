@@ -11,6 +11,12 @@ using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;
 using Mat2 = Eigen::Matrix2d;
 
+// The largest coordinate magnitude a mesh node or a curve point may have.
+// The objective and its derivatives take lengths to the fourth power and
+// beyond (sigma^2 with sigma an area), which overflow a double past about
+// 1e77; a surface at z = 1e300 gave NaN qualities.
+constexpr double kMaxCoordinate = 1e30;
+
 // Axis-aligned box in the plane (the paper's R_q and R_Qi rectangles).
 struct Box2 {
   Vec2 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
