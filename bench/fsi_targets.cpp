@@ -225,6 +225,16 @@ void register_all() {
     benchmark::RegisterBenchmark(s.name, pitching, s.o)
         ->Unit(benchmark::kMillisecond)
         ->Iterations(1);
+  // The free nodes' speed limit (Tuning::Warm::speed_limit), in multiples
+  // of the step's largest curve move.
+  for (const double limit : {1.0, 1.5}) {
+    AlignOptions o = options(Smoothing::Local, Target::Ideal, Chain::Projected, false);
+    o.tuning.warm.speed_limit = limit;
+    const std::string name = "pitching/default/speed_limit_" + std::to_string(limit).substr(0, 3);
+    benchmark::RegisterBenchmark(name.c_str(), pitching, o)
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(1);
+  }
   for (const Target t : {Target::Ideal, Target::Reference})
     for (const Smoothing sm : {Smoothing::Local, Smoothing::Global}) {
       const std::string name = std::string("graded/") +

@@ -24,6 +24,7 @@ ralign_add_library(core
   src/sweep.cpp
   src/prescribed_points.cpp
   src/gap_repair.cpp
+  src/speed_limit.cpp
   src/warm_start.cpp
   src/wall_nodes.cpp
   src/box_grid.cpp

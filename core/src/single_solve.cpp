@@ -9,6 +9,7 @@
 #include "ralign/problem.hpp"
 #include "ralign/projecting_smoothing.hpp"
 #include "ralign/quality_warnings.hpp"
+#include "ralign/speed_limit.hpp"
 #include "ralign/step_motion.hpp"
 #include "ralign/sweep.hpp"
 #include "ralign/wall_nodes.hpp"
@@ -161,6 +162,10 @@ RunStats run(const Problem& p, MeshState& s, Schedule& sched, bool warm) {
   assign_wall_nodes(p, s);
   st = run_projecting_smoothing(p, s, sched);
   if (p.options.smoothing == Smoothing::Global && st.inverted == 0) smooth_globally(p, s);
+  if (warm && p.tuning().warm.speed_limit > 0 && st.inverted == 0) {
+    const double cap = p.tuning().warm.speed_limit * largest_curve_move(p.start.curves, p.curves);
+    limit_free_node_speed(p, s, cap, p.tuning().warm.speed_floor);
+  }
   return st;
 }
 

@@ -11,7 +11,8 @@
 //     the states;
 //   - the Turek-Hron flag aligns under all of them (chain=reference hands
 //     curves that meet the boundary to projecting/smoothing);
-//   - the global phase answers the caller's StopCheck.
+//   - the global phase answers the caller's StopCheck;
+//   - the free nodes' speed limit holds them to the curves' speed.
 // Figures (and the targets not met) are bench/fsi_targets.cpp's.
 #include <gtest/gtest.h>
 
@@ -161,6 +162,38 @@ TEST(MeshMotion, EveryStepReportsItsMotion) {
     EXPECT_GT(r.largest_node_move, 0.0);
     EXPECT_NEAR(r.motion_ratio, r.largest_node_move / r.largest_curve_move, 1e-9);
   }
+}
+
+// Nodes free after a step (free before, or released by a curve) that moved farther than
+// `limit` times the step's largest curve move, over the pitching profile's
+// first 20 degrees.
+int free_nodes_over(double limit, const AlignOptions& o) {
+  Aligner aligner(naca0012_grid(), o);
+  EXPECT_EQ(aligner.align({naca0012_curve(0, true)}).status, AlignStatus::Aligned);
+  int over = 0;
+  for (int deg = 1; deg <= 20; ++deg) {
+    const AlignmentState before = aligner.state();
+    const AlignReport r = aligner.advance({naca0012_curve(deg, true)});
+    EXPECT_EQ(r.status, AlignStatus::Aligned) << deg << " degrees: " << r.message;
+    EXPECT_EQ(r.quality_after.inverted, 0);
+    if (r.fell_back_to_cold) continue;  // a cold solve starts afresh
+    const AlignmentState& after = aligner.state();
+    for (size_t v = 0; v < after.positions.size(); ++v)
+      over += after.role[v] == NodeRole::Free &&
+              (after.positions[v] - before.positions[v]).norm() > limit * r.largest_curve_move;
+  }
+  return over;
+}
+
+// Tuning::Warm::speed_limit: free nodes move at most that multiple of the
+// curves' largest move in a warm step, wherever their triangles allow it.
+TEST(MeshMotion, TheSpeedLimitHoldsFreeNodesToTheCurvesSpeed) {
+  AlignOptions limited;
+  limited.tuning.warm.speed_limit = 1.5;
+  const int free_over = free_nodes_over(1.5, AlignOptions{});
+  const int limited_over = free_nodes_over(1.5 * (1 + 1e-9), limited);
+  EXPECT_GT(free_over, 0);
+  EXPECT_LT(limited_over, free_over / 4) << free_over;
 }
 
 // The Turek-Hron flag (its curve meets the cylinder's wall) under every

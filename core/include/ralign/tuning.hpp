@@ -116,6 +116,12 @@ struct Tuning {
     double band_per_move = 2.0;
     int min_band = 2;
     int max_band = 12;
+    // > 0: free nodes move at most this multiple of the step's largest
+    // curve move (speed_limit.hpp), keeping their triangles' quality at
+    // speed_floor or what it was. 0: no limit. Plane meshes, the steps
+    // projecting/smoothing runs (not those done on reference chains).
+    double speed_limit = 0;
+    double speed_floor = 0.3;
   } warm;
 
   // The global phase (Smoothing::Global, global_smoothing.hpp): projected
