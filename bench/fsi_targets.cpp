@@ -208,9 +208,12 @@ void register_all() {
                                  (sm == Smoothing::Global ? "/global" : "/local");
         AlignOptions o = options(sm, Target::Ideal, ch, slide);
         benchmark::RegisterBenchmark(name.c_str(), tmop_circle, o)->Unit(benchmark::kMillisecond);
-        o.n = 2;  // |K'eta|_2: the worst triangles weigh more
-        benchmark::RegisterBenchmark((name + "/n2").c_str(), tmop_circle, o)
-            ->Unit(benchmark::kMillisecond);
+        // |K'eta|_n, n > 1: the worst triangles weigh more.
+        for (const int n : {2, 4}) {
+          o.n = n;
+          benchmark::RegisterBenchmark((name + "/n" + std::to_string(n)).c_str(), tmop_circle, o)
+              ->Unit(benchmark::kMillisecond);
+        }
       }
   const struct {
     const char* name;

@@ -81,8 +81,9 @@ io::ReadResult to_mesh(const v1::MeshFile& file) {
 AlignOptions to_options(const v1::Options& o) {
   AlignOptions a;
   if (o.n() != 0) {
-    if (o.n() != 1 && o.n() != 2) {
-      throw InputError("options.n must be 1 or 2, got " + std::to_string(o.n()));
+    if (o.n() < 1 || o.n() > kMaxExponent) {
+      throw InputError("options.n must be an integer from 1 to " + std::to_string(kMaxExponent) +
+                       ", got " + std::to_string(o.n()));
     }
     a.n = o.n();
   }

@@ -18,7 +18,7 @@ inline void add_alignment_options(CLI::App* cmd, AlignOptions& o) {
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   cmd->add_option("--n", o.n, "Exponent n of the objective's norm, eq. (1)")
-      ->check(CLI::IsMember({1, 2}))
+      ->check(CLI::Range(1, kMaxExponent))
       ->capture_default_str();
   cmd->add_flag("--slide-boundary", o.slide_boundary,
                 "Let boundary nodes slide along the boundary (corners stay)");

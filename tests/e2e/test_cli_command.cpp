@@ -204,7 +204,8 @@ TEST_F(RalignCommand, MeshIndexOutOfRange) {
 
 TEST_F(RalignCommand, UsageErrors) {
   expect_bad_input(run("align --mesh grid.msh --curves disc.json"), {"--out"});
-  expect_bad_input(run("align --mesh grid.msh --curves disc.json --out o.vtu --n 3"), {"--n"});
+  expect_bad_input(run("align --mesh grid.msh --curves disc.json --out o.vtu --n 9"), {"--n"});
+  expect_bad_input(run("align --mesh grid.msh --curves disc.json --out o.vtu --n 0"), {"--n"});
   expect_bad_input(run("frobnicate"), {"subcommand"});
   expect_bad_input(run(""), {"subcommand"});
 }

@@ -4,7 +4,7 @@
 //     circle case (64 x 64 grid, circle r = 0.25 through 24 points); with
 //     the boundary sliding it passes TMOP's mean;
 //   - reference chains pass TMOP's fixed-boundary minimum, and under the
-//     global phase its sliding mean;
+//     global phase its sliding mean; with n = 4 its sliding minimum too;
 //   - reference chains give back the same mesh after a periodic motion;
 //   - reference targets keep a graded mesh's grading, ideal ones do not;
 //   - largest node move, largest curve move and their ratio are those of
@@ -83,6 +83,24 @@ TEST(MeshMotion, ReferenceChainsPassTmopsFixedBoundaryMinimum) {
   EXPECT_EQ(summarize_quality(aligner.current_mesh()).inverted, 0);
   EXPECT_GE(r.quality_after.mean, 0.976);
   EXPECT_GT(r.quality_after.min, f.min_quality);  // the whole mesh helps the minimum too
+}
+
+// n = 4 (|K'eta|_4: the worst triangles weigh more than under the paper's
+// n = 1 or 2) with the boundary sliding: TMOP's best minimum (0.712, its
+// shape metric 58) and its best mean (0.976) together.
+TEST(MeshMotion, ExponentFourPassesTmopsSlidingMinimumAndMean) {
+  const Mesh grid = triangulated_grid(64, 64, 0, 1, 0, 1);
+  AlignOptions o = with(Smoothing::Global, Target::Ideal, Chain::Reference);
+  o.n = 4;
+  o.slide_boundary = true;
+  Aligner aligner(grid, o);
+  const AlignReport r = aligner.align({circle("circle", {0.5, 0.5}, 0.25, 24, 0.0)});
+  ASSERT_EQ(r.status, AlignStatus::Aligned) << r.message;
+  for (const CurveReport& c : r.curves) EXPECT_EQ(c.coverage, 1.0);
+  const QualitySummary q = summarize_quality(aligner.current_mesh());
+  EXPECT_EQ(q.inverted, 0);
+  EXPECT_GE(q.min, 0.712);
+  EXPECT_GE(q.mean, 0.976);
 }
 
 // A circle moved out and back again: the mesh at the end is the one at the

@@ -71,7 +71,7 @@ TEST_F(ErrorTest, MalformedMeshes) {
   {
     v1::CreateSessionRequest r;
     *r.mutable_mesh() = to_proto(grid_mesh(2));
-    r.mutable_options()->set_n(3);
+    r.mutable_options()->set_n(9);
     bad.emplace_back("bad option", r);
   }
   for (const auto& [what, request] : bad) {

@@ -28,7 +28,7 @@ _STATUS = {pb.StepResult.ALIGNED: Status.ALIGNED, pb.StepResult.INCOMPLETE: Stat
 @dataclass
 class AlignOptions:
     """Parameters of projecting/smoothing sent with Client.open; 0 (False) is the server's default."""
-    n: int = 0                  # exponent n of |K'_eta|_n: 1 or 2
+    n: int = 0                  # exponent n of |K'_eta|_n: 1 to 8 (the paper's: 1 or 2)
     epsilon: float = 0.0        # admissibility sigma > epsilon * local size, in (0, 1)
     max_iterations: int = 0     # projecting/smoothing sweeps a step
     slide_boundary: bool = False  # boundary nodes slide along straight boundary edges

@@ -29,8 +29,15 @@ enum class Target { Ideal, Reference };
 //              Plane meshes; a step it cannot align is projected instead.
 enum class Chain { Projected, Reference };
 
+// The largest exponent n accepted. The paper takes n = 1 or 2 ("typically");
+// a larger n weighs the worst triangles more, towards the max norm (on
+// TMOP's circle with the boundary sliding, n = 4 passes TMOP's minimum).
+// Up to 8, a power of a triangle's distortion overflows a double only past
+// a distortion of 1e38 (a node some 1e8 element sizes away from its place).
+constexpr int kMaxExponent = 8;
+
 struct AlignOptions {
-  int n = 1;                // exponent of |K'_eta|_n, eq. (1)/(3): 1 or 2
+  int n = 1;                // exponent of |K'_eta|_n, eq. (1)/(3): 1 to kMaxExponent
   double epsilon = 0.3;     // admissibility: sigma_m > epsilon * sigma_ref of the local mesh (4.2)
   int max_iterations = 30;  // projecting/smoothing sweeps
   bool slide_boundary = false;  // let boundary nodes slide along straight boundary edges
