@@ -99,6 +99,14 @@ int main(int argc, char** argv) {
     in.set_reset(true);
     write(dir, "seed-obj-wave-reset", in);
   }
+  {  // the largest exponent n, and a step that moves the circle far
+    fuzz::ServerInput in;
+    set_mesh(grid(8), in.mutable_create()->mutable_mesh());
+    in.mutable_create()->mutable_options()->set_n(8);
+    add_circle(step(in, 0)->mutable_curves(), 0.5, 0.5, 0.25, 10);
+    add_circle(step(in, 1)->mutable_curves(), 0.62, 0.45, 0.2, 10);
+    write(dir, "seed-exponent-8", in);
+  }
   {  // a surface: the curve lifted from z = 0 onto a bump
     fuzz::ServerInput in;
     set_mesh(grid(8, 1.0), in.mutable_create()->mutable_mesh());
