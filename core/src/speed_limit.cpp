@@ -31,7 +31,9 @@ int limit_free_node_speed(const Problem& p, MeshState& s, double cap, double flo
   LocalMesh local;
   int pulled = 0;
   for (int v : std::vector<int>(s.touched_nodes)) {  // only they moved
-    if (!s.movable(v) || s.on_curve(v)) continue;
+    // Free nodes only: a boundary node pulled back along its chord would
+    // leave a curved wall.
+    if (s.role[v] != NodeRole::Free) continue;
     const Vec2 from = p.geometry.to_curve_plane(p.start.positions[v]);
     if ((s.pos[v] - from).norm() > cap) pulled += pull_back(p, s, v, from, cap, floor, local);
   }

@@ -10,7 +10,7 @@
 
 namespace ralign {
 
-// Pulls each touched free (or boundary) node of s back towards its place
+// Pulls each touched free node of s back towards its place
 // in p.start, so that it moves at most cap in the curves' plane, as far as
 // its triangles stay admissible (sigma > epsilon * scale) and no worse than
 // `floor` in quality. Curve nodes keep their places. Plane meshes only.
