@@ -23,6 +23,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ralign/aligner.hpp"
@@ -232,18 +233,18 @@ void register_all() {
   // of the step's largest curve move.
   // With it, the quality guard (Tuning::quality_guard; 0.85 by default)
   // trades the largest jump, a cold fallback's, for the worst quality.
-  for (const double limit : {1.0, 1.5})
-    for (const double guard : {0.85, 0.8, 0.0}) {
-      if (limit == 1.0 && guard != 0.85) continue;
-      AlignOptions o = options(Smoothing::Local, Target::Ideal, Chain::Projected, false);
-      o.tuning.warm.speed_limit = limit;
-      o.tuning.quality_guard = guard;
-      std::string name = "pitching/default/speed_limit_" + std::to_string(limit).substr(0, 3);
-      if (guard != 0.85) name += "/quality_guard_" + std::to_string(guard).substr(0, 3);
-      benchmark::RegisterBenchmark(name.c_str(), pitching, o)
-          ->Unit(benchmark::kMillisecond)
-          ->Iterations(1);
-    }
+  const std::pair<double, double> limit_and_guard[] = {
+      {1.0, 0.85}, {1.5, 0.85}, {1.5, 0.8}, {1.5, 0.0}};
+  for (const auto& [limit, guard] : limit_and_guard) {
+    AlignOptions o = options(Smoothing::Local, Target::Ideal, Chain::Projected, false);
+    o.tuning.warm.speed_limit = limit;
+    o.tuning.quality_guard = guard;
+    std::string name = "pitching/default/speed_limit_" + std::to_string(limit).substr(0, 3);
+    if (guard != 0.85) name += "/quality_guard_" + std::to_string(guard).substr(0, 3);
+    benchmark::RegisterBenchmark(name.c_str(), pitching, o)
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(1);
+  }
   for (const Target t : {Target::Ideal, Target::Reference})
     for (const Smoothing sm : {Smoothing::Local, Smoothing::Global}) {
       const std::string name = std::string("graded/") +

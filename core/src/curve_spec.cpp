@@ -4,10 +4,10 @@
 
 #include <cmath>
 #include <map>
-#include <sstream>
 #include <string>
 
 #include "ralign/errors.hpp"
+#include "ralign/mesh.hpp"
 
 namespace ralign {
 namespace {
@@ -50,13 +50,8 @@ void check_finite(const CurveSpec& c, size_t index) {
     if (!c.points[i].allFinite()) {
       fail(c, index, "point " + std::to_string(i) + " has a non-finite coordinate");
     }
-    const double m = c.points[i].cwiseAbs().maxCoeff();
-    if (m > kMaxCoordinate) {
-      std::ostringstream s;
-      s << "point " << i << " has a coordinate of magnitude " << m << ", above " << kMaxCoordinate
-        << ": lengths to the fourth power would overflow";
-      fail(c, index, s.str());
-    }
+    if (const double m = c.points[i].cwiseAbs().maxCoeff(); m > kMaxCoordinate)
+      fail(c, index, "point " + std::to_string(i) + " has " + coordinate_too_large(m));
   }
 }
 

@@ -154,6 +154,13 @@ void check_orientable(const Mesh& mesh, std::vector<MeshIssue>& out) {
 
 }  // namespace
 
+std::string coordinate_too_large(double magnitude) {
+  std::ostringstream s;
+  s << "a coordinate of magnitude " << magnitude << ", above " << kMaxCoordinate
+    << ": lengths to the fourth power would overflow";
+  return s.str();
+}
+
 std::vector<MeshIssue> check_mesh(const Mesh& mesh, int max_issues) {
   std::vector<MeshIssue> out;
   if (mesh.triangles.empty()) {
@@ -165,11 +172,9 @@ std::vector<MeshIssue> check_mesh(const Mesh& mesh, int max_issues) {
       std::ostringstream s;
       s << "node " << i << " has a coordinate that is not finite (NaN or infinite)";
       add(out, MeshIssue::Kind::NonFinite, i, str(s));
-    } else if (mesh.nodes[i].cwiseAbs().maxCoeff() > kMaxCoordinate) {
-      std::ostringstream s;
-      s << "node " << i << " has a coordinate of magnitude " << mesh.nodes[i].cwiseAbs().maxCoeff()
-        << ", above " << kMaxCoordinate << ": lengths to the fourth power would overflow";
-      add(out, MeshIssue::Kind::TooLarge, i, str(s));
+    } else if (const double m = mesh.nodes[i].cwiseAbs().maxCoeff(); m > kMaxCoordinate) {
+      add(out, MeshIssue::Kind::TooLarge, i,
+          "node " + std::to_string(i) + " has " + coordinate_too_large(m));
     }
   }
   if (!out.empty()) return out;

@@ -53,6 +53,10 @@ struct MeshIssue {
 // does not count in is_planar. Its coordinates are checked like any other.
 std::vector<MeshIssue> check_mesh(const Mesh& mesh, int max_issues = 10);
 
+// "a coordinate of magnitude M, above 1e+30: ...": why a node or a curve
+// point whose largest coordinate magnitude M passes kMaxCoordinate is refused.
+std::string coordinate_too_large(double magnitude);
+
 // True when every node of a triangle has z == 0 (the plane case).
 bool is_planar(const Mesh& mesh);
 

@@ -14,7 +14,6 @@ namespace ralign {
 // in p.start, so that it moves at most cap in the curves' plane, as far as
 // its triangles stay admissible (sigma > epsilon * scale) and no worse than
 // `floor` in quality. Curve nodes keep their places. Plane meshes only.
-// Returns the nodes pulled back.
-int limit_free_node_speed(const Problem& p, MeshState& s, double cap, double floor);
+void limit_free_node_speed(const Problem& p, MeshState& s, double cap, double floor);
 
 }  // namespace ralign
