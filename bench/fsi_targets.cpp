@@ -216,6 +216,14 @@ void register_all() {
               ->Unit(benchmark::kMillisecond);
         }
       }
+  {  // CG's coarse level (Tuning::Global::coarse_cells) against the diagonal alone
+    AlignOptions o = options(Smoothing::Global, Target::Ideal, Chain::Reference, true);
+    o.n = 4;
+    o.tuning.global.coarse_cells = 0;
+    benchmark::RegisterBenchmark("tmop_circle/sliding/chain_reference/global/n4/diagonal_cg",
+                                 tmop_circle, o)
+        ->Unit(benchmark::kMillisecond);
+  }
   const struct {
     const char* name;
     AlignOptions o;

@@ -34,6 +34,7 @@ ralign_add_library(core
   src/coverage.cpp
   src/global_objective.cpp
   src/global_smoothing.cpp
+  src/coarse_space.cpp
   src/reference_chain.cpp
   src/chain_alignment.cpp
   src/step_motion.cpp

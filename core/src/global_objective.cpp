@@ -281,6 +281,16 @@ Vec2 GlobalObjective::point(int i, const Eigen::VectorXd& u, Vec2* tangent, Vec2
   return held_[i];
 }
 
+Mat2 GlobalObjective::jacobian(int i, const Eigen::VectorXd& u, Vec2* curvature) const {
+  if (kind_[i] == Kind::Free) return Mat2::Identity();
+  Vec2 tangent;
+  point(i, u, &tangent, curvature);
+  Mat2 J;
+  J.col(0) = tangent;
+  J.col(1).setZero();
+  return J;
+}
+
 void GlobalObjective::positions(const Eigen::VectorXd& u, std::vector<Vec2>& x) const {
   x.resize(nodes_.size());
   for (int i = 0; i < num_moving_; ++i) x[i] = point(i, u, nullptr, nullptr);
@@ -380,21 +390,19 @@ double GlobalObjective::hessian(const Eigen::VectorXd& u, const std::vector<Vec2
   // d position / d u of each moving node: 2 x 1 or 2 x 2.
   std::vector<Mat2> J(num_moving_);
   std::vector<Vec2> curvature(num_moving_, Vec2::Zero());
-  for (int i = 0; i < num_moving_; ++i) {
-    if (kind_[i] == Kind::Free) {
-      J[i].setIdentity();
-    } else {
-      Vec2 tangent;
-      point(i, u, &tangent, &curvature[i]);
-      J[i].col(0) = tangent;
-      J[i].col(1).setZero();
-    }
-  }
+  for (int i = 0; i < num_moving_; ++i) J[i] = jacobian(i, u, &curvature[i]);
   if (H.rows() != num_dofs_ || H.nonZeros() != pattern_.nonZeros()) H = pattern_;
   double* value = H.valuePtr();
   std::fill(value, value + H.nonZeros(), 0.0);
   // Adds the 2 x 2 block between local nodes a and b, seen through J.
   auto add_block = [&](int ia, int ib, const Mat2& block_xy, const int* col_slots) {
+    if (kind_[ia] == Kind::Free && kind_[ib] == Kind::Free) {  // J = I: most pairs
+      value[col_slots[0]] += block_xy(0, 0);
+      value[col_slots[0] + 1] += block_xy(1, 0);
+      value[col_slots[1]] += block_xy(0, 1);
+      value[col_slots[1] + 1] += block_xy(1, 1);
+      return;
+    }
     const Mat2 block = J[ia].transpose() * block_xy * J[ib];
     const int na = dofs_of(kind_[ia]), nb = dofs_of(kind_[ib]);
     for (int c = 0; c < nb; ++c)
@@ -427,11 +435,12 @@ double GlobalObjective::hessian(const Eigen::VectorXd& u, const std::vector<Vec2
   for (int i = 0; i < num_moving_; ++i) {
     g.segment(dof_[i], dofs_of(kind_[i])) = J[i].leftCols(dofs_of(kind_[i])).transpose() * gx[i];
     if (kind_[i] == Kind::Curve) {
-      // The path's own curvature: d2 Phi / dk2 gains gx . Q''(k); clamped
-      // where the path curves against the gradient, so the matrix stays
-      // positive definite.
-      double& d = value[diagonal_slots_[i][0]];
-      d += std::max(gx[i].dot(curvature[i]), -0.5 * d);
+      // The path's own curvature: d2 Phi / dk2 gains gx . Q''(k). Projected,
+      // only where the path curves with the gradient: a smaller diagonal
+      // could leave the sum of PSD triangle terms indefinite, and CG's
+      // direction uphill.
+      const double term = gx[i].dot(curvature[i]);
+      value[diagonal_slots_[i][0]] += project ? std::max(term, 0.0) : term;
     }
   }
   return phi;

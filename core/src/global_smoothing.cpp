@@ -2,10 +2,12 @@
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
+#include "ralign/coarse_space.hpp"
 #include "ralign/global_objective.hpp"
 
 namespace ralign {
@@ -32,6 +34,12 @@ class NewtonDirection {
   bool conjugate_gradients(const GlobalObjective& obj, const VectorXd& u,
                            const std::vector<Vec2>& x, double& f, VectorXd& g, VectorXd& d) {
     f = obj.hessian(u, x, g, H_, true);
+    // The coarse level from the run's first Hessian: its long waves change
+    // little over a run, and building it costs what a few CG solves do.
+    if (!coarse_built_) {
+      cg_.preconditioner().set_coarse(coarse_basis(obj, u, x, coarse_cells(obj)), H_);
+      coarse_built_ = true;
+    }
     cg_.compute(H_);
     d = -cg_.solve(g);
     return true;  // a truncated CG still gives a descent direction
@@ -65,7 +73,17 @@ class NewtonDirection {
   Eigen::SparseMatrix<double> H_;
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt_;
   bool analysed_ = false;
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg_;
+  // The coarse grid's cells a side: one about coarse_size moving nodes
+  // across, at most coarse_cells (0: the diagonal alone).
+  int coarse_cells(const GlobalObjective& obj) const {
+    if (t_.coarse_cells <= 0) return 0;
+    const double side = std::sqrt(static_cast<double>(obj.num_moving())) / t_.coarse_size;
+    return std::clamp(static_cast<int>(std::lround(side)), 1, t_.coarse_cells);
+  }
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
+                           TwoLevelPreconditioner>
+      cg_;
+  bool coarse_built_ = false;
 };
 
 // Newton on the objective from u: each step takes NewtonDirection's

@@ -82,6 +82,9 @@ class GlobalObjective {
   int node(int i) const { return nodes_[i]; }
   Kind kind(int i) const { return kind_[i]; }
   int dof(int i) const { return dof_[i]; }
+  // d position / d u of moving node i at u: 2 x 2 (free) or its path's
+  // tangent in the first column; the path's curvature when asked.
+  Mat2 jacobian(int i, const Eigen::VectorXd& u, Vec2* curvature = nullptr) const;
 
  private:
   struct Tri {

@@ -136,16 +136,23 @@ struct Tuning {
     // Untangling: delta^2 = e (e - sigma_min) with e this fraction of each
     // triangle's reference det S (the local rule's untangle_delta, mesh-wide).
     double untangle = 1e-2;
-    // How a Newton step is solved. cg_forcing > 0: conjugate gradients with
-    // a diagonal preconditioner on the PSD-projected Hessian, to this
-    // relative residual (inexact Newton; every CG iterate is a descent
-    // direction), at most cg_max_iterations. 0: sparse Cholesky of the exact
-    // Hessian where it is positive definite, else of the projection.
-    // TMOP's circle, sliding, n = 2: Cholesky 9 steps, 308 ms; CG to 0.1
-    // 11 steps, 100 ms (to 0.01: 107 ms), the same minimum. The 8 k-dof
-    // factorisation alone costs 20-25 ms here.
+    // How a Newton step is solved. cg_forcing > 0: conjugate gradients on
+    // the PSD-projected Hessian, to this relative residual (inexact Newton;
+    // every CG iterate is a descent direction), at most cg_max_iterations.
+    // 0: sparse Cholesky of the exact Hessian where it is positive
+    // definite, else of the projection. TMOP's circle, sliding, n = 2:
+    // Cholesky 9 steps, 308 ms; CG to 0.1 11 steps, 100 ms (to 0.01:
+    // 107 ms), the same minimum. The 8 k-dof factorisation alone costs
+    // 20-25 ms here.
     double cg_forcing = 0.1;
     int cg_max_iterations = 500;
+    // CG's preconditioner: the diagonal and a coarse level
+    // (coarse_space.hpp), a grid of at most coarse_cells a side whose cell
+    // is about coarse_size moving nodes across (coarse_cells 0: the
+    // diagonal alone). TMOP's circle, sliding, chain reference, n = 4:
+    // 105 CG iterations in all against 316, 49 ms against 56.
+    int coarse_cells = 12;
+    double coarse_size = 8;
     bool exact_hessian = true;  // Cholesky only
   } global;
 
