@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "clamped_int.hpp"
+
 namespace ralign {
 
 Eigen::SparseMatrix<double> coarse_basis(const GlobalObjective& obj, const Eigen::VectorXd& u,
@@ -22,8 +24,8 @@ Eigen::SparseMatrix<double> coarse_basis(const GlobalObjective& obj, const Eigen
     const Mat2 J = obj.jacobian(i, u);
     const int dofs = obj.kind(i) == GlobalObjective::Kind::Free ? 2 : 1;
     const Vec2 s = (x[i] - lo).cwiseQuotient(cell);
-    const int cx = std::clamp(static_cast<int>(s.x()), 0, cells - 1);
-    const int cy = std::clamp(static_cast<int>(s.y()), 0, cells - 1);
+    // s is within [0, cells] (up to rounding) for finite positions.
+    const int cx = clamped_int(s.x(), 0, cells - 1), cy = clamped_int(s.y(), 0, cells - 1);
     const double fx = std::clamp(s.x() - cx, 0.0, 1.0), fy = std::clamp(s.y() - cy, 0.0, 1.0);
     for (int corner = 0; corner < 4; ++corner) {
       const int ox = corner & 1, oy = corner >> 1;

@@ -2,11 +2,11 @@
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
+#include "clamped_int.hpp"
 #include "ralign/coarse_space.hpp"
 #include "ralign/global_objective.hpp"
 
@@ -78,7 +78,7 @@ class NewtonDirection {
   int coarse_cells(const GlobalObjective& obj) const {
     if (t_.coarse_cells <= 0) return 0;
     const double side = std::sqrt(static_cast<double>(obj.num_moving())) / t_.coarse_size;
-    return std::clamp(static_cast<int>(std::lround(side)), 1, t_.coarse_cells);
+    return clamped_int(side + 0.5, 1, t_.coarse_cells);
   }
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
                            TwoLevelPreconditioner>
