@@ -107,6 +107,19 @@ int main(int argc, char** argv) {
     add_circle(step(in, 1)->mutable_curves(), 0.62, 0.45, 0.2, 10);
     write(dir, "seed-exponent-8", in);
   }
+  {  // the global phase (its Newton steps, CG's coarse level) on reference
+     // chains, the boundary sliding, and a step that moves the circle
+    fuzz::ServerInput in;
+    set_mesh(grid(8), in.mutable_create()->mutable_mesh());
+    v1::Options* o = in.mutable_create()->mutable_options();
+    o->set_smoothing(v1::Options::GLOBAL);
+    o->set_chain(v1::Options::REFERENCE_CHAIN);
+    o->set_slide_boundary(true);
+    o->set_n(4);
+    add_circle(step(in, 0)->mutable_curves(), 0.5, 0.5, 0.25, 10);
+    add_circle(step(in, 1)->mutable_curves(), 0.55, 0.47, 0.25, 10);
+    write(dir, "seed-global-chain-reference", in);
+  }
   {  // a surface: the curve lifted from z = 0 onto a bump
     fuzz::ServerInput in;
     set_mesh(grid(8, 1.0), in.mutable_create()->mutable_mesh());
