@@ -29,19 +29,25 @@ class NewtonDirection {
     if (t_.cg_forcing > 0) return conjugate_gradients(obj, u, x, f, g, d);
     return cholesky(obj, u, x, f, g, d);
   }
+  int cg_iterations() const { return cg_total_; }  // over every step so far
+  bool coarse_level() const { return coarse_built_ && cg_.preconditioner().has_coarse(); }
 
  private:
   bool conjugate_gradients(const GlobalObjective& obj, const VectorXd& u,
                            const std::vector<Vec2>& x, double& f, VectorXd& g, VectorXd& d) {
     f = obj.hessian(u, x, g, H_, true);
-    // The coarse level from the run's first Hessian: its long waves change
-    // little over a run, and building it costs what a few CG solves do.
-    if (!coarse_built_) {
+    // The coarse level costs some forty matrix products to build, so it
+    // is built only once CG has needed coarse_after iterations in a step
+    // (on a band, or a step without long waves, it never is), and then kept:
+    // the long waves change little over the rest of the run.
+    if (!coarse_built_ && cg_iterations_ >= t_.coarse_after) {
       cg_.preconditioner().set_coarse(coarse_basis(obj, u, x, coarse_cells(obj)), H_);
       coarse_built_ = true;
     }
     cg_.compute(H_);
     d = -cg_.solve(g);
+    cg_iterations_ = cg_.iterations();
+    cg_total_ += static_cast<int>(cg_iterations_);
     return true;  // a truncated CG still gives a descent direction
   }
 
@@ -84,6 +90,8 @@ class NewtonDirection {
                            TwoLevelPreconditioner>
       cg_;
   bool coarse_built_ = false;
+  Eigen::Index cg_iterations_ = 0;  // the last step's
+  int cg_total_ = 0;
 };
 
 // Newton on the objective from u: each step takes NewtonDirection's
@@ -94,11 +102,10 @@ class NewtonDirection {
 // element sizes, when no descent is left, or when `done` says so
 // (untangling: the mesh is valid).
 template <class Done>
-int newton(const GlobalObjective& obj, const Tuning::Global& t, VectorXd& u, std::vector<Vec2>& x,
-           double& f, int max_steps, double tolerance, const StopCheck* stop, bool& converged,
-           Done done) {
+int newton(const GlobalObjective& obj, NewtonDirection& direction, VectorXd& u,
+           std::vector<Vec2>& x, double& f, int max_steps, double tolerance, const StopCheck* stop,
+           bool& converged, Done done) {
   VectorXd g, d;
-  NewtonDirection direction(t);
   std::vector<Vec2> trial_x, before;
   converged = false;
   int steps = 0;
@@ -175,9 +182,11 @@ GlobalStats smooth_globally(const Problem& p, MeshState& s, int reach,
       }
       obj.set_untangling(std::sqrt(e * (e - r)));
       double fd = obj.value(x);
+      NewtonDirection direction(t);  // delta changed: a Hessian of its own
       const int steps =
-          newton(obj, t, u, x, fd, 1, 0.0, p.stop, converged,
+          newton(obj, direction, u, x, fd, 1, 0.0, p.stop, converged,
                  [&](const std::vector<Vec2>& y) { return obj.min_sigma_ratio(y) > 0; });
+      st.cg_iterations += direction.cg_iterations();
       st.iterations += steps;
       if (steps == 0) break;  // no descent left
     }
@@ -191,15 +200,21 @@ GlobalStats smooth_globally(const Problem& p, MeshState& s, int reach,
   }
   double f = obj.value(x);
   st.energy_before = f;
-  st.iterations += newton(obj, t, u, x, f, t.max_iterations, t.tolerance, p.stop, converged,
+  NewtonDirection direction(t);
+  st.iterations += newton(obj, direction, u, x, f, t.max_iterations, t.tolerance, p.stop, converged,
                           [](const std::vector<Vec2>&) { return false; });
+  st.cg_iterations += direction.cg_iterations();
+  st.coarse_level = direction.coarse_level();
   st.converged = converged;
   st.energy_after = f;
   obj.write(u, s);
   static const bool trace = std::getenv("RALIGN_TRACE") != nullptr;
   if (trace)
-    std::fprintf(stderr, "global: %d dofs, %d steps, energy %.6g -> %.6g, converged %d\n", st.dofs,
-                 st.iterations, st.energy_before, st.energy_after, st.converged);
+    std::fprintf(stderr,
+                 "global: %d dofs, %d steps (%d CG iterations, coarse level %d), energy %.6g -> "
+                 "%.6g, converged %d\n",
+                 st.dofs, st.iterations, st.cg_iterations, st.coarse_level, st.energy_before,
+                 st.energy_after, st.converged);
   return st;
 }
 

@@ -5,12 +5,15 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/IterativeLinearSolvers>
+#include <algorithm>
 
 #include "hand_run.hpp"
 #include "ralign/aligner.hpp"
 #include "ralign/coarse_space.hpp"
 #include "ralign/demo_cases.hpp"
 #include "ralign/global_objective.hpp"
+#include "ralign/global_smoothing.hpp"
+#include "ralign/quality.hpp"
 
 using namespace ralign;
 using test::HandRun;
@@ -22,9 +25,13 @@ const CurveSpec kCircle = test::circle("c", Vec2(0.5, 0.5), 0.25, 24);
 // A state whose on-curve nodes sit on a circle moved by `shift` from the
 // one they were aligned to, as a warm step starts: large gradients along
 // the curve.
-HandRun moved_circle_run(int cells, double shift) {
+AlignOptions sliding() {
   AlignOptions o;
   o.slide_boundary = true;
+  return o;
+}
+
+HandRun moved_circle_run(int cells, double shift, const AlignOptions& o = sliding()) {
   Aligner aligner(triangulated_grid(cells, cells, 0, 1, 0, 1), o);
   EXPECT_EQ(aligner.align({kCircle}).status, AlignStatus::Aligned);
   const CurveSpec moved = test::circle("c", Vec2(0.5 + shift, 0.5 - 0.5 * shift), 0.25, 24);
@@ -129,4 +136,39 @@ TEST(CoarseSpace, NoCellsLeavesTheDiagonalAlone) {
   m.compute(a.H);
   const Eigen::VectorXd z = m.solve(a.g);
   for (Eigen::Index k = 0; k < a.g.size(); ++k) EXPECT_DOUBLE_EQ(z[k], a.g[k] / a.H.coeff(k, k));
+}
+
+// The global phase builds the coarse level once a step's CG needed
+// coarse_after iterations, and then needs fewer iterations for the same
+// minimum.
+TEST(CoarseSpace, TheGlobalPhaseBuildsItWhereCGNeedsIt) {
+  struct Run {
+    GlobalStats stats;
+    double worst;
+  };
+  auto run_with = [](int coarse_cells, int coarse_after) {
+    AlignOptions o = sliding();
+    o.tuning.global.coarse_cells = coarse_cells;
+    o.tuning.global.coarse_after = coarse_after;
+    HandRun run = moved_circle_run(24, 0.03, o);
+    const GlobalStats st = smooth_globally(run.problem, run.state);
+    double worst = 1;
+    for (const auto& t : run.ref.mesh.triangles)
+      worst = std::min(worst, mean_ratio(run.pos(t[0]), run.pos(t[1]), run.pos(t[2])));
+    return Run{st, worst};
+  };
+  const Run diagonal = run_with(0, 10);
+  const Run standard = run_with(12, 10);
+  const Run never = run_with(12, 1 << 30);
+  ASSERT_TRUE(diagonal.stats.converged && standard.stats.converged && never.stats.converged);
+  EXPECT_FALSE(diagonal.stats.coarse_level);
+  EXPECT_FALSE(never.stats.coarse_level);
+  EXPECT_EQ(never.stats.cg_iterations, diagonal.stats.cg_iterations);
+  EXPECT_TRUE(standard.stats.coarse_level);
+  EXPECT_LT(standard.stats.cg_iterations, diagonal.stats.cg_iterations)
+      << standard.stats.cg_iterations << " against " << diagonal.stats.cg_iterations;
+  EXPECT_NEAR(standard.stats.energy_after, diagonal.stats.energy_after,
+              1e-6 * diagonal.stats.energy_after);
+  EXPECT_NEAR(standard.worst, diagonal.worst, 1e-3);
+  EXPECT_GT(standard.worst, 0.3);
 }

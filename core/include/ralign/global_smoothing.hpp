@@ -15,8 +15,10 @@
 namespace ralign {
 
 struct GlobalStats {
-  int dofs = 0;        // degrees of freedom
-  int iterations = 0;  // Newton steps taken
+  int dofs = 0;               // degrees of freedom
+  int iterations = 0;         // Newton steps taken
+  int cg_iterations = 0;      // over every step (0 with Cholesky)
+  bool coarse_level = false;  // CG's coarse level was built (coarse_space.hpp)
   double energy_before = 0, energy_after = 0;
   bool converged = false;  // the last step moved no node more than the tolerance
 };

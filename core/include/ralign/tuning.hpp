@@ -146,13 +146,19 @@ struct Tuning {
     // 20-25 ms here.
     double cg_forcing = 0.1;
     int cg_max_iterations = 500;
-    // CG's preconditioner: the diagonal and a coarse level
-    // (coarse_space.hpp), a grid of at most coarse_cells a side whose cell
-    // is about coarse_size moving nodes across (coarse_cells 0: the
-    // diagonal alone). TMOP's circle, sliding, chain reference, n = 4:
-    // 105 CG iterations in all against 316, 49 ms against 56.
+    // CG's preconditioner: the diagonal, and a coarse level
+    // (coarse_space.hpp) from the step after one whose CG needed
+    // coarse_after iterations: a grid of at most coarse_cells a side whose
+    // cell is about coarse_size moving nodes across (coarse_cells 0: the
+    // diagonal alone). Building it costs some forty matrix products.
+    // TMOP's circle, sliding, chain reference, n = 4: 44 ms against 63
+    // with the diagonal alone (coarse_after 0: 55, 10: 46); the graded
+    // channel, global: about 10 % slower (its CG saves fewer iterations
+    // than the level costs); a band of 3 rings (pitching, chain
+    // reference): no slower.
     int coarse_cells = 12;
     double coarse_size = 8;
+    int coarse_after = 25;
     bool exact_hessian = true;  // Cholesky only
   } global;
 
