@@ -58,7 +58,7 @@ void TwoLevelPreconditioner::set_coarse(Eigen::SparseMatrix<double> basis,
 }
 
 Eigen::VectorXd TwoLevelPreconditioner::solve(const Eigen::VectorXd& r) const {
-  Eigen::VectorXd z = inverse_diagonal_.cwiseProduct(r);
+  Eigen::VectorXd z = diagonal_.solve(r);
   if (has_coarse_) z += basis_ * coarse_.solve(basis_.transpose() * r);
   return z;
 }

@@ -30,7 +30,7 @@ class NewtonDirection {
     return cholesky(obj, u, x, f, g, d);
   }
   int cg_iterations() const { return cg_total_; }  // over every step so far
-  bool coarse_level() const { return coarse_built_ && cg_.preconditioner().has_coarse(); }
+  bool coarse_level() const { return cg_.preconditioner().has_coarse(); }
 
  private:
   bool conjugate_gradients(const GlobalObjective& obj, const VectorXd& u,
@@ -89,7 +89,7 @@ class NewtonDirection {
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
                            TwoLevelPreconditioner>
       cg_;
-  bool coarse_built_ = false;
+  bool coarse_built_ = false;       // tried (a failed factorisation is not tried again)
   Eigen::Index cg_iterations_ = 0;  // the last step's
   int cg_total_ = 0;
 };

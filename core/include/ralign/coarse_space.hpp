@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
 #include <vector>
 
@@ -45,10 +46,7 @@ class TwoLevelPreconditioner {
   }
   template <class Mat>
   TwoLevelPreconditioner& factorize(const Mat& m) {
-    inverse_diagonal_.setOnes(m.cols());
-    for (Eigen::Index k = 0; k < m.outerSize(); ++k)
-      for (typename Mat::InnerIterator it(m, k); it; ++it)
-        if (it.row() == it.col() && it.value() != 0) inverse_diagonal_[k] = 1 / it.value();
+    diagonal_.factorize(m);
     return *this;
   }
   template <class Mat>
@@ -60,7 +58,7 @@ class TwoLevelPreconditioner {
   Eigen::ComputationInfo info() const { return Eigen::Success; }
 
  private:
-  Eigen::VectorXd inverse_diagonal_;
+  Eigen::DiagonalPreconditioner<double> diagonal_;  // Eigen's, as CG's default
   Eigen::SparseMatrix<double> basis_;
   Eigen::LLT<Eigen::MatrixXd> coarse_;
   bool has_coarse_ = false;
