@@ -151,7 +151,8 @@ void place_chains(const Problem& p, MeshState& s, const ReferenceChains& chains,
 }
 
 // Nodes near a hand-over are drawn towards the curve, the more the nearer:
-// the one about to take it and the one that has just left it.
+// the one about to take it and the one that has just left it; one that may
+// take a pinned point straight towards the point, by its own weight.
 std::vector<Attraction> pulls_of(const Problem& p, const ReferenceChains& chains) {
   std::vector<Attraction> pulls;
   const Tuning::Chains& t = p.tuning().chains;
@@ -162,7 +163,8 @@ std::vector<Attraction> pulls_of(const Problem& p, const ReferenceChains& chains
     const Vec2 tangent = seg.d1(pl.t).normalized();
     const Vec2 normal = n.point >= 0 ? Vec2::Zero() : Vec2(-tangent.y(), tangent.x());
     const double f = 1.0 - n.margin / t.watch;
-    pulls.push_back({n.node, seg.eval(pl.t), normal, t.pull * f * f});
+    const double weight = n.point >= 0 ? t.pin_pull : t.pull;
+    pulls.push_back({n.node, seg.eval(pl.t), normal, weight * f * f});
   }
   return pulls;
 }

@@ -41,7 +41,7 @@ struct Corridor {
 // x's box of half-width r: distance and key; false when none does.
 bool closest_on_curve(const std::vector<Curve>& curves, const SegmentIndex& index, int c,
                       const Vec2& x, double r, std::vector<SegmentRef>& scratch, double& dist,
-                      double& key) {
+                      double& key, Vec2& point) {
   Box2 box;
   box.extend(x - Vec2(r, r));
   box.extend(x + Vec2(r, r));
@@ -51,13 +51,50 @@ bool closest_on_curve(const std::vector<Curve>& curves, const SegmentIndex& inde
     if (s.curve != c) continue;
     const CubicSegment& seg = curves[c].segments[s.segment];
     const double t = seg.closest_t(x);
-    const double d = (seg.eval(t) - x).norm();
+    const Vec2 y = seg.eval(t);
+    const double d = (y - x).norm();
     if (d < dist) {
       dist = d;
+      point = y;
       key = s.segment + std::min(t, curves[c].closed ? 1.0 - 1e-12 : 1.0);
     }
   }
   return std::isfinite(dist);
+}
+
+// The distance from x to the nearest point of curve c on the far side of x
+// from `near` (its closest point): the other side of the body x lies in.
+// Infinity when none lies within x's box of half-width r.
+double far_side_distance(const std::vector<Curve>& curves, const SegmentIndex& index, int c,
+                         const Vec2& x, const Vec2& near, double r,
+                         std::vector<SegmentRef>& scratch) {
+  Box2 box;
+  box.extend(x - Vec2(r, r));
+  box.extend(x + Vec2(r, r));
+  index.query(box, scratch);
+  double dist = kInf;
+  for (const SegmentRef& s : scratch) {
+    if (s.curve != c) continue;
+    const CubicSegment& seg = curves[c].segments[s.segment];
+    const Vec2 y = seg.eval(seg.closest_t(x));
+    if ((y - x).dot(near - x) < 0) dist = std::min(dist, (y - x).norm());
+  }
+  return dist;
+}
+
+// What a node at x, d from its closest curve point `near`, costs more for
+// lying near the middle of a body (Tuning::Chains::medial_cost): where its
+// distances to the two sides tie, its closest point jumps from one side to
+// the other, and so would the node.
+double medial_price(const std::vector<Curve>& curves, const SegmentIndex& index, int c,
+                    const Vec2& x, const Vec2& near, double d, double h, const Tuning::Chains& t,
+                    std::vector<SegmentRef>& scratch) {
+  if (!(t.medial_cost > 0) || !(d > 1e-9 * h)) return 0;  // on the curve: no side to leave
+  const double reach = (t.corridor + t.medial_width) * h;
+  const double far = far_side_distance(curves, index, c, x, near, reach, scratch);
+  if (!std::isfinite(far) || !(d + far > t.medial_thickness * h)) return 0;
+  const double tie = std::max(0.0, 1.0 - (far - d) / (t.medial_width * h));
+  return t.medial_cost * tie * tie;
 }
 
 Corridor corridor_of(const ReferenceMesh& ref, const std::vector<Curve>& curves,
@@ -104,15 +141,18 @@ Corridor corridor_of(const ReferenceMesh& ref, const std::vector<Curve>& curves,
   for (int v : all) {
     if (!usable[v]) continue;
     const double h = ref.node_size[v];
+    const Vec2 x = ref.mesh.xy(v);
     double d, key;
-    if (!closest_on_curve(curves, index, c, ref.mesh.xy(v), t.corridor * h, scratch, d, key))
-      continue;
+    Vec2 near;
+    if (!closest_on_curve(curves, index, c, x, t.corridor * h, scratch, d, key, near)) continue;
     if (d > t.corridor * h) continue;
+    const double cost =
+        (d / h) * (d / h) + t.node_cost + medial_price(curves, index, c, x, near, d, h, t, scratch);
     k.local[v] = k.size();
     k.node.push_back(v);
     k.dist.push_back(d);
     k.key.push_back(key);
-    k.cost.push_back((d / h) * (d / h) + t.node_cost);
+    k.cost.push_back(cost);
   }
   return k;
 }
@@ -136,7 +176,7 @@ std::vector<Cut> cuts_of(const ReferenceMesh& ref, const Curve& curve, int c, co
     const CurvePlace pl = point_place(curve, c, q);
     Cut cut{curve_key(pl), virtual_cuts ? -1 : q, {}, {}};
     const Vec2 X = curve.points[q];
-    const double radius = virtual_cuts ? tuning.chains.corridor + 0.5 : tuning.pin_radius;
+    const double radius = virtual_cuts ? tuning.chains.corridor + 0.5 : tuning.chains.pin_radius;
     for (int i = 0; i < k.size(); ++i) {
       const double h = ref.node_size[k.node[i]];
       const double d = (ref.mesh.xy(k.node[i]) - X).norm();

@@ -5,7 +5,8 @@
 //     the boundary sliding it passes TMOP's mean;
 //   - reference chains pass TMOP's fixed-boundary minimum, and under the
 //     global phase its sliding mean; with n = 4 its sliding minimum too;
-//   - reference chains give back the same mesh after a periodic motion;
+//   - reference chains give back the same mesh after a periodic motion,
+//     and their nodes do not hop across a body;
 //   - reference targets keep a graded mesh's grading, ideal ones do not;
 //   - largest node move, largest curve move and their ratio are those of
 //     the states;
@@ -124,6 +125,55 @@ TEST(MeshMotion, ReferenceChainsGiveBackTheSameMeshAfterACycle) {
   EXPECT_GT(moved, h);  // the mesh did move on the way (the circle: 0.072)
   EXPECT_LT(largest_move(start, aligner.state().positions), 1e-3 * h);
   expect_aligned("reference chains after the cycle", grid, aligner, aligner.advance(at(0)));
+}
+
+// Arc length, along the polygon of c's points, from point 0 to curve key k.
+double arc_at(const CurveSpec& c, double k) {
+  const int n = static_cast<int>(c.points.size());
+  double arc = 0;
+  for (int i = 0; i < n; ++i) {
+    const double chord = (c.points[(i + 1) % n] - c.points[i]).norm();
+    if (k < i + 1) return arc + (k - i) * chord;
+    arc += chord;
+  }
+  return arc;
+}
+
+// Reference chains price a node near the middle of a body: as the pitching
+// profile sweeps over it, such a node leaves one side's chain and later
+// joins the other's, rather than hopping across the profile in one step by
+// its thickness there. Only near the trailing edge, where the profile is
+// thinner than an element, does a node go from one side to the other (round
+// the edge, more than 0.05 of arc), and it moves less than 0.024 there (the
+// grid is 0.025; without the price up to 0.033, at 0.84 chord).
+TEST(MeshMotion, ReferenceChainNodesDoNotHopAcrossTheProfile) {
+  Aligner aligner(naca0012_grid(), with(Smoothing::Local, Target::Ideal, Chain::Reference));
+  ASSERT_EQ(aligner.align({naca0012_curve(0, true)}).status, AlignStatus::Aligned);
+  double worst = 0;
+  int across = 0;
+  for (int deg = 1; deg <= 30; ++deg) {
+    const CurveSpec profile = naca0012_curve(deg, true);
+    const AlignmentState before = aligner.state();
+    const AlignReport r = aligner.advance({profile});
+    ASSERT_EQ(r.status, AlignStatus::Aligned) << deg << " degrees: " << r.message;
+    EXPECT_EQ(r.quality_after.inverted, 0);
+    const AlignmentState& after = aligner.state();
+    const double length = arc_at(profile, static_cast<double>(profile.points.size()));
+    for (size_t v = 0; v < after.place.size(); ++v) {
+      if (before.place[v].curve != 0 || after.place[v].curve != 0) continue;
+      const CurvePlace &a = before.place[v], &b = after.place[v];
+      const double d =
+          std::abs(arc_at(profile, a.segment + a.t) - arc_at(profile, b.segment + b.t));
+      if (std::min(d, length - d) < 0.05) continue;  // along its own side
+      ++across;
+      worst = std::max(worst, (after.positions[v] - before.positions[v]).norm());
+    }
+  }
+  std::printf(
+      "[ figures  ] pitching, reference chains: %d nodes across the profile, largest move %.4f\n",
+      across, worst);
+  EXPECT_GT(across, 0);  // the trailing edge is thinner than an element
+  EXPECT_LT(worst, 0.024);
 }
 
 // Mean |log(area / reference area)| over the triangles whose centroid is

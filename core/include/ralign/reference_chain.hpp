@@ -6,7 +6,9 @@
 // d_v the distance from v's reference position to the curve and h_v its
 // element size: the chain keeps to the nodes the curve passes closest to,
 // and lambda (Tuning::Chains::node_cost) makes a staircase of short edges
-// dearer than a straight run of long ones. A node-weighted cheapest path
+// dearer than a straight run of long ones. A node near the middle of a
+// body (as far from one side as from the other) costs more
+// (Tuning::Chains::medial_cost): it would hop across the body. A node-weighted cheapest path
 // never holds three consecutive nodes of one triangle (the middle one can
 // always be skipped more cheaply), so no triangle of the chain is flat.
 //

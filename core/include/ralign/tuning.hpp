@@ -173,8 +173,30 @@ struct Tuning {
     // A pinned point goes to a node by pin_cost * (d / h)^2 + lambda, d the
     // distance from the point to the node's reference position.
     double pin_cost = 1.0;
-    double watch = 0.5;  // margin below which a node off the chain is reported near
-    double pull = 0.0;   // weight of the pull of a node at a hand-over towards the curve
+    // ... among the nodes within this many element sizes of it: wider than
+    // Tuning::pin_radius, so that the node about to take it is watched, and
+    // drawn towards it, from farther off.
+    double pin_radius = 2.0;
+    double watch = 6.0;  // margin below which a node off the chain is reported near
+    // Weights of the pulls of nodes near a hand-over (weight * (1 - margin /
+    // watch)^2): towards the curve along its normal, and straight to a
+    // pinned point. Pitching NACA0012 (1 degree a step), with medial_cost:
+    // pull / pin_pull 0 / 0 max motion ratio 2.20, 0.5 / 2 2.10 (median
+    // 1.54, worst min q 0.390), 0.5 / 2.5 2.04 (0.369); 0 / 0 and watch 0.5,
+    // pin_radius 1.5, without medial_cost: 2.93 (0.396). TMOP's circle
+    // (sliding, global, n = 2) loses 0.0007 of its mean at pull 0.5, 0.003 at 2.
+    double pull = 0.5;
+    double pin_pull = 2.0;
+    // A node between two sides of a body (closest curve points on opposite
+    // sides of it, at d1 <= d2) costs medial_cost * (1 - (d2 - d1) /
+    // (medial_width h))^2 more where the body is over medial_thickness h
+    // thick (d1 + d2): at the tie it would hop from one side's chain to the
+    // other's, by the body's thickness in one step; priced, it leaves one
+    // chain and later joins the other, hand-overs the pulls prepare. Pitching
+    // NACA0012: max motion ratio 2.49 without it, 2.10 with it (1 to 4 alike).
+    double medial_cost = 1.0;
+    double medial_width = 1.0;
+    double medial_thickness = 0.8;
     // The global phase after placing the chains moves the nodes within this
     // many rings of a chain node (< 0: the whole mesh); the others are put
     // back at the reference. Pitching NACA0012: 3 rings 6.9 ms a step, worst
