@@ -253,6 +253,18 @@ void register_all() {
         ->Unit(benchmark::kMillisecond)
         ->Iterations(1);
   }
+  // Reference chains' pull on the node about to take (or that has just
+  // left) the trailing edge's corner (Tuning::Chains::pin_pull; 2 by
+  // default): the largest hand-over jump against the corner's quality.
+  for (const double pin_pull : {0.0, 1.0, 3.0, 4.0, 8.0}) {
+    AlignOptions o = options(Smoothing::Local, Target::Ideal, Chain::Reference, false);
+    o.tuning.chains.pin_pull = pin_pull;
+    const std::string name =
+        "pitching/chain_reference/pin_pull_" + std::to_string(static_cast<int>(pin_pull));
+    benchmark::RegisterBenchmark(name.c_str(), pitching, o)
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(1);
+  }
   for (const Target t : {Target::Ideal, Target::Reference})
     for (const Smoothing sm : {Smoothing::Local, Smoothing::Global}) {
       const std::string name = std::string("graded/") +
