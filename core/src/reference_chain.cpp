@@ -37,15 +37,21 @@ struct Corridor {
   }
 };
 
+// The segments whose boxes meet the box of half-width r around x.
+void query_around(const SegmentIndex& index, const Vec2& x, double r,
+                  std::vector<SegmentRef>& out) {
+  Box2 box;
+  box.extend(x - Vec2(r, r));
+  box.extend(x + Vec2(r, r));
+  index.query(box, out);
+}
+
 // The closest point of curve c to x among the segments whose box meets
 // x's box of half-width r: distance and key; false when none does.
 bool closest_on_curve(const std::vector<Curve>& curves, const SegmentIndex& index, int c,
                       const Vec2& x, double r, std::vector<SegmentRef>& scratch, double& dist,
                       double& key, Vec2& point) {
-  Box2 box;
-  box.extend(x - Vec2(r, r));
-  box.extend(x + Vec2(r, r));
-  index.query(box, scratch);
+  query_around(index, x, r, scratch);
   dist = kInf;
   for (const SegmentRef& s : scratch) {
     if (s.curve != c) continue;
@@ -68,10 +74,7 @@ bool closest_on_curve(const std::vector<Curve>& curves, const SegmentIndex& inde
 double far_side_distance(const std::vector<Curve>& curves, const SegmentIndex& index, int c,
                          const Vec2& x, const Vec2& near, double r,
                          std::vector<SegmentRef>& scratch) {
-  Box2 box;
-  box.extend(x - Vec2(r, r));
-  box.extend(x + Vec2(r, r));
-  index.query(box, scratch);
+  query_around(index, x, r, scratch);
   double dist = kInf;
   for (const SegmentRef& s : scratch) {
     if (s.curve != c) continue;

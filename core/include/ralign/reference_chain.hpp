@@ -8,9 +8,10 @@
 // and lambda (Tuning::Chains::node_cost) makes a staircase of short edges
 // dearer than a straight run of long ones. A node near the middle of a
 // body (as far from one side as from the other) costs more
-// (Tuning::Chains::medial_cost): it would hop across the body. A node-weighted cheapest path
-// never holds three consecutive nodes of one triangle (the middle one can
-// always be skipped more cheaply), so no triangle of the chain is flat.
+// (Tuning::Chains::medial_cost): it would hop across the body. A
+// node-weighted cheapest path never holds three consecutive nodes of one
+// triangle (the middle one can always be skipped more cheaply), so no
+// triangle of the chain is flat.
 //
 // The curve is cut at its pinned points (ends, corners, prescribed points;
 // a closed curve without any at two virtual cuts) into sections; each
