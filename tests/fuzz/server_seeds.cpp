@@ -46,6 +46,27 @@ void add_circle(v1::CurveSet* set, double cx, double cy, double r, int points) {
   }
 }
 
+// A symmetric profile of chord 0.6 and thickness 0.08 (over an element of
+// grid(16)) about (0.5, 0.5), turned by `degrees`: its sharp trailing edge
+// a corner, its nose a prescribed point.
+void add_profile(v1::CurveSet* set, double degrees) {
+  v1::Curve* c = set->add_curves();
+  c->set_id("profile");
+  c->set_closed(true);
+  const int half = 10;
+  const double a = degrees * M_PI / 180;
+  for (int i = 0; i < 2 * half; ++i) {
+    const int k = i <= half ? i : 2 * half - i;
+    const double x = 0.5 * (1 + std::cos(M_PI * k / half));  // 1 at the trailing edge
+    const double y = (i <= half ? 1 : -1) * 0.2 * (1 - x) * std::sqrt(x);
+    const double px = 0.6 * (x - 0.5), py = 0.6 * y;
+    c->add_xy(0.5 + px * std::cos(a) + py * std::sin(a));
+    c->add_xy(0.5 - px * std::sin(a) + py * std::cos(a));
+  }
+  c->add_corners(0);
+  c->add_prescribed(half);
+}
+
 void add_wave(v1::CurveSet* set) {
   v1::Curve* c = set->add_curves();
   c->set_id("wave");
@@ -119,6 +140,15 @@ int main(int argc, char** argv) {
     add_circle(step(in, 0)->mutable_curves(), 0.5, 0.5, 0.25, 10);
     add_circle(step(in, 1)->mutable_curves(), 0.55, 0.47, 0.25, 10);
     write(dir, "seed-global-chain-reference", in);
+  }
+  {  // a thin body on reference chains (the medial price of nodes inside
+     // it, the pull to its trailing edge's corner), turned by 6 degrees
+    fuzz::ServerInput in;
+    set_mesh(grid(16), in.mutable_create()->mutable_mesh());
+    in.mutable_create()->mutable_options()->set_chain(v1::Options::REFERENCE_CHAIN);
+    add_profile(step(in, 0)->mutable_curves(), 0.0);
+    add_profile(step(in, 1)->mutable_curves(), 6.0);
+    write(dir, "seed-chain-reference-thin-body", in);
   }
   {  // a surface: the curve lifted from z = 0 onto a bump
     fuzz::ServerInput in;
