@@ -46,7 +46,7 @@ void add_circle(v1::CurveSet* set, double cx, double cy, double r, int points) {
   }
 }
 
-// A symmetric profile of chord 0.6 and thickness 0.08 (over an element of
+// A symmetric profile of chord 0.6 and thickness 0.09 (over an element of
 // grid(16)) about (0.5, 0.5), turned by `degrees`: its sharp trailing edge
 // a corner, its nose a prescribed point.
 void add_profile(v1::CurveSet* set, double degrees) {
