@@ -46,55 +46,52 @@ void query_around(const SegmentIndex& index, const Vec2& x, double r,
   index.query(box, out);
 }
 
-// The closest point of curve c to x among the segments whose box meets
-// x's box of half-width r: distance and key; false when none does.
-bool closest_on_curve(const std::vector<Curve>& curves, const SegmentIndex& index, int c,
-                      const Vec2& x, double r, std::vector<SegmentRef>& scratch, double& dist,
-                      double& key, Vec2& point) {
-  query_around(index, x, r, scratch);
-  dist = kInf;
-  for (const SegmentRef& s : scratch) {
+// The closest point to x of each of curve c's segments among `segments`
+// (in their order): the point, its distance and its curve key.
+struct SegmentPoint {
+  Vec2 y;
+  double d, key;
+};
+
+void segment_points(const std::vector<Curve>& curves, int c, const Vec2& x,
+                    const std::vector<SegmentRef>& segments, std::vector<SegmentPoint>& out) {
+  out.clear();
+  for (const SegmentRef& s : segments) {
     if (s.curve != c) continue;
     const CubicSegment& seg = curves[c].segments[s.segment];
     const double t = seg.closest_t(x);
     const Vec2 y = seg.eval(t);
-    const double d = (y - x).norm();
-    if (d < dist) {
-      dist = d;
-      point = y;
-      key = s.segment + std::min(t, curves[c].closed ? 1.0 - 1e-12 : 1.0);
-    }
+    out.push_back(
+        {y, (y - x).norm(), s.segment + std::min(t, curves[c].closed ? 1.0 - 1e-12 : 1.0)});
   }
-  return std::isfinite(dist);
 }
 
-// The distance from x to the nearest point of curve c on the far side of x
-// from `near` (its closest point): the other side of the body x lies in.
-// Infinity when none lies within x's box of half-width r.
-double far_side_distance(const std::vector<Curve>& curves, const SegmentIndex& index, int c,
-                         const Vec2& x, const Vec2& near, double r,
-                         std::vector<SegmentRef>& scratch) {
-  query_around(index, x, r, scratch);
+// The closest of them (the first of equals); nullptr when there is none.
+const SegmentPoint* closest(const std::vector<SegmentPoint>& points) {
+  const SegmentPoint* best = nullptr;
+  for (const SegmentPoint& q : points)
+    if (!best || q.d < best->d) best = &q;
+  return best;
+}
+
+// The distance from x to the nearest of them on the far side of x from
+// `near` (its closest point): the other side of the body x lies in.
+double far_side_distance(const std::vector<SegmentPoint>& points, const Vec2& x, const Vec2& near) {
   double dist = kInf;
-  for (const SegmentRef& s : scratch) {
-    if (s.curve != c) continue;
-    const CubicSegment& seg = curves[c].segments[s.segment];
-    const Vec2 y = seg.eval(seg.closest_t(x));
-    if ((y - x).dot(near - x) < 0) dist = std::min(dist, (y - x).norm());
-  }
+  for (const SegmentPoint& q : points)
+    if ((q.y - x).dot(near - x) < 0) dist = std::min(dist, q.d);
   return dist;
 }
 
 // What a node at x, d from its closest curve point `near`, costs more for
 // lying near the middle of a body (Tuning::Chains::medial_cost): where its
 // distances to the two sides tie, its closest point jumps from one side to
-// the other, and so would the node.
-double medial_price(const std::vector<Curve>& curves, const SegmentIndex& index, int c,
-                    const Vec2& x, const Vec2& near, double d, double h, const Tuning::Chains& t,
-                    std::vector<SegmentRef>& scratch) {
+// the other, and so would the node. `points`: the segments' closest points
+// within (corridor + medial_width) h of x.
+double medial_price(const std::vector<SegmentPoint>& points, const Vec2& x, const Vec2& near,
+                    double d, double h, const Tuning::Chains& t) {
   if (!(t.medial_cost > 0) || !(d > 1e-9 * h)) return 0;  // on the curve: no side to leave
-  const double reach = (t.corridor + t.medial_width) * h;
-  const double far = far_side_distance(curves, index, c, x, near, reach, scratch);
+  const double far = far_side_distance(points, x, near);
   if (!std::isfinite(far) || !(d + far > t.medial_thickness * h)) return 0;
   const double tie = std::max(0.0, 1.0 - (far - d) / (t.medial_width * h));
   return t.medial_cost * tie * tie;
@@ -141,20 +138,25 @@ Corridor corridor_of(const ReferenceMesh& ref, const std::vector<Curve>& curves,
   std::sort(all.begin(), all.end());  // node order: the result does not depend on the walk
   Corridor k;
   std::vector<SegmentRef> scratch;
+  std::vector<SegmentPoint> points;
   for (int v : all) {
     if (!usable[v]) continue;
     const double h = ref.node_size[v];
     const Vec2 x = ref.mesh.xy(v);
-    double d, key;
-    Vec2 near;
-    if (!closest_on_curve(curves, index, c, x, t.corridor * h, scratch, d, key, near)) continue;
-    if (d > t.corridor * h) continue;
-    const double cost =
-        (d / h) * (d / h) + t.node_cost + medial_price(curves, index, c, x, near, d, h, t, scratch);
+    // One query for both: the closest point within the corridor (a segment
+    // outside its box is farther than the corridor) and, for the medial
+    // price, the far side within medial_width more.
+    const double reach = (t.corridor + (t.medial_cost > 0 ? t.medial_width : 0.0)) * h;
+    query_around(index, x, reach, scratch);
+    segment_points(curves, c, x, scratch, points);
+    const SegmentPoint* near = closest(points);
+    if (!near || near->d > t.corridor * h) continue;
+    const double d = near->d;
+    const double cost = (d / h) * (d / h) + t.node_cost + medial_price(points, x, near->y, d, h, t);
     k.local[v] = k.size();
     k.node.push_back(v);
     k.dist.push_back(d);
-    k.key.push_back(key);
+    k.key.push_back(near->key);
     k.cost.push_back(cost);
   }
   return k;
