@@ -1,5 +1,6 @@
 #include "ralign/triangle_energy.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -186,26 +187,30 @@ double triangle_energy(const TriangleTarget& t, const Vec2* p, int n, Vec6& grad
       round ? Eigen::Vector4d(0, 0, 0, 1) : Eigen::Vector4d(0, 0, -z.w2 / tau, z.w1 / tau);
   const Eigen::Matrix<double, 4, 6> B = zw_map(t);
   gradient = B.transpose() * (pw.d1 * fr * zr + pw.d1 * ft * wr);
-  hessian.setZero();
-  auto add = [&](double lambda, const Eigen::Vector4d& e) {
+  // The Hessian in (z, w), sum of lambda e e^T / |e|^2, then seen through B.
+  Eigen::Matrix4d h4 = Eigen::Matrix4d::Zero();
+  auto add = [&](double lambda, const Eigen::Vector4d& e, double e2) {
     if (lambda <= 0.0 && project) return;  // negative curvature clamped
-    const Vec6 u = B.transpose() * e;
-    hessian.noalias() += lambda * u * u.transpose();
+    h4.noalias() += (lambda / e2) * e * e.transpose();
   };
-  add(pw.d1 * q.fr_rho, zt);
-  add(pw.d1 * q.ft_tau, wt);
+  add(pw.d1 * q.fr_rho, zt, 1.0);
+  add(pw.d1 * q.ft_tau, wt, 1.0);
   // The radial block [Prr Prt; Prt Ptt] in (zr, wr).
   if (std::abs(Prt) <= 1e-14 * (std::abs(Prr) + std::abs(Ptt))) {
-    add(Prr, zr);
-    add(Ptt, wr);
+    add(Prr, zr, 1.0);
+    add(Ptt, wr, 1.0);
   } else {
     const double mean = 0.5 * (Prr + Ptt), half = 0.5 * (Prr - Ptt);
     const double disc = std::sqrt(half * half + Prt * Prt);
     for (const double lambda : {mean + disc, mean - disc}) {
-      const double b = lambda - Prr, len = std::hypot(Prt, b);  // eigenvector (Prt, b)
-      add(lambda, (Prt * zr + b * wr) / len);
+      // Eigenvector (Prt, b), scaled to its largest entry so that its
+      // squared norm (in [1, 2]) neither overflows nor needs a square root.
+      const double b = lambda - Prr, scale = std::max(std::abs(Prt), std::abs(b));
+      const double a1 = Prt / scale, a2 = b / scale;
+      add(lambda, a1 * zr + a2 * wr, a1 * a1 + a2 * a2);
     }
   }
+  hessian.noalias() = B.transpose() * h4 * B;
   return pw.value;
 }
 
