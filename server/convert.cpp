@@ -20,6 +20,32 @@ void fill_quality(const QualitySummary& q, v1::QualitySummary* out) {
   for (int c : q.histogram) out->add_histogram(c);
 }
 
+v1::GlobalPhase::End to_proto(GlobalEnd e) {
+  switch (e) {
+    case GlobalEnd::NotRun:
+      return v1::GlobalPhase::NOT_RUN;
+    case GlobalEnd::Converged:
+      return v1::GlobalPhase::CONVERGED;
+    case GlobalEnd::NoDescent:
+      return v1::GlobalPhase::NO_DESCENT;
+    case GlobalEnd::StepLimit:
+      return v1::GlobalPhase::STEP_LIMIT;
+    case GlobalEnd::Tangled:
+      return v1::GlobalPhase::TANGLED;
+  }
+  return v1::GlobalPhase::END_UNSPECIFIED;
+}
+
+void fill_global_phase(const GlobalPhase& g, v1::GlobalPhase* out) {
+  out->set_end(to_proto(g.end));
+  out->set_dofs(g.dofs);
+  out->set_newton_steps(g.newton_steps);
+  out->set_cg_iterations(g.cg_iterations);
+  out->set_coarse_level(g.coarse_level);
+  out->set_energy_before(g.energy_before);
+  out->set_energy_after(g.energy_after);
+}
+
 void append_xyz(const Vec3* p, std::size_t n, google::protobuf::RepeatedField<double>* out) {
   out->Reserve(out->size() + static_cast<int>(3 * n));
   for (std::size_t i = 0; i < n; ++i) {
@@ -264,6 +290,7 @@ void fill_report(const AlignReport& r, v1::StepReport* out) {
   out->set_largest_node_move(r.largest_node_move);
   out->set_largest_curve_move(r.largest_curve_move);
   out->set_motion_ratio(r.motion_ratio);
+  fill_global_phase(r.global, out->mutable_global_phase());
 }
 
 namespace {

@@ -17,6 +17,33 @@ QualitySummary to_quality(const v1::QualitySummary& q) {
   return s;
 }
 
+GlobalEnd to_global_end(v1::GlobalPhase::End e) {
+  switch (e) {
+    case v1::GlobalPhase::CONVERGED:
+      return GlobalEnd::Converged;
+    case v1::GlobalPhase::NO_DESCENT:
+      return GlobalEnd::NoDescent;
+    case v1::GlobalPhase::STEP_LIMIT:
+      return GlobalEnd::StepLimit;
+    case v1::GlobalPhase::TANGLED:
+      return GlobalEnd::Tangled;
+    default:  // NOT_RUN, and a server that does not send it
+      return GlobalEnd::NotRun;
+  }
+}
+
+GlobalPhase to_global_phase(const v1::GlobalPhase& g) {
+  GlobalPhase out;
+  out.end = to_global_end(g.end());
+  out.dofs = g.dofs();
+  out.newton_steps = g.newton_steps();
+  out.cg_iterations = g.cg_iterations();
+  out.coarse_level = g.coarse_level();
+  out.energy_before = g.energy_before();
+  out.energy_after = g.energy_after();
+  return out;
+}
+
 }  // namespace
 
 void to_proto(const std::vector<CurveSpec>& curves, v1::CurveSet* out) {
@@ -112,6 +139,7 @@ AlignReport to_report(const v1::StepReport& r, v1::StepResult::Status status,
   a.largest_node_move = r.largest_node_move();
   a.largest_curve_move = r.largest_curve_move();
   a.motion_ratio = r.motion_ratio();
+  a.global = to_global_phase(r.global_phase());
   return a;
 }
 

@@ -60,6 +60,13 @@ nlohmann::json warnings_json(const std::vector<QualityWarning>& warnings) {
   return out;
 }
 
+nlohmann::json global_json(const GlobalPhase& g) {
+  return {{"end", to_string(g.end)},        {"dofs", g.dofs},
+          {"newton_steps", g.newton_steps}, {"cg_iterations", g.cg_iterations},
+          {"coarse_level", g.coarse_level}, {"energy_before", g.energy_before},
+          {"energy_after", g.energy_after}};
+}
+
 nlohmann::json report_json(const AlignReport& r) {
   nlohmann::json curves = nlohmann::json::array();
   for (const CurveReport& c : r.curves) curves.push_back(curve_json(c));
@@ -72,6 +79,7 @@ nlohmann::json report_json(const AlignReport& r) {
           {"iterations_to_cover", r.iterations_to_cover},
           {"forced_projections", r.forced_projections},
           {"extractions", r.extractions},
+          {"global_phase", global_json(r.global)},
           {"snaps", snaps_json(r.snaps)},
           {"meetings", r.meetings},
           {"warnings", warnings_json(r.warnings)},

@@ -99,25 +99,30 @@ class NewtonDirection {
 // (+infinity at an inverted triangle, or anywhere while untangling's
 // delta > 0 keeps it finite) and the curve order test keep every accepted
 // point admissible. Stops when a step moves no node more than `tolerance`
-// element sizes, when no descent is left, or when `done` says so
-// (untangling: the mesh is valid).
+// element sizes (Converged), when no descent is left (NoDescent), after
+// max_steps (StepLimit) or when `done` says so (untangling: the mesh is
+// valid; Converged).
 template <class Done>
 int newton(const GlobalObjective& obj, NewtonDirection& direction, VectorXd& u,
            std::vector<Vec2>& x, double& f, int max_steps, double tolerance, const StopCheck* stop,
-           bool& converged, Done done) {
+           GlobalEnd& end, Done done) {
   VectorXd g, d;
   std::vector<Vec2> trial_x, before;
-  converged = false;
+  end = GlobalEnd::StepLimit;
   int steps = 0;
-  for (; steps < max_steps && !done(x); ++steps) {
+  for (; steps < max_steps; ++steps) {
+    if (done(x)) {
+      end = GlobalEnd::Converged;
+      break;
+    }
     poll_stop(stop, "between global Newton steps");
     if (!direction.solve(obj, u, x, f, g, d)) {
-      converged = true;  // no descent left
+      end = GlobalEnd::NoDescent;
       break;
     }
     const double slope = g.dot(d);
     if (!d.allFinite() || !(slope < 0)) {
-      converged = true;  // no descent left
+      end = GlobalEnd::NoDescent;
       break;
     }
     bool accepted = false;
@@ -135,11 +140,11 @@ int newton(const GlobalObjective& obj, NewtonDirection& direction, VectorXd& u,
       }
     }
     if (!accepted) {
-      converged = true;
+      end = GlobalEnd::NoDescent;
       break;
     }
     if (obj.largest_move(before, x) < tolerance) {
-      converged = true;
+      end = GlobalEnd::Converged;
       ++steps;
       break;
     }
@@ -149,13 +154,13 @@ int newton(const GlobalObjective& obj, NewtonDirection& direction, VectorXd& u,
 
 }  // namespace
 
-GlobalStats smooth_globally(const Problem& p, MeshState& s, const std::vector<Attraction>& pulls) {
+GlobalPhase smooth_globally(const Problem& p, MeshState& s, const std::vector<Attraction>& pulls) {
   return smooth_globally(p, s, p.tuning().global.reach, pulls);
 }
 
-GlobalStats smooth_globally(const Problem& p, MeshState& s, int reach,
+GlobalPhase smooth_globally(const Problem& p, MeshState& s, int reach,
                             const std::vector<Attraction>& pulls) {
-  GlobalStats st;
+  GlobalPhase st;
   if (!s.pos3.empty()) return st;  // surfaces: the local phase only
   const Tuning::Global& t = p.tuning().global;
   GlobalObjective obj(p, s, reach, p.options.target == Target::Reference);
@@ -165,7 +170,7 @@ GlobalStats smooth_globally(const Problem& p, MeshState& s, int reach,
   std::vector<Vec2> x;
   obj.positions(u, x);
   st.dofs = obj.size();
-  bool converged = false;
+  GlobalEnd end = GlobalEnd::NotRun;
   // A tangled start is untangled first: h(sigma) with delta from the most
   // inverted triangle (the rule of the paper's ref. [9], mesh-wide, after
   // each step), until no triangle is inverted.
@@ -184,37 +189,38 @@ GlobalStats smooth_globally(const Problem& p, MeshState& s, int reach,
       double fd = obj.value(x);
       NewtonDirection direction(t);  // delta changed: a Hessian of its own
       const int steps =
-          newton(obj, direction, u, x, fd, 1, 0.0, p.stop, converged,
+          newton(obj, direction, u, x, fd, 1, 0.0, p.stop, end,
                  [&](const std::vector<Vec2>& y) { return obj.min_sigma_ratio(y) > 0; });
       st.cg_iterations += direction.cg_iterations();
-      st.iterations += steps;
+      st.newton_steps += steps;
       if (steps == 0) break;  // no descent left
     }
     obj.set_untangling(0);
     if (!(obj.min_sigma_ratio(x) > 0)) {  // still tangled: the state is left as it was
       if (std::getenv("RALIGN_TRACE"))
         std::fprintf(stderr, "global: %d dofs, untangling failed after %d steps (%g -> %g)\n",
-                     st.dofs, st.iterations, ratio, obj.min_sigma_ratio(x));
-      return GlobalStats{};
+                     st.dofs, st.newton_steps, ratio, obj.min_sigma_ratio(x));
+      st.end = GlobalEnd::Tangled;
+      return st;
     }
   }
   double f = obj.value(x);
   st.energy_before = f;
   NewtonDirection direction(t);
-  st.iterations += newton(obj, direction, u, x, f, t.max_iterations, t.tolerance, p.stop, converged,
-                          [](const std::vector<Vec2>&) { return false; });
+  st.newton_steps += newton(obj, direction, u, x, f, t.max_iterations, t.tolerance, p.stop, end,
+                            [](const std::vector<Vec2>&) { return false; });
   st.cg_iterations += direction.cg_iterations();
   st.coarse_level = direction.coarse_level();
-  st.converged = converged;
+  st.end = end;
   st.energy_after = f;
   obj.write(u, s);
   static const bool trace = std::getenv("RALIGN_TRACE") != nullptr;
   if (trace)
     std::fprintf(stderr,
                  "global: %d dofs, %d steps (%d CG iterations, coarse level %d), energy %.6g -> "
-                 "%.6g, converged %d\n",
-                 st.dofs, st.iterations, st.cg_iterations, st.coarse_level, st.energy_before,
-                 st.energy_after, st.converged);
+                 "%.6g, %s\n",
+                 st.dofs, st.newton_steps, st.cg_iterations, st.coarse_level, st.energy_before,
+                 st.energy_after, to_string(st.end));
   return st;
 }
 

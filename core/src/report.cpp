@@ -14,4 +14,20 @@ const char* to_string(AlignStatus s) {
   return "unknown";
 }
 
+const char* to_string(GlobalEnd e) {
+  switch (e) {
+    case GlobalEnd::NotRun:
+      return "not_run";
+    case GlobalEnd::Converged:
+      return "converged";
+    case GlobalEnd::NoDescent:
+      return "no_descent";
+    case GlobalEnd::StepLimit:
+      return "step_limit";
+    case GlobalEnd::Tangled:
+      return "tangled";
+  }
+  return "unknown";
+}
+
 }  // namespace ralign

@@ -127,6 +127,11 @@ void set_status(AlignReport& r, double min_quality) {
     r.status = AlignStatus::Aligned;
     if (!r.warnings.empty()) r.message = "aligned, with slivers: " + describe_warnings(r.warnings);
   }
+  // Valid and covering, but not at the objective's minimum: said, since the
+  // mesh may then depend on where the step started.
+  if (r.status != AlignStatus::Rejected && r.global.end == GlobalEnd::StepLimit)
+    r.message += std::string(r.message.empty() ? "" : "; ") + "the global phase stopped after " +
+                 std::to_string(r.global.newton_steps) + " Newton steps, not converged";
 }
 
 // Reference chains (plane meshes; curves that neither meet another curve
@@ -161,7 +166,8 @@ RunStats run(const Problem& p, MeshState& s, Schedule& sched, bool warm) {
   }
   assign_wall_nodes(p, s);
   st = run_projecting_smoothing(p, s, sched);
-  if (p.options.smoothing == Smoothing::Global && st.inverted == 0) smooth_globally(p, s);
+  if (p.options.smoothing == Smoothing::Global && st.inverted == 0)
+    st.global = smooth_globally(p, s);
   if (warm && p.tuning().warm.speed_limit > 0 && st.inverted == 0) {
     const double cap = p.tuning().warm.speed_limit * largest_curve_move(p.start.curves, p.curves);
     limit_free_node_speed(p, s, cap, p.tuning().warm.speed_floor);
@@ -181,6 +187,7 @@ AlignReport run_and_report(const Problem& p, MeshState& s, bool warm) {
   r.iterations_to_cover = st.iterations_to_cover;
   r.forced_projections = st.forced;
   r.extractions = st.extracted;
+  r.global = st.global;
   r.curves = curve_reports(p, s);
   return r;
 }

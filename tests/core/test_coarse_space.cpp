@@ -143,7 +143,7 @@ TEST(CoarseSpace, NoCellsLeavesTheDiagonalAlone) {
 // minimum.
 TEST(CoarseSpace, TheGlobalPhaseBuildsItWhereCGNeedsIt) {
   struct Run {
-    GlobalStats stats;
+    GlobalPhase stats;
     double worst;
   };
   auto run_with = [](int coarse_cells, int coarse_after) {
@@ -151,7 +151,7 @@ TEST(CoarseSpace, TheGlobalPhaseBuildsItWhereCGNeedsIt) {
     o.tuning.global.coarse_cells = coarse_cells;
     o.tuning.global.coarse_after = coarse_after;
     HandRun run = moved_circle_run(24, 0.03, o);
-    const GlobalStats st = smooth_globally(run.problem, run.state);
+    const GlobalPhase st = smooth_globally(run.problem, run.state);
     double worst = 1;
     for (const auto& t : run.ref.mesh.triangles)
       worst = std::min(worst, mean_ratio(run.pos(t[0]), run.pos(t[1]), run.pos(t[2])));
@@ -160,7 +160,8 @@ TEST(CoarseSpace, TheGlobalPhaseBuildsItWhereCGNeedsIt) {
   const Run diagonal = run_with(0, 10);
   const Run standard = run_with(12, 10);
   const Run never = run_with(12, 1 << 30);
-  ASSERT_TRUE(diagonal.stats.converged && standard.stats.converged && never.stats.converged);
+  for (const Run* r : {&diagonal, &standard, &never})
+    ASSERT_EQ(r->stats.end, GlobalEnd::Converged) << to_string(r->stats.end);
   EXPECT_FALSE(diagonal.stats.coarse_level);
   EXPECT_FALSE(never.stats.coarse_level);
   EXPECT_EQ(never.stats.cg_iterations, diagonal.stats.cg_iterations);

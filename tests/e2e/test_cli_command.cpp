@@ -351,22 +351,28 @@ TEST_F(RalignCommand, TrackTheTurekHronFlag) {
 
 namespace ralign::e2e {
 
-// The mesh-motion options: written back in the report as given, a wrong
-// value refused naming the flag; track reports every step's motion.
+// The mesh-motion options: written back in the report as given, with how the
+// global phase ended, a wrong value refused naming the flag; track reports
+// every step's motion.
 TEST_F(RalignCommand, MeshMotionOptionsRoundTripThroughTheReport) {
   const RunResult r =
       run("align --mesh grid.msh --curves disc.json --out out.vtu --report report.json "
           "--smoothing global --target reference --chain reference");
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
-  const nlohmann::json options = nlohmann::json::parse(read_text(dir_ / "report.json"))["options"];
+  const nlohmann::json report = nlohmann::json::parse(read_text(dir_ / "report.json"));
+  const nlohmann::json& options = report["options"];
   EXPECT_EQ(options["smoothing"], "global");
   EXPECT_EQ(options["target"], "reference");
   EXPECT_EQ(options["chain"], "reference");
-  const nlohmann::json defaults = [&] {
+  EXPECT_EQ(report["global_phase"]["end"], "converged") << report["global_phase"];
+  EXPECT_GT(report["global_phase"]["newton_steps"].get<int>(), 0);
+  const nlohmann::json local = [&] {
     EXPECT_EQ(
         run("align --mesh grid.msh --curves disc.json --out out.vtu --report d.json").exit_code, 0);
-    return nlohmann::json::parse(read_text(dir_ / "d.json"))["options"];
+    return nlohmann::json::parse(read_text(dir_ / "d.json"));
   }();
+  const nlohmann::json& defaults = local["options"];
+  EXPECT_EQ(local["global_phase"]["end"], "not_run");
   EXPECT_EQ(defaults["smoothing"], "local");
   EXPECT_EQ(defaults["target"], "ideal");
   EXPECT_EQ(defaults["chain"], "projected");

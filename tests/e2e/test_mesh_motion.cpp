@@ -297,5 +297,42 @@ TEST(MeshMotion, TheGlobalPhaseCanBeCancelled) {
   EXPECT_THROW(global.solve(curves, Start::Cold, late), Cancelled);
 }
 
+// The report says what the global phase did: nothing under local smoothing;
+// converged, with its work and a lower energy, under global; and a step
+// limit reached first is neither called converged nor kept quiet.
+TEST(MeshMotion, TheReportSaysHowTheGlobalPhaseEnded) {
+  const Mesh grid = triangulated_grid(32, 32, 0, 1, 0, 1);
+  const std::vector<CurveSpec> curves = {circle("c", {0.5, 0.5}, 0.25, 24, 0.0)};
+  const AlignReport local = Aligner(grid).solve(curves, Start::Cold).report;
+  EXPECT_EQ(local.global.end, GlobalEnd::NotRun);
+  EXPECT_EQ(local.global.newton_steps, 0);
+
+  AlignOptions o = with(Smoothing::Global, Target::Ideal, Chain::Projected);
+  o.slide_boundary = true;  // the shear: several Newton steps
+  const AlignReport global = Aligner(grid, o).solve(curves, Start::Cold).report;
+  ASSERT_EQ(global.status, AlignStatus::Aligned) << global.message;
+  EXPECT_EQ(global.global.end, GlobalEnd::Converged) << to_string(global.global.end);
+  EXPECT_GT(global.global.dofs, 1500);  // the whole grid: 31 x 31 free nodes, 4 x 31 sliding
+  EXPECT_GE(global.global.newton_steps, 3);
+  EXPECT_GT(global.global.cg_iterations, 0);
+  EXPECT_LT(global.global.energy_after, global.global.energy_before);
+  EXPECT_EQ(global.message.find("Newton"), std::string::npos) << global.message;
+
+  o.tuning.global.max_iterations = 1;
+  const AlignReport cut = Aligner(grid, o).solve(curves, Start::Cold).report;
+  EXPECT_EQ(cut.global.end, GlobalEnd::StepLimit);
+  EXPECT_EQ(cut.global.newton_steps, 1);
+  EXPECT_NE(cut.message.find("not converged"), std::string::npos) << cut.message;
+
+  // Reference chains smooth their band with the global phase, local smoothing or not.
+  const AlignReport chains = Aligner(grid, with(Smoothing::Local, Target::Ideal, Chain::Reference))
+                                 .solve(curves, Start::Cold)
+                                 .report;
+  ASSERT_EQ(chains.status, AlignStatus::Aligned) << chains.message;
+  EXPECT_EQ(chains.global.end, GlobalEnd::Converged) << to_string(chains.global.end);
+  EXPECT_GT(chains.global.dofs, 0);
+  EXPECT_LT(chains.global.dofs, global.global.dofs);  // a band of rings, not the whole grid
+}
+
 }  // namespace
 }  // namespace ralign::e2e

@@ -93,6 +93,14 @@ class OpenTest(ServerTest):
                                np.linalg.norm(step.displacement, axis=1).max(), places=9)
         self.assertAlmostEqual(step.report.motion_ratio,
                                step.report.largest_node_move / 0.02, places=6)
+        # The global phase's run, as the server reports it.
+        self.assertEqual(step.report.global_phase.end, "converged")
+        self.assertGreater(step.report.global_phase.newton_steps, 0)
+        self.assertLess(step.report.global_phase.energy_after,
+                        step.report.global_phase.energy_before)
+        local = self.client()
+        local.open(mesh=grid(16))
+        self.assertEqual(local.advance(circle(radius=0.25)).report.global_phase.end, "not_run")
 
     def test_an_unreachable_server(self):
         with ralign.LocalServer() as gone:

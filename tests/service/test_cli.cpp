@@ -140,6 +140,10 @@ TEST_F(CliTest, TrackSendsTheAlignmentOptions) {
                                   "--smoothing", "global", "--target", "reference"});
   EXPECT_EQ(code, 0);
   EXPECT_EQ(report["aligned"], 3);
+  for (const auto& st : report["steps"]) {  // the server's global phase, through the proto
+    EXPECT_EQ(st["global_phase"]["end"], "converged") << st["global_phase"];
+    EXPECT_GT(st["global_phase"]["dofs"].get<int>(), 0);
+  }
   EXPECT_EQ(track({"--epsilon", "2"}).first, 2);  // out of range: refused before connecting
 }
 

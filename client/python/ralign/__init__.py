@@ -19,12 +19,12 @@ except ImportError as e:  # pragma: no cover - a source tree without the build's
 from .client import Client, Tls
 from .curves import curve_set, load_curves, read_frames
 from .errors import ClientError, CurveError
-from .results import (AlignOptions, CurveGap, CurveReport, QualitySummary, SessionInfo,
-                      SessionMesh, Status, Step, StepReport)
+from .results import (AlignOptions, CurveGap, CurveReport, GlobalPhase, QualitySummary,
+                      SessionInfo, SessionMesh, Status, Step, StepReport)
 from .server import LocalServer, find_server
 
 from ._version import __version__
 
 __all__ = ["Client", "Tls", "LocalServer", "find_server", "curve_set", "load_curves",
            "read_frames", "ClientError", "CurveError", "AlignOptions", "CurveGap", "CurveReport",
-           "QualitySummary", "SessionInfo", "SessionMesh", "Status", "Step", "StepReport"]
+           "GlobalPhase", "QualitySummary", "SessionInfo", "SessionMesh", "Status", "Step", "StepReport"]

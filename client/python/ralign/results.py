@@ -115,6 +115,22 @@ class CurveReport:
 
 
 @dataclass
+class GlobalPhase:
+    """What the global phase did (options smoothing="global", or reference chains' band).
+
+    end: "not_run", "converged", "no_descent" (a minimum to rounding),
+    "step_limit" (valid but not at the minimum) or "tangled" (left as given).
+    """
+    end: str = "not_run"
+    dofs: int = 0            # unknowns: two a free node, one a sliding node
+    newton_steps: int = 0
+    cg_iterations: int = 0
+    coarse_level: bool = False
+    energy_before: float = 0.0
+    energy_after: float = 0.0
+
+
+@dataclass
 class StepReport:
     """What a step's solve did (empty when the step was refused before solving)."""
     curves: List[CurveReport] = field(default_factory=list)
@@ -132,6 +148,7 @@ class StepReport:
     largest_node_move: float = 0.0
     largest_curve_move: float = 0.0
     motion_ratio: float = 0.0
+    global_phase: GlobalPhase = field(default_factory=GlobalPhase)
 
     @property
     def coverage(self):
@@ -194,7 +211,16 @@ def step_report(r):
                       warm_start=r.warm_start, fell_back_to_cold=r.fell_back_to_cold,
                       relaxed_epsilon=r.relaxed_epsilon, compute_seconds=r.compute_seconds,
                       largest_node_move=r.largest_node_move,
-                      largest_curve_move=r.largest_curve_move, motion_ratio=r.motion_ratio)
+                      largest_curve_move=r.largest_curve_move, motion_ratio=r.motion_ratio,
+                      global_phase=_global_phase(r.global_phase))
+
+
+def _global_phase(g):
+    end = pb.GlobalPhase.End.Name(g.end).lower()
+    return GlobalPhase(end="not_run" if end == "end_unspecified" else end, dofs=g.dofs,
+                       newton_steps=g.newton_steps, cg_iterations=g.cg_iterations,
+                       coarse_level=g.coarse_level, energy_before=g.energy_before,
+                       energy_after=g.energy_after)
 
 
 def session_mesh(response):

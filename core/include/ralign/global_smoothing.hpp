@@ -11,25 +11,17 @@
 #include "ralign/global_objective.hpp"
 #include "ralign/mesh_state.hpp"
 #include "ralign/problem.hpp"
+#include "ralign/report.hpp"
 
 namespace ralign {
 
-struct GlobalStats {
-  int dofs = 0;               // degrees of freedom
-  int iterations = 0;         // Newton steps taken
-  int cg_iterations = 0;      // over every step (0 with Cholesky)
-  bool coarse_level = false;  // CG's coarse level was built (coarse_space.hpp)
-  double energy_before = 0, energy_after = 0;
-  bool converged = false;  // the last step moved no node more than the tolerance
-};
-
-// Plane meshes whose state is valid; a surface, or a tangled state, is left
-// as it is (dofs = 0).
+// Plane meshes; a surface is left as it is (NotRun), and so is a tangled
+// state that cannot be untangled (Tangled).
 // `pulls`: free nodes drawn towards the curves (global_objective.hpp).
 // The band is Tuning::Global::reach, or `reach` rings of a curve node.
-GlobalStats smooth_globally(const Problem& p, MeshState& s,
+GlobalPhase smooth_globally(const Problem& p, MeshState& s,
                             const std::vector<Attraction>& pulls = {});
-GlobalStats smooth_globally(const Problem& p, MeshState& s, int reach,
+GlobalPhase smooth_globally(const Problem& p, MeshState& s, int reach,
                             const std::vector<Attraction>& pulls);
 
 }  // namespace ralign

@@ -8,6 +8,7 @@
 
 #include "ralign/mesh_state.hpp"
 #include "ralign/problem.hpp"
+#include "ralign/report.hpp"
 #include "ralign/schedule.hpp"
 
 namespace ralign {
@@ -20,6 +21,7 @@ struct RunStats {
   bool restored = false;         // a valid earlier state had to be restored
   bool covered = false;
   int inverted = 0;
+  GlobalPhase global;  // the global phase's, when one ran after it or instead of it
 };
 
 // Throws Cancelled when p.stop says so before a sweep.

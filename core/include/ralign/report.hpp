@@ -55,6 +55,30 @@ enum class AlignStatus {
 
 const char* to_string(AlignStatus s);
 
+// How the global phase (global_smoothing.hpp) ended.
+enum class GlobalEnd {
+  NotRun,     // smoothing = local and no reference chains, a surface, or nothing to move
+  Converged,  // a step moved no node more than Tuning::Global::tolerance
+  NoDescent,  // no descent direction was left: a minimum to rounding
+  StepLimit,  // Tuning::Global::max_iterations steps, not converged
+  Tangled     // the start could not be untangled: the mesh is left as it was given
+};
+const char* to_string(GlobalEnd e);
+
+// What the global phase did: a step limit means the mesh is valid but not at
+// the objective's minimum, so it may depend on where the step started.
+struct GlobalPhase {
+  GlobalEnd end = GlobalEnd::NotRun;
+  int dofs = 0;               // unknowns: two a free node, one a sliding one
+  int newton_steps = 0;       // untangling's included
+  int cg_iterations = 0;      // over every step (0 with Cholesky)
+  bool coarse_level = false;  // CG's coarse level was built (coarse_space.hpp)
+  double energy_before = 0;   // the objective where the smoothing started ...
+  double energy_after = 0;    // ... and where it ended
+  // It moved the mesh: it ran and ended untangled.
+  bool smoothed() const { return end != GlobalEnd::NotRun && end != GlobalEnd::Tangled; }
+};
+
 struct AlignReport {
   AlignStatus status = AlignStatus::Rejected;
   std::string message;  // why, when not Aligned
@@ -70,6 +94,7 @@ struct AlignReport {
   int nodes_moved = 0;           // nodes whose position changed in this call
   int forced_projections = 0;
   int extractions = 0;  // on-curve nodes taken off their curve (section 4.3)
+  GlobalPhase global;   // the global phase's run, if any
   bool warm_start = false;
   bool fell_back_to_cold = false;
   // Solved with epsilon relaxed (Tuning::relaxed_epsilon): the default one
