@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <unordered_map>
 
 #include "ralign/coverage.hpp"
 #include "ralign/global_objective.hpp"
@@ -79,22 +78,27 @@ int chain_reach(const Problem& p) {
 // rings), so the mesh is not left behind where the curves moved.
 void spread(const Problem& p, MeshState& s, const std::vector<std::pair<int, Vec2>>& moved) {
   const int rings = p.tuning().chains.spread_rings;
-  std::unordered_map<int, Vec2> disp;
+  std::vector<int> slot(s.num_nodes(), -1);  // v's displacement in disp; -1: none (zero)
+  std::vector<Vec2> disp;
   std::vector<int> frontier, band;
   for (const auto& [v, d] : moved) {
-    disp[v] = d;
+    if (slot[v] >= 0) {
+      disp[slot[v]] = d;
+      continue;
+    }
+    slot[v] = static_cast<int>(disp.size());
+    disp.push_back(d);
     frontier.push_back(v);
   }
-  std::unordered_map<int, char> in;
-  for (int v : frontier) in[v] = 1;
   for (int r = 0; r < rings; ++r) {
     std::vector<int> next;
     for (int v : frontier)
       for (const int* w = p.topo().neighbours_begin(v); w != p.topo().neighbours_end(v); ++w)
-        if (s.role[*w] == NodeRole::Free && in.emplace(*w, 1).second) {
+        if (s.role[*w] == NodeRole::Free && slot[*w] < 0) {
+          slot[*w] = static_cast<int>(disp.size());
+          disp.push_back(Vec2::Zero());
           next.push_back(*w);
           band.push_back(*w);
-          disp[*w] = Vec2::Zero();
         }
     frontier = std::move(next);
   }
@@ -103,15 +107,13 @@ void spread(const Problem& p, MeshState& s, const std::vector<std::pair<int, Vec
     for (size_t i = 0; i < band.size(); ++i) {
       const int v = band[i];
       Vec2 sum = Vec2::Zero();
-      for (const int* w = p.topo().neighbours_begin(v); w != p.topo().neighbours_end(v); ++w) {
-        const auto d = disp.find(*w);
-        if (d != disp.end()) sum += d->second;
-      }
+      for (const int* w = p.topo().neighbours_begin(v); w != p.topo().neighbours_end(v); ++w)
+        if (slot[*w] >= 0) sum += disp[slot[*w]];
       next[i] = sum / std::max(p.topo().degree(v), 1);
     }
-    for (size_t i = 0; i < band.size(); ++i) disp[band[i]] = next[i];
+    for (size_t i = 0; i < band.size(); ++i) disp[slot[band[i]]] = next[i];
   }
-  for (int v : band) p.geometry.place(s, v, s.pos[v] + disp[v]);
+  for (int v : band) p.geometry.place(s, v, s.pos[v] + disp[slot[v]]);
 }
 
 // Roles and places of the chains, their nodes at the links' keys, and the

@@ -338,21 +338,31 @@ void GlobalObjective::build_pattern() {
   // Every pair of moving nodes of a triangle couples their degrees of
   // freedom. Built column by column from each node's sorted neighbours
   // (dofs grow with the local index), which is what the slots are found in.
-  std::vector<std::vector<int>> adj(num_moving_);
-  for (int i = 0; i < num_moving_; ++i) adj[i].push_back(i);
-  for (const Tri& t : tris_)
-    for (int a : t.v)
-      for (int b : t.v)
-        if (a != b && a < num_moving_ && b < num_moving_) adj[b].push_back(a);
-  for (auto& column : adj) {
-    std::sort(column.begin(), column.end());
-    column.erase(std::unique(column.begin(), column.end()), column.end());
+  // adj[first[b], last[b]): b and the moving nodes it shares a triangle
+  // with, ascending, in one flat array (no allocation a node).
+  std::vector<int> first(num_moving_ + 1, 0);
+  auto pairs = [&](auto&& visit) {
+    for (const Tri& t : tris_)
+      for (int a : t.v)
+        for (int b : t.v)
+          if (a != b && a < num_moving_ && b < num_moving_) visit(a, b);
+  };
+  for (int i = 0; i < num_moving_; ++i) first[i + 1] = 1;
+  pairs([&](int, int b) { ++first[b + 1]; });
+  for (int i = 0; i < num_moving_; ++i) first[i + 1] += first[i];
+  std::vector<int> adj(first.back()), last(first.begin(), first.end() - 1);
+  for (int i = 0; i < num_moving_; ++i) adj[last[i]++] = i;
+  pairs([&](int a, int b) { adj[last[b]++] = a; });
+  for (int b = 0; b < num_moving_; ++b) {
+    std::sort(adj.begin() + first[b], adj.begin() + last[b]);
+    last[b] =
+        static_cast<int>(std::unique(adj.begin() + first[b], adj.begin() + last[b]) - adj.begin());
   }
   std::vector<int> outer(num_dofs_ + 1, 0), inner;
   for (int b = 0; b < num_moving_; ++b) {
     for (int c = 0; c < dofs_of(kind_[b]); ++c) {
-      for (int a : adj[b])
-        for (int r = 0; r < dofs_of(kind_[a]); ++r) inner.push_back(dof_[a] + r);
+      for (int k = first[b]; k < last[b]; ++k)
+        for (int r = 0; r < dofs_of(kind_[adj[k]]); ++r) inner.push_back(dof_[adj[k]] + r);
       outer[dof_[b] + c + 1] = static_cast<int>(inner.size());
     }
   }
@@ -364,10 +374,7 @@ void GlobalObjective::build_pattern() {
   // Where entry (row of node a, column c of node b) is in the value array.
   auto slot = [&](int a, int b, int c) {
     int offset = 0;
-    for (int w : adj[b]) {
-      if (w == a) break;
-      offset += dofs_of(kind_[w]);
-    }
+    for (int k = first[b]; k < last[b] && adj[k] != a; ++k) offset += dofs_of(kind_[adj[k]]);
     return outer[dof_[b] + c] + offset;
   };
   slots_.assign(tris_.size() * 18, -1);
