@@ -131,8 +131,13 @@ struct Tuning {
     // movable node of the mesh).
     int reach = -1;
     int max_iterations = 50;  // Newton steps
-    // Converged when no node moves more than this (element sizes) in a step.
-    double tolerance = 1e-4;
+    // Converged when no node moves more than this (element sizes) in a step;
+    // the tail converges fast, so the mesh is then within about a tenth of it
+    // of the minimum. Pitching NACA0012, chain reference: 1e-4 10.7 Newton
+    // steps a step, cycle drift 1.2e-5 h; 1e-3 9.1, 1.1e-4 h; 1e-2 7.7,
+    // 1.6e-3 h, the same motion ratios. TMOP's circle (sliding, n = 4): min
+    // 0.7222 / 0.7221, mean 0.9779 alike.
+    double tolerance = 1e-2;
     // Untangling: delta^2 = e (e - sigma_min) with e this fraction of each
     // triangle's reference det S (the local rule's untangle_delta, mesh-wide).
     double untangle = 1e-2;
