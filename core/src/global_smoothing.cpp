@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 #include "clamped_int.hpp"
 #include "ralign/coarse_space.hpp"
@@ -94,8 +95,46 @@ class NewtonDirection {
   int cg_total_ = 0;
 };
 
+// The step along d from (u, x, f), slope = g . d < 0: backtracking
+// (Armijo) from the full step; a full step accepted is then doubled while
+// the objective keeps falling, up to `longest` times d (far from the
+// minimum the projected Hessian overstates the curvature and a full step
+// goes about half the way). Returns the length taken, u, x and f moved
+// there; 0 when no length is admissible, nothing moved.
+double step_along(const GlobalObjective& obj, const VectorXd& d, double slope, double longest,
+                  VectorXd& u, std::vector<Vec2>& x, double& f) {
+  VectorXd trial;
+  std::vector<Vec2> trial_x;
+  const auto value_at = [&](double alpha) {  // at u + alpha d; +infinity when not admissible
+    trial = u + alpha * d;
+    if (!obj.ordered(trial)) return std::numeric_limits<double>::infinity();
+    obj.positions(trial, trial_x);
+    return obj.value(trial_x);
+  };
+  const auto take = [&](double value) {
+    u.swap(trial);
+    x.swap(trial_x);
+    f = value;
+  };
+  for (double alpha = 1.0; alpha > 1e-12; alpha *= 0.5) {
+    const double ft = value_at(alpha);
+    if (!(std::isfinite(ft) && ft <= f + 1e-4 * alpha * slope)) continue;
+    take(ft);
+    if (alpha < 1.0) return alpha;
+    double taken = 1.0;
+    for (double longer = 2.0; longer <= longest; longer *= 2.0) {
+      const double fl = value_at(longer - taken);  // from the point taken
+      if (!(std::isfinite(fl) && fl < f)) break;
+      take(fl);
+      taken = longer;
+    }
+    return taken;
+  }
+  return 0.0;
+}
+
 // Newton on the objective from u: each step takes NewtonDirection's
-// direction and backtracks (Armijo) from the full step. The barrier
+// direction and step_along's length. The barrier
 // (+infinity at an inverted triangle, or anywhere while untangling's
 // delta > 0 keeps it finite) and the curve order test keep every accepted
 // point admissible. Stops when a step moves no node more than `tolerance`
@@ -104,10 +143,10 @@ class NewtonDirection {
 // valid; Converged).
 template <class Done>
 int newton(const GlobalObjective& obj, NewtonDirection& direction, VectorXd& u,
-           std::vector<Vec2>& x, double& f, int max_steps, double tolerance, const StopCheck* stop,
-           GlobalEnd& end, Done done) {
+           std::vector<Vec2>& x, double& f, int max_steps, double tolerance, double longest,
+           const StopCheck* stop, GlobalEnd& end, Done done) {
   VectorXd g, d;
-  std::vector<Vec2> trial_x, before;
+  std::vector<Vec2> before;
   end = GlobalEnd::StepLimit;
   int steps = 0;
   for (; steps < max_steps; ++steps) {
@@ -125,21 +164,8 @@ int newton(const GlobalObjective& obj, NewtonDirection& direction, VectorXd& u,
       end = GlobalEnd::NoDescent;
       break;
     }
-    bool accepted = false;
-    for (double alpha = 1.0; alpha > 1e-12 && !accepted; alpha *= 0.5) {
-      const VectorXd trial = u + alpha * d;
-      if (!obj.ordered(trial)) continue;
-      obj.positions(trial, trial_x);
-      const double ft = obj.value(trial_x);
-      if (std::isfinite(ft) && ft <= f + 1e-4 * alpha * slope) {
-        u = trial;
-        std::swap(x, trial_x);
-        before.swap(trial_x);  // trial_x now holds the previous positions
-        f = ft;
-        accepted = true;
-      }
-    }
-    if (!accepted) {
+    before = x;
+    if (step_along(obj, d, slope, longest, u, x, f) == 0) {
       end = GlobalEnd::NoDescent;
       break;
     }
@@ -189,7 +215,7 @@ GlobalPhase smooth_globally(const Problem& p, MeshState& s, int reach,
       double fd = obj.value(x);
       NewtonDirection direction(t);  // delta changed: a Hessian of its own
       const int steps =
-          newton(obj, direction, u, x, fd, 1, 0.0, p.stop, end,
+          newton(obj, direction, u, x, fd, 1, 0.0, t.longest_step, p.stop, end,
                  [&](const std::vector<Vec2>& y) { return obj.min_sigma_ratio(y) > 0; });
       st.cg_iterations += direction.cg_iterations();
       st.newton_steps += steps;
@@ -207,8 +233,8 @@ GlobalPhase smooth_globally(const Problem& p, MeshState& s, int reach,
   double f = obj.value(x);
   st.energy_before = f;
   NewtonDirection direction(t);
-  st.newton_steps += newton(obj, direction, u, x, f, t.max_iterations, t.tolerance, p.stop, end,
-                            [](const std::vector<Vec2>&) { return false; });
+  st.newton_steps += newton(obj, direction, u, x, f, t.max_iterations, t.tolerance, t.longest_step,
+                            p.stop, end, [](const std::vector<Vec2>&) { return false; });
   st.cg_iterations += direction.cg_iterations();
   st.coarse_level = direction.coarse_level();
   st.end = end;

@@ -138,6 +138,12 @@ struct Tuning {
     // 1.6e-3 h, the same motion ratios. TMOP's circle (sliding, n = 4): min
     // 0.7222 / 0.7221, mean 0.9779 alike.
     double tolerance = 1e-2;
+    // A full Newton step accepted is doubled while the objective keeps
+    // falling, up to this many times the step (1: never). Pitching
+    // NACA0012, chain reference: 7.7 -> 6.4 Newton steps a step, the same
+    // motion ratios; TMOP's circle (sliding, n = 4): 10 -> 9, fixed 7 -> 5;
+    // 4 takes no fewer than 2.
+    double longest_step = 2.0;
     // Untangling: delta^2 = e (e - sigma_min) with e this fraction of each
     // triangle's reference det S (the local rule's untangle_delta, mesh-wide).
     double untangle = 1e-2;
