@@ -371,20 +371,27 @@ void GlobalObjective::build_pattern() {
   std::copy(outer.begin(), outer.end(), pattern_.outerIndexPtr());
   std::copy(inner.begin(), inner.end(), pattern_.innerIndexPtr());
   std::fill(pattern_.valuePtr(), pattern_.valuePtr() + inner.size(), 0.0);
-  // Where entry (row of node a, column c of node b) is in the value array.
-  auto slot = [&](int a, int b, int c) {
-    int offset = 0;
-    for (int k = first[b]; k < last[b] && adj[k] != a; ++k) offset += dofs_of(kind_[adj[k]]);
-    return outer[dof_[b] + c] + offset;
+  // Where entry (row of node a, column c of node b) is in the value array:
+  // a's rows start offset[k] into each of b's columns, adj[k] = a.
+  std::vector<int> offset(adj.size());
+  for (int b = 0; b < num_moving_; ++b)
+    for (int k = first[b], run = 0; k < last[b]; ++k) {
+      offset[k] = run;
+      run += dofs_of(kind_[adj[k]]);
+    }
+  auto row_offset = [&](int a, int b) {
+    return offset[std::lower_bound(adj.begin() + first[b], adj.begin() + last[b], a) - adj.begin()];
   };
+  auto slot = [&](int a, int b, int c) { return outer[dof_[b] + c] + row_offset(a, b); };
   slots_.assign(tris_.size() * 18, -1);
   for (size_t f = 0; f < tris_.size(); ++f)
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) {
         const int ia = tris_[f].v[a], ib = tris_[f].v[b];
         if (ia >= num_moving_ || ib >= num_moving_) continue;
+        const int row = row_offset(ia, ib);
         for (int c = 0; c < dofs_of(kind_[ib]); ++c)
-          slots_[18 * f + 6 * a + 2 * b + c] = slot(ia, ib, c);
+          slots_[18 * f + 6 * a + 2 * b + c] = outer[dof_[ib] + c] + row;
       }
   diagonal_slots_.resize(num_moving_);
   for (int i = 0; i < num_moving_; ++i)
