@@ -210,13 +210,11 @@ RunStats align_to_chains(const Problem& p, MeshState& s, const ReferenceChains& 
   bool smoothed = false;
   for (const auto* links : {&warm, &cold}) {
     place_chains(p, s, chains, *links);
-    const GlobalPhase g = smooth_globally(p, s, chain_reach(p), pulls);
+    GlobalPhase g = smooth_globally(p, s, chain_reach(p), pulls);
     st.iterations += g.newton_steps;
-    const int steps = st.global.newton_steps + g.newton_steps;
-    const int cg = st.global.cg_iterations + g.cg_iterations;
-    st.global = g;  // the try that counts, with the work of both
-    st.global.newton_steps = steps;
-    st.global.cg_iterations = cg;
+    g.newton_steps += st.global.newton_steps;  // the try that counts, with the work of both
+    g.cg_iterations += st.global.cg_iterations;
+    st.global = g;
     smoothed = g.smoothed();
     if (smoothed) break;
   }
