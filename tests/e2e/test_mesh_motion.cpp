@@ -123,7 +123,7 @@ TEST(MeshMotion, ReferenceChainsGiveBackTheSameMeshAfterACycle) {
     moved = std::max(moved, largest_move(start, aligner.state().positions));
   }
   EXPECT_GT(moved, h);  // the mesh did move on the way (the circle: 0.072)
-  // Within the tolerance (1e-2 h; measured: 2.9e-3 h).
+  // Within the tolerance (5e-3 h; measured: 2.4e-3 h).
   EXPECT_LT(largest_move(start, aligner.state().positions),
             AlignOptions().tuning.global.tolerance * h);
   expect_aligned("reference chains after the cycle", grid, aligner, aligner.advance(at(0)));

@@ -133,16 +133,19 @@ struct Tuning {
     int max_iterations = 50;  // Newton steps
     // Converged when no node moves more than this (element sizes) in a step;
     // the tail converges fast, so the mesh is then within about a tenth of it
-    // of the minimum. Pitching NACA0012, chain reference: 1e-4 10.7 Newton
-    // steps a step, cycle drift 1.2e-5 h; 1e-3 9.1, 1.1e-4 h; 1e-2 7.7,
-    // 1.6e-3 h, the same motion ratios. TMOP's circle (sliding, n = 4): min
-    // 0.7222 / 0.7221, mean 0.9779 alike.
-    double tolerance = 1e-2;
+    // of the minimum. A path-independent answer (chain reference) differs
+    // from its own answer along another path by up to about this much: half
+    // the cycle drift target (0.01 h). Pitching NACA0012, chain reference
+    // (with longest_step 2): 1e-2 6.4 Newton steps a step, cycle drift
+    // 1.0e-3 h, 8.4e-3 h with pin_pull 0; 5e-3 6.8, 0.9e-3 h / 3.4e-3 h;
+    // 3e-3 7.2; before longest_step, 1e-4 took 10.7 (drift 1.2e-5 h). The
+    // motion ratios and TMOP's figures are the same to 1e-3.
+    double tolerance = 5e-3;
     // A full Newton step accepted is doubled while the objective keeps
     // falling, up to this many times the step (1: never). Pitching
-    // NACA0012, chain reference: 7.7 -> 6.4 Newton steps a step, the same
-    // motion ratios; TMOP's circle (sliding, n = 4): 10 -> 9, fixed 7 -> 5;
-    // 4 takes no fewer than 2.
+    // NACA0012, chain reference, tolerance 1e-2: 7.7 -> 6.4 Newton steps a
+    // step, the same motion ratios; TMOP's circle (sliding, n = 4): 10 -> 9,
+    // fixed 7 -> 5; 4 takes no fewer than 2.
     double longest_step = 2.0;
     // Untangling: delta^2 = e (e - sigma_min) with e this fraction of each
     // triangle's reference det S (the local rule's untangle_delta, mesh-wide).
