@@ -11,7 +11,12 @@
 //                cycle drift (largest move between the 0-degree meshes at
 //                the start and at the end, in mean reference edge lengths;
 //                nodes farther than a quarter of it), worst min quality,
-//                mean compute time a step.
+//                mean compute time a step; and the mesh's acceleration
+//                (largest |x(k+1) - 2 x(k) + x(k-1)| of a node over the
+//                curves' largest move in the step) max and median: not a
+//                target, but what an ALE solver feels as the mesh velocity's
+//                jumps (a rigid or harmonic motion: about 0 but at the
+//                turn, where the curves' own is 2).
 //   graded       the boundary-layer channel (ralign::graded_channel) with a
 //                circle moved through it: mean |log(area / reference area)|
 //                over triangles farther than 0.15 from the circle.
@@ -112,23 +117,40 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// The largest second difference of a node's position over three steps: a
+// mesh that moves smoothly changes its velocity little from step to step;
+// one whose hand-overs push nodes back and forth does not.
+double largest_acceleration(const std::vector<ralign::Vec3>& a, const std::vector<ralign::Vec3>& b,
+                            const std::vector<ralign::Vec3>& c) {
+  double m = 0;
+  for (size_t v = 0; v < a.size(); ++v) m = std::max(m, (c[v] - 2 * b[v] + a[v]).norm());
+  return m;
+}
+
 // The whole stream once per iteration: align frame 0, advance through the rest.
 void pitching(benchmark::State& state, AlignOptions o) {
   const Stream& s = pitching_stream();
   const double h = mean_edge_length(s.mesh);
-  std::vector<double> ratios;
+  std::vector<double> ratios, accels;
   double worst = 1, seconds = 0, drift = 0;
   int steps = 0, failed = 0, fallbacks = 0, drifted = 0;
   for (auto _ : state) {
     ralign::Aligner aligner(s.mesh, o);
     aligner.align(s.frames[0]);
     const std::vector<ralign::Vec3> start = aligner.state().positions;
+    std::vector<ralign::Vec3> before = start, before_that;
     ratios.clear();
+    accels.clear();
     worst = aligner.state().quality.min;
     for (size_t k = 1; k < s.frames.size(); ++k) {
       const ralign::AlignReport r = aligner.advance(s.frames[k]);
       worst = std::min(worst, r.quality_after.min);
       ratios.push_back(r.motion_ratio);
+      const std::vector<ralign::Vec3>& now = aligner.state().positions;
+      if (!before_that.empty() && r.largest_curve_move > 0)
+        accels.push_back(largest_acceleration(before_that, before, now) / r.largest_curve_move);
+      before_that = std::move(before);
+      before = now;
       seconds += r.seconds;
       failed += r.status != ralign::AlignStatus::Aligned;
       fallbacks += r.fell_back_to_cold;
@@ -145,6 +167,8 @@ void pitching(benchmark::State& state, AlignOptions o) {
   }
   state.counters["ratio_max"] = *std::max_element(ratios.begin(), ratios.end());
   state.counters["ratio_median"] = median(ratios);
+  state.counters["accel_max"] = *std::max_element(accels.begin(), accels.end());
+  state.counters["accel_median"] = median(accels);
   state.counters["drift_h"] = drift;
   state.counters["drifted_nodes"] = drifted;
   state.counters["worst_min_q"] = worst;
