@@ -167,7 +167,8 @@ void pitching(benchmark::State& state, AlignOptions o) {
   }
   state.counters["ratio_max"] = *std::max_element(ratios.begin(), ratios.end());
   state.counters["ratio_median"] = median(ratios);
-  state.counters["accel_max"] = *std::max_element(accels.begin(), accels.end());
+  state.counters["accel_max"] =
+      accels.empty() ? 0 : *std::max_element(accels.begin(), accels.end());
   state.counters["accel_median"] = median(accels);
   state.counters["drift_h"] = drift;
   state.counters["drifted_nodes"] = drifted;
