@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "ralign/aligner.hpp"
+#include "ralign/allocator.hpp"
 #include "ralign/demo_cases.hpp"
 #include "ralign/io/curve_json.hpp"
 #include "ralign/io/mesh_io.hpp"
@@ -303,7 +304,10 @@ void register_all() {
 
 }  // namespace
 
+// As ralign-server does: without it each solve faults in its Hessian,
+// pattern and coarse level afresh (on this machine 40 % of a TMOP solve).
 int main(int argc, char** argv) {
+  ralign::keep_step_buffers_on_heap();
   register_all();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -10,6 +10,7 @@
 
 #include "alignment_flags.hpp"
 #include "commands.hpp"
+#include "ralign/allocator.hpp"
 #include "ralign/errors.hpp"
 
 namespace {
@@ -105,6 +106,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ralign::keep_step_buffers_on_heap();  // as ralign-server: a track's steps reuse their buffers
   try {
     return run(argc, argv);
   } catch (const std::exception& e) {  // e.g. the logger cannot be set up

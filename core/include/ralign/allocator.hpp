@@ -1,5 +1,5 @@
 // Process-wide allocator settings for programs that run many steps on one
-// large mesh (the server, the benchmarks).
+// large mesh (the server, the `ralign` command, the benchmarks).
 #pragma once
 
 namespace ralign {
