@@ -94,10 +94,13 @@ StepOutcome Session::step(const StepRequest& request, const StopCheck& stop) {
       ++next.commit;
       next.closed = true;
     }
+    // The database holds the committed state as it was before this step:
+    // undo's, when opening the window committed the pending iteration.
+    const AlignmentState& stored = undo ? *undo : aligner_.state();
     if (db_ && commit_now) {
-      db_->save_commit(id_, next, &result.state);
+      db_->save_commit(id_, next, &result.state, &stored);
     } else if (db_ && undo) {
-      db_->save_commit(id_, next, &aligner_.state());
+      db_->save_commit(id_, next, &aligner_.state(), &stored);
     } else if (db_ && opens) {
       db_->save_window(id_, next);
     }

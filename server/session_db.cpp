@@ -16,22 +16,51 @@ namespace ralign::server {
 
 namespace {
 
-// Schema version (PRAGMA user_version); bump when the table changes.
-constexpr int kSchemaVersion = 1;
+// Schema version (PRAGMA user_version); bump when a table changes.
+// 2: the mesh and the state out of the sessions row, state_changes (a
+// version 1 database is upgraded in place when opened: kUpgradeFrom1).
+constexpr int kSchemaVersion = 2;
 
+// The changes stored over a state add up to at most this share of its size.
+constexpr std::size_t kChangeShare = 2;  // one half
+
+// The large values live in tables of their own: SQLite rewrites a whole
+// row on every update, and the window marks change every step (with the
+// mesh and the state in the sessions row, a marks update of a
+// 980,000-triangle session rewrote 50 MB: 300 ms a step).
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS sessions (
   id               TEXT PRIMARY KEY,
   owner            TEXT NOT NULL,     -- hash of the creator's token; '' without tokens
   created_unix     REAL NOT NULL,
-  mesh             BLOB NOT NULL,     -- the reference mesh (state_codec)
   options          BLOB NOT NULL,     -- AlignOptions (state_codec)
   window           INTEGER,           -- W; NULL: none
   window_closed    INTEGER NOT NULL,  -- W closed by a converged iteration
   committed_window INTEGER NOT NULL,  -- the window C came from; -1: the reference mesh
-  commit_number    INTEGER NOT NULL,  -- C's commit number
-  state            BLOB               -- C (state_codec); NULL: the reference state
+  commit_number    INTEGER NOT NULL   -- C's commit number
 );
+CREATE TABLE IF NOT EXISTS meshes (
+  id   TEXT PRIMARY KEY,  -- the session
+  mesh BLOB NOT NULL      -- its reference mesh (state_codec)
+);
+CREATE TABLE IF NOT EXISTS states (
+  id    TEXT PRIMARY KEY,  -- the session; no row: C is the reference state
+  state BLOB NOT NULL      -- C (state_codec), or the state its changes apply to
+);
+CREATE TABLE IF NOT EXISTS state_changes (
+  id     TEXT NOT NULL,     -- the session
+  seq    INTEGER NOT NULL,  -- applied in this order over states.state
+  change BLOB NOT NULL,     -- state_codec's state change
+  PRIMARY KEY (id, seq)
+);
+)sql";
+
+// Version 1 kept the mesh and the state in the sessions row.
+constexpr const char* kUpgradeFrom1 = R"sql(
+INSERT INTO meshes (id, mesh) SELECT id, mesh FROM sessions;
+INSERT INTO states (id, state) SELECT id, state FROM sessions WHERE state IS NOT NULL;
+ALTER TABLE sessions DROP COLUMN mesh;
+ALTER TABLE sessions DROP COLUMN state;
 )sql";
 
 // One prepared statement; throws StorageError naming the database.
@@ -142,12 +171,20 @@ SessionDb::SessionDb(const std::string& dir, bool sync_every_commit)
     exec("PRAGMA temp_store = MEMORY");
     Statement version(db_, "PRAGMA user_version", path_);
     const long found = version.step() ? version.column_int(0) : 0;
-    if (found != 0 && found != kSchemaVersion) {
+    if (found != 0 && found != 1 && found != kSchemaVersion) {
       throw StorageError(path_ + " has schema version " + std::to_string(found) +
-                         ", this server knows version " + std::to_string(kSchemaVersion));
+                         ", this server knows versions 1 and " + std::to_string(kSchemaVersion));
     }
-    exec(kSchema);
-    exec(("PRAGMA user_version = " + std::to_string(kSchemaVersion)).c_str());
+    exec("BEGIN IMMEDIATE");
+    try {
+      exec(kSchema);
+      if (found == 1) exec(kUpgradeFrom1);
+      exec(("PRAGMA user_version = " + std::to_string(kSchemaVersion)).c_str());
+      exec("COMMIT");
+    } catch (...) {
+      sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+      throw;
+    }
   } catch (...) {
     sqlite3_close(db_);
     ::close(lock_fd_);
@@ -169,40 +206,76 @@ void SessionDb::exec(const char* sql) {
   }
 }
 
+// BEGIN IMMEDIATE ... COMMIT, rolled back unless commit() is reached.
+class SessionDb::Transaction {
+ public:
+  explicit Transaction(SessionDb& db) : db_(db) { db_.exec("BEGIN IMMEDIATE"); }
+  ~Transaction() {
+    if (open_) sqlite3_exec(db_.db_, "ROLLBACK", nullptr, nullptr, nullptr);
+  }
+  Transaction(const Transaction&) = delete;
+  Transaction& operator=(const Transaction&) = delete;
+  void commit() {
+    db_.exec("COMMIT");
+    open_ = false;
+  }
+
+ private:
+  SessionDb& db_;
+  bool open_ = true;
+};
+
 void SessionDb::insert(const std::string& id, const std::string& owner, const Mesh& reference,
                        const AlignOptions& options, const WindowState& marks) {
   const std::string mesh = encode_mesh(reference), opts = encode_options(options);
   std::lock_guard lock(mutex_);
+  Transaction tx(*this);
   Statement s(db_,
-              "INSERT INTO sessions (id, owner, created_unix, mesh, options, window, "
-              "window_closed, committed_window, commit_number, state) "
-              "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, NULL)",
+              "INSERT INTO sessions (id, owner, created_unix, options, window, window_closed, "
+              "committed_window, commit_number) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)",
               path_);
   s.text(1, id);
   s.text(2, owner);
   s.real(3, unix_now());
-  s.blob(4, mesh);
-  s.blob(5, opts);
-  s.marks(6, marks);
+  s.blob(4, opts);
+  s.marks(5, marks);
   s.run();
+  Statement m(db_, "INSERT INTO meshes (id, mesh) VALUES (?1, ?2)", path_);
+  m.text(1, id);
+  m.blob(2, mesh);
+  m.run();
+  tx.commit();
+  stored_[id] = Stored{};
 }
 
 void SessionDb::save_commit(const std::string& id, const WindowState& marks,
-                            const AlignmentState* committed) {
+                            const AlignmentState* committed, const AlignmentState* stored) {
+  Stored now;
+  {
+    std::lock_guard lock(mutex_);
+    now = stored_[id];
+  }
+  // Encoded outside the lock: other sessions' commits go on meanwhile (one
+  // session's commits come one at a time, behind its own lock).
+  if (committed && stored && now.has_state && can_encode_change(*stored, *committed)) {
+    const std::string change = encode_state_change(*stored, *committed);
+    if (now.change_bytes + change.size() <= now.state_bytes / kChangeShare) {
+      std::lock_guard lock(mutex_);
+      if (save_change(id, marks, change)) {
+        Stored& s = stored_[id];
+        ++s.next_change;
+        s.change_bytes += change.size();
+      }
+      return;
+    }
+  }
   const std::string state = committed ? encode_state(*committed) : std::string();
   std::lock_guard lock(mutex_);
-  Statement s(db_,
-              "UPDATE sessions SET window = ?2, window_closed = ?3, committed_window = ?4, "
-              "commit_number = ?5, state = ?6 WHERE id = ?1",
-              path_);
-  s.text(1, id);
-  s.marks(2, marks);
-  committed ? s.blob(6, state) : s.null(6);
-  s.run();
+  if (save_whole(id, marks, committed ? &state : nullptr))
+    stored_[id] = Stored{committed != nullptr, 0, state.size(), 0};
 }
 
-void SessionDb::save_window(const std::string& id, const WindowState& marks) {
-  std::lock_guard lock(mutex_);
+bool SessionDb::update_marks(const std::string& id, const WindowState& marks) {
   Statement s(db_,
               "UPDATE sessions SET window = ?2, window_closed = ?3, committed_window = ?4, "
               "commit_number = ?5 WHERE id = ?1",
@@ -210,13 +283,59 @@ void SessionDb::save_window(const std::string& id, const WindowState& marks) {
   s.text(1, id);
   s.marks(2, marks);
   s.run();
+  return sqlite3_changes(db_) > 0;
+}
+
+bool SessionDb::save_change(const std::string& id, const WindowState& marks,
+                            const std::string& change) {
+  Transaction tx(*this);
+  if (!update_marks(id, marks)) return false;  // closed meanwhile: no orphan change
+  Statement s(db_, "INSERT INTO state_changes (id, seq, change) VALUES (?1, ?2, ?3)", path_);
+  s.text(1, id);
+  s.integer(2, stored_[id].next_change);
+  s.blob(3, change);
+  s.run();
+  tx.commit();
+  return true;
+}
+
+bool SessionDb::save_whole(const std::string& id, const WindowState& marks,
+                           const std::string* state) {
+  Transaction tx(*this);
+  if (!update_marks(id, marks)) return false;  // closed meanwhile
+  for (const char* sql :
+       {"DELETE FROM states WHERE id = ?1", "DELETE FROM state_changes WHERE id = ?1"}) {
+    Statement drop(db_, sql, path_);
+    drop.text(1, id);
+    drop.run();
+  }
+  if (state) {
+    Statement put(db_, "INSERT INTO states (id, state) VALUES (?1, ?2)", path_);
+    put.text(1, id);
+    put.blob(2, *state);
+    put.run();
+  }
+  tx.commit();
+  return true;
+}
+
+void SessionDb::save_window(const std::string& id, const WindowState& marks) {
+  std::lock_guard lock(mutex_);
+  update_marks(id, marks);
 }
 
 void SessionDb::remove(const std::string& id) {
   std::lock_guard lock(mutex_);
-  Statement s(db_, "DELETE FROM sessions WHERE id = ?1", path_);
-  s.text(1, id);
-  s.run();
+  Transaction tx(*this);
+  for (const char* sql :
+       {"DELETE FROM sessions WHERE id = ?1", "DELETE FROM meshes WHERE id = ?1",
+        "DELETE FROM states WHERE id = ?1", "DELETE FROM state_changes WHERE id = ?1"}) {
+    Statement s(db_, sql, path_);
+    s.text(1, id);
+    s.run();
+  }
+  tx.commit();
+  stored_.erase(id);
 }
 
 void SessionDb::for_each(
@@ -224,8 +343,10 @@ void SessionDb::for_each(
     const std::function<void(const std::string& id, const std::string& why)>& skipped) {
   std::lock_guard lock(mutex_);
   Statement s(db_,
-              "SELECT id, owner, mesh, options, window, window_closed, committed_window, "
-              "commit_number, state FROM sessions ORDER BY created_unix, id",
+              "SELECT s.id, s.owner, m.mesh, s.options, s.window, s.window_closed, "
+              "s.committed_window, s.commit_number, t.state FROM sessions s "
+              "LEFT JOIN meshes m ON m.id = s.id LEFT JOIN states t ON t.id = s.id "
+              "ORDER BY s.created_unix, s.id",
               path_);
   while (s.step()) {
     StoredSession stored;
@@ -238,7 +359,21 @@ void SessionDb::for_each(
       stored.marks.closed = s.column_int(5) != 0;
       stored.marks.committed_window = s.column_int(6);
       stored.marks.commit = s.column_int(7);
-      if (!s.column_null(8)) stored.committed = decode_state(s.column_blob(8));
+      Stored row;
+      if (!s.column_null(8)) {
+        stored.committed = decode_state(s.column_blob(8));
+        row = Stored{true, 0, s.column_blob(8).size(), 0};
+      }
+      Statement changes(db_, "SELECT seq, change FROM state_changes WHERE id = ?1 ORDER BY seq",
+                        path_);
+      changes.text(1, stored.id);
+      while (changes.step()) {
+        if (!stored.committed) throw CodecError("stored state changes over the reference state");
+        apply_state_change(*stored.committed, changes.column_blob(1));
+        row.next_change = changes.column_int(0) + 1;
+        row.change_bytes += changes.column_blob(1).size();
+      }
+      stored_[stored.id] = row;
     } catch (const CodecError& e) {
       skipped(stored.id, e.what());
       continue;

@@ -6,7 +6,15 @@
 //   committed  the committed state C and the window marks, every time C
 //              changes (a window closes with a pending iteration, a
 //              converged iteration, a reset): one transaction, so a crash
-//              leaves the previous C or the new one, never a mix
+//              leaves the previous C or the new one, never a mix. C is
+//              stored whole, or, when the caller says what the database
+//              holds, as the change from it (state_codec.hpp: the nodes
+//              that moved), a row of its own in state_changes; C is then
+//              the row's state with its changes applied in order. Once
+//              the changes add up to half the state's size, the next
+//              commit stores C whole again and drops them, so a session
+//              of a million triangles whose curve moves writes what moved,
+//              not the mesh, and a restore reads at most 1.5 states
 //   window     the window marks alone when W moves without a commit
 //   closed     the row is deleted
 //
@@ -27,6 +35,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 #include "ralign/alignment_state.hpp"
 #include "ralign/mesh.hpp"
@@ -67,8 +76,10 @@ class SessionDb {
   void insert(const std::string& id, const std::string& owner, const Mesh& reference,
               const AlignOptions& options, const WindowState& marks);
   // C changed: `committed` (nullptr: the reference state) and the marks.
-  void save_commit(const std::string& id, const WindowState& marks,
-                   const AlignmentState* committed);
+  // `stored`, when given, is the C the database holds now (the last one
+  // saved or restored): C is then stored as the change from it.
+  void save_commit(const std::string& id, const WindowState& marks, const AlignmentState* committed,
+                   const AlignmentState* stored = nullptr);
   // The marks alone.
   void save_window(const std::string& id, const WindowState& marks);
   void remove(const std::string& id);
@@ -80,12 +91,27 @@ class SessionDb {
   long count();
 
  private:
+  // What a session's row holds: a state or the reference (none), and the
+  // changes stored over it.
+  struct Stored {
+    bool has_state = false;
+    long next_change = 0;          // the next change's seq
+    std::size_t state_bytes = 0;   // of the stored state
+    std::size_t change_bytes = 0;  // of its changes, summed
+  };
+  class Transaction;
+
   void exec(const char* sql);
+  // Under mutex_, in a transaction: false when the row is gone (closed).
+  bool update_marks(const std::string& id, const WindowState& marks);
+  bool save_change(const std::string& id, const WindowState& marks, const std::string& change);
+  bool save_whole(const std::string& id, const WindowState& marks, const std::string* state);
 
   std::string dir_, path_;
   int lock_fd_ = -1;
   sqlite3* db_ = nullptr;
   std::mutex mutex_;
+  std::unordered_map<std::string, Stored> stored_;  // by session id, under mutex_
 };
 
 }  // namespace ralign::server

@@ -104,6 +104,9 @@ class Reader {
     }
   }
   std::uint32_t version() const { return version_; }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw CodecError("stored " + std::string(tag_) + ": " + what);
+  }
   void done() const {
     if (at_ != in_.size()) fail(std::to_string(in_.size() - at_) + " bytes left over");
   }
@@ -198,9 +201,6 @@ class Reader {
     if (n) std::memcpy(p, in_.data() + at_, n);
     at_ += n;
   }
-  [[noreturn]] void fail(const std::string& what) const {
-    throw CodecError("stored " + std::string(tag_) + ": " + what);
-  }
 
   std::string_view in_;
   std::string_view tag_;
@@ -211,6 +211,18 @@ class Reader {
 constexpr std::string_view kStateTag = "ralign.AlignmentState";
 constexpr std::string_view kMeshTag = "ralign.Mesh";
 constexpr std::string_view kOptionsTag = "ralign.AlignOptions";
+constexpr std::string_view kChangeTag = "ralign.AlignmentStateChange";
+
+// Equal to the bit (a NaN equals itself, 0 and -0 differ): a change must
+// give back exactly what was stored.
+template <class T>
+bool same_bits(const T& a, const T& b) {
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+
+bool same_place(const CurvePlace& a, const CurvePlace& b) {
+  return a.curve == b.curve && a.segment == b.segment && same_bits(a.t, b.t) && a.pin == b.pin;
+}
 
 }  // namespace
 
@@ -237,6 +249,93 @@ AlignmentState decode_state(std::string_view bytes) {
                      std::to_string(place.size()) + " places");
   }
   return s;
+}
+
+bool can_encode_change(const AlignmentState& from, const AlignmentState& to) {
+  const std::size_t n = to.positions.size();
+  return from.positions.size() == n && from.role.size() == n && from.place.size() == n &&
+         to.role.size() == n && to.place.size() == n &&
+         from.triangle_quality.size() == to.triangle_quality.size() &&
+         n <= static_cast<std::size_t>(INT32_MAX) &&
+         to.triangle_quality.size() <= static_cast<std::size_t>(INT32_MAX);
+}
+
+std::string encode_state_change(const AlignmentState& from, const AlignmentState& to) {
+  const auto& [positions, role, place, extra_places, curves, aligned, quality, has_quality,
+               triangle_quality] = to;
+  std::vector<std::int32_t> nodes, triangles;
+  std::vector<Vec3> at;
+  std::vector<NodeRole> roles;
+  std::vector<CurvePlace> places;
+  std::vector<double> qualities;
+  for (std::size_t v = 0; v < positions.size(); ++v) {
+    if (same_bits(positions[v], from.positions[v]) && role[v] == from.role[v] &&
+        same_place(place[v], from.place[v]))
+      continue;
+    nodes.push_back(static_cast<std::int32_t>(v));
+    at.push_back(positions[v]);
+    roles.push_back(role[v]);
+    places.push_back(place[v]);
+  }
+  for (std::size_t t = 0; t < triangle_quality.size(); ++t)
+    if (!same_bits(triangle_quality[t], from.triangle_quality[t])) {
+      triangles.push_back(static_cast<std::int32_t>(t));
+      qualities.push_back(triangle_quality[t]);
+    }
+  Writer w(kChangeTag);
+  w.put(static_cast<std::uint64_t>(positions.size()));
+  w.put(static_cast<std::uint64_t>(triangle_quality.size()));
+  w.put(nodes), w.put(at), w.put(roles), w.put(places), w.put(triangles), w.put(qualities);
+  w.put(extra_places), w.put(curves), w.put(aligned), w.put(quality), w.put(has_quality);
+  return w.take();
+}
+
+void apply_state_change(AlignmentState& s, std::string_view bytes) {
+  Reader r(bytes, kChangeTag);
+  auto& [positions, role, place, extra_places, curves, aligned, quality, has_quality,
+         triangle_quality] = s;
+  std::uint64_t num_nodes = 0, num_triangles = 0;
+  r.get(num_nodes), r.get(num_triangles);
+  if (num_nodes != positions.size() || num_triangles != triangle_quality.size()) {
+    r.fail("a change for " + std::to_string(num_nodes) + " nodes and " +
+           std::to_string(num_triangles) + " triangle qualities, over a state of " +
+           std::to_string(positions.size()) + " and " + std::to_string(triangle_quality.size()));
+  }
+  std::vector<std::int32_t> nodes, triangles;
+  std::vector<Vec3> at;
+  std::vector<NodeRole> roles;
+  std::vector<CurvePlace> places;
+  std::vector<double> qualities;
+  r.get(nodes), r.get(at), r.get(roles), r.get(places), r.get(triangles), r.get(qualities);
+  // Everything is read and checked before the state is touched: a damaged
+  // change leaves it as it was.
+  AlignmentState tail;
+  r.get(tail.extra_places), r.get(tail.curves), r.get(tail.aligned), r.get(tail.quality),
+      r.get(tail.has_quality);
+  r.done();
+  if (at.size() != nodes.size() || roles.size() != nodes.size() || places.size() != nodes.size() ||
+      qualities.size() != triangles.size()) {
+    r.fail("lists of " + std::to_string(nodes.size()) + " nodes, " + std::to_string(at.size()) +
+           " positions, " + std::to_string(roles.size()) + " roles, " +
+           std::to_string(places.size()) + " places, " + std::to_string(triangles.size()) +
+           " triangles and " + std::to_string(qualities.size()) + " qualities");
+  }
+  for (const std::int32_t v : nodes)
+    if (v < 0 || static_cast<std::uint64_t>(v) >= num_nodes) r.fail("node " + std::to_string(v));
+  for (const std::int32_t t : triangles)
+    if (t < 0 || static_cast<std::uint64_t>(t) >= num_triangles)
+      r.fail("triangle " + std::to_string(t));
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    positions[nodes[k]] = at[k];
+    role[nodes[k]] = roles[k];
+    place[nodes[k]] = places[k];
+  }
+  for (std::size_t k = 0; k < triangles.size(); ++k) triangle_quality[triangles[k]] = qualities[k];
+  extra_places = std::move(tail.extra_places);
+  curves = std::move(tail.curves);
+  aligned = tail.aligned;
+  quality = tail.quality;
+  has_quality = tail.has_quality;
 }
 
 std::string encode_mesh(const Mesh& m) {

@@ -4,6 +4,7 @@
 #include <sqlite3.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <vector>
@@ -116,7 +117,7 @@ TEST_F(SessionDbTest, AnUnreadableRowIsSkippedAndKept) {
   // Damage one row's mesh behind the database's back.
   sqlite3* raw = nullptr;
   ASSERT_EQ(sqlite3_open((dir_ + "/sessions.sqlite3").c_str(), &raw), SQLITE_OK);
-  EXPECT_EQ(sqlite3_exec(raw, "UPDATE sessions SET mesh = x'00' WHERE id = 'bad'", nullptr, nullptr,
+  EXPECT_EQ(sqlite3_exec(raw, "UPDATE meshes SET mesh = x'00' WHERE id = 'bad'", nullptr, nullptr,
                          nullptr),
             SQLITE_OK);
   sqlite3_close(raw);
@@ -127,6 +128,128 @@ TEST_F(SessionDbTest, AnUnreadableRowIsSkippedAndKept) {
   EXPECT_EQ(restored, std::vector<std::string>{"good"});
   EXPECT_EQ(skipped, std::vector<std::string>{"bad"});
   EXPECT_EQ(db.count(), 2);
+}
+
+// Rows of a table, behind the database's back.
+long rows(const std::string& file, const std::string& sql) {
+  sqlite3* raw = nullptr;
+  EXPECT_EQ(sqlite3_open(file.c_str(), &raw), SQLITE_OK);
+  sqlite3_stmt* st = nullptr;
+  EXPECT_EQ(sqlite3_prepare_v2(raw, sql.c_str(), -1, &st, nullptr), SQLITE_OK) << sql;
+  const long n = sqlite3_step(st) == SQLITE_ROW ? sqlite3_column_int64(st, 0) : -1;
+  sqlite3_finalize(st);
+  sqlite3_close(raw);
+  return n;
+}
+
+CurveSpec circle_at(double x) {
+  CurveSpec c;
+  c.id = "circle";
+  c.closed = true;
+  for (int k = 0; k < 24; ++k)
+    c.points.emplace_back(x + 0.15 * std::cos(2 * M_PI * k / 24),
+                          0.5 + 0.15 * std::sin(2 * M_PI * k / 24));
+  return c;
+}
+
+// A stream of small steps: each commit after the first is stored as the
+// change from the one before, and the last state comes back bit for bit;
+// once the changes add up to half a state, the next commit is whole again.
+TEST_F(SessionDbTest, CommitsAreStoredAsChangesAndReadBackBitForBit) {
+  Aligner al(triangulated_grid(40, 40, 0, 1, 0, 1));
+  const std::string file = dir_ + "/sessions.sqlite3";
+  std::vector<long> changes;
+  {
+    SessionDb db(dir_);
+    db.insert("s", "", al.reference(), {}, {});
+    AlignmentState stored = al.state();  // the reference: stored as no row
+    for (int step = 0; step < 12; ++step) {
+      ASSERT_EQ(al.advance({circle_at(0.4 + 0.004 * step)}).status, AlignStatus::Aligned);
+      db.save_commit("s", WindowState{step, false, step, step + 1}, &al.state(),
+                     step == 0 ? nullptr : &stored);
+      stored = al.state();
+      changes.push_back(rows(file, "SELECT count(*) FROM state_changes"));
+    }
+  }
+  EXPECT_EQ(changes[0], 0);  // the first commit over the reference: whole
+  EXPECT_EQ(changes[1], 1);
+  EXPECT_EQ(changes[2], 2);
+  // Whole again at some point, and changes after it.
+  bool whole_again = false;
+  for (std::size_t k = 2; k < changes.size(); ++k) whole_again |= changes[k] < changes[k - 1];
+  EXPECT_TRUE(whole_again) << "no compaction in " << changes.size() << " commits";
+  SessionDb db(dir_);
+  const std::vector<StoredSession> back = read_all(db);
+  ASSERT_EQ(back.size(), 1u);
+  ASSERT_TRUE(back[0].committed.has_value());
+  EXPECT_EQ(encode_state(*back[0].committed), encode_state(al.state()));
+  EXPECT_EQ(back[0].marks.commit, 12);
+
+  // Restored, the next commit is a change over what was read back.
+  ASSERT_EQ(al.advance({circle_at(0.5)}).status, AlignStatus::Aligned);
+  const long before = rows(file, "SELECT count(*) FROM state_changes");
+  db.save_commit("s", WindowState{12, false, 12, 13}, &al.state(), &*back[0].committed);
+  EXPECT_EQ(rows(file, "SELECT count(*) FROM state_changes"), before + 1);
+  // A reset drops the state and its changes.
+  db.save_commit("s", WindowState{std::nullopt, false, -1, 14}, nullptr);
+  EXPECT_EQ(rows(file, "SELECT count(*) FROM state_changes"), 0);
+  EXPECT_EQ(rows(file, "SELECT count(*) FROM states"), 0);
+  const std::vector<StoredSession> reset = read_all(db);
+  ASSERT_EQ(reset.size(), 1u);
+  EXPECT_FALSE(reset[0].committed.has_value());
+  // A close deletes every row of the session.
+  db.remove("s");
+  for (const char* table : {"sessions", "meshes", "states", "state_changes"})
+    EXPECT_EQ(rows(file, std::string("SELECT count(*) FROM ") + table), 0) << table;
+}
+
+// A database of version 1 (the mesh and the state in the sessions row) is
+// read, and upgraded in place to version 2.
+TEST_F(SessionDbTest, AVersion1DatabaseIsUpgradedInPlace) {
+  Aligner al(triangulated_grid(10, 10, 0, 1, 0, 1));
+  ASSERT_EQ(al.align({circle_at(0.5)}).status, AlignStatus::Aligned);
+  std::filesystem::create_directories(dir_);
+  const std::string file = dir_ + "/sessions.sqlite3";
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &raw), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(raw,
+                         "CREATE TABLE sessions (id TEXT PRIMARY KEY, owner TEXT NOT NULL, "
+                         "created_unix REAL NOT NULL, mesh BLOB NOT NULL, options BLOB NOT NULL, "
+                         "window INTEGER, window_closed INTEGER NOT NULL, committed_window "
+                         "INTEGER NOT NULL, commit_number INTEGER NOT NULL, state BLOB); "
+                         "PRAGMA user_version = 1;",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_stmt* st = nullptr;
+  ASSERT_EQ(
+      sqlite3_prepare_v2(raw, "INSERT INTO sessions VALUES (?1, 'o', 1.0, ?2, ?3, 5, 1, 5, 2, ?4)",
+                         -1, &st, nullptr),
+      SQLITE_OK);
+  const std::string mesh = encode_mesh(al.reference()), options = encode_options({}),
+                    state = encode_state(al.state());
+  int i = 1;
+  for (const std::string* b : {&mesh, &options, &state}) {
+    if (b == &mesh) sqlite3_bind_text(st, i++, "old", -1, SQLITE_STATIC);
+    sqlite3_bind_blob64(st, i++, b->data(), b->size(), SQLITE_STATIC);
+  }
+  ASSERT_EQ(sqlite3_step(st), SQLITE_DONE);
+  sqlite3_finalize(st);
+  sqlite3_close(raw);
+
+  SessionDb db(dir_);
+  const std::vector<StoredSession> back = read_all(db);
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].id, "old");
+  EXPECT_EQ(back[0].marks.window, 5);
+  EXPECT_EQ(back[0].marks.commit, 2);
+  EXPECT_EQ(back[0].reference.nodes, al.reference().nodes);
+  ASSERT_TRUE(back[0].committed.has_value());
+  EXPECT_EQ(encode_state(*back[0].committed), state);
+  EXPECT_EQ(rows(file, "PRAGMA user_version"), 2);
+  EXPECT_EQ(rows(file,
+                 "SELECT count(*) FROM pragma_table_info('sessions') WHERE name IN "
+                 "('mesh', 'state')"),
+            0);
 }
 
 }  // namespace

@@ -72,18 +72,23 @@ void expect_same_state(const AlignmentState& a, const AlignmentState& b) {
   EXPECT_TRUE(same_bytes(a.triangle_quality, b.triangle_quality));
 }
 
-// A state from a real alignment (two curves, corners, prescribed points),
-// with values no alignment makes added where they cannot hurt: the codec
-// must carry any bits.
-AlignmentState aligned_state() {
-  Aligner al(naca0012_grid());
+// A closed curve with corners and a prescribed point, behind the profile.
+CurveSpec box() {
   CurveSpec box;
   box.id = "box";
   box.closed = true;
   box.points = {Vec2(1.1, -0.4), Vec2(1.4, -0.4), Vec2(1.4, -0.1), Vec2(1.1, -0.1)};
   box.corners = {0, 1, 2, 3};
   box.prescribed = {2};
-  const AlignReport r = al.align({naca0012_curve(12, true), box});
+  return box;
+}
+
+// A state from a real alignment (two curves, corners, prescribed points),
+// with values no alignment makes added where they cannot hurt: the codec
+// must carry any bits.
+AlignmentState aligned_state() {
+  Aligner al(naca0012_grid());
+  const AlignReport r = al.align({naca0012_curve(12, true), box()});
   EXPECT_EQ(r.status, AlignStatus::Aligned) << r.message;
   AlignmentState s = al.state();
   s.extra_places.push_back({17, CurvePlace{1, 2, 0.25, 3}});
@@ -176,6 +181,56 @@ TEST(StateCodec, DamagedRecordsAreRefusedSayingWhat) {
   refused(other_version, "format version");
   EXPECT_THROW(decode_mesh(""), CodecError);
   EXPECT_THROW(decode_options(encode_mesh(naca0012_grid())), CodecError);
+}
+
+// The state after the next time step of aligned_state()'s alignment: the
+// profile pitched by a degree, the box where it was.
+AlignmentState next_state(const AlignmentState& from) {
+  Aligner al(naca0012_grid());
+  al.commit(from);
+  const AlignReport r = al.advance({naca0012_curve(13, true), box()});
+  EXPECT_EQ(r.status, AlignStatus::Aligned) << r.message;
+  return al.state();
+}
+
+TEST(StateCodec, AChangeGivesBackTheNextStateBitForBitAndIsSmall) {
+  const AlignmentState from = aligned_state(), to = next_state(from);
+  ASSERT_TRUE(can_encode_change(from, to));
+  const std::string change = encode_state_change(from, to);
+  AlignmentState back = from;
+  apply_state_change(back, change);
+  expect_same_state(to, back);
+  EXPECT_EQ(encode_state(back), encode_state(to));
+  // The step moves the nodes around the profile, not the grid.
+  EXPECT_LT(change.size(), encode_state(to).size() / 3)
+      << change.size() << " of " << encode_state(to).size() << " bytes";
+  // No change at all: the small parts alone.
+  AlignmentState same = to;
+  apply_state_change(same, encode_state_change(to, to));
+  expect_same_state(to, same);
+  EXPECT_LT(encode_state_change(to, to).size(), change.size() / 10);
+}
+
+TEST(StateCodec, ADamagedChangeIsRefusedAndLeavesTheStateAsItWas) {
+  const AlignmentState from = aligned_state(), to = next_state(from);
+  const std::string change = encode_state_change(from, to);
+  const auto refused = [&](const std::string& bytes, AlignmentState over, const std::string& says) {
+    const std::string before = encode_state(over);
+    try {
+      apply_state_change(over, bytes);
+      ADD_FAILURE() << "applied a damaged change (" << says << ")";
+    } catch (const CodecError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(encode_state(over), before);
+  };
+  refused(change.substr(0, change.size() - 3), from, "AlignmentStateChange");
+  refused(change + "x", from, "left over");
+  refused(encode_state(to), from, "not a ralign.AlignmentStateChange record");
+  // Made for another mesh.
+  const Aligner small(triangulated_grid(6, 5, 0, 1, 0, 1));
+  EXPECT_FALSE(can_encode_change(small.state(), to));
+  refused(change, small.state(), "a change for");
 }
 
 }  // namespace
