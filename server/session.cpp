@@ -94,13 +94,14 @@ StepOutcome Session::step(const StepRequest& request, const StopCheck& stop) {
       ++next.commit;
       next.closed = true;
     }
-    // The database holds the committed state as it was before this step:
-    // undo's, when opening the window committed the pending iteration.
+    // The database holds the committed state as it was before this step
+    // (commit marks_.commit): undo's, when opening the window committed the
+    // pending iteration.
     const AlignmentState& stored = undo ? *undo : aligner_.state();
     if (db_ && commit_now) {
-      db_->save_commit(id_, next, &result.state, &stored);
+      db_->save_commit(id_, next, &result.state, &stored, marks_.commit);
     } else if (db_ && undo) {
-      db_->save_commit(id_, next, &aligner_.state(), &stored);
+      db_->save_commit(id_, next, &aligner_.state(), &stored, marks_.commit);
     } else if (db_ && opens) {
       db_->save_window(id_, next);
     }

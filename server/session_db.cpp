@@ -249,7 +249,8 @@ void SessionDb::insert(const std::string& id, const std::string& owner, const Me
 }
 
 void SessionDb::save_commit(const std::string& id, const WindowState& marks,
-                            const AlignmentState* committed, const AlignmentState* stored) {
+                            const AlignmentState* committed, const AlignmentState* stored,
+                            long stored_commit) {
   Stored now;
   {
     std::lock_guard lock(mutex_);
@@ -257,12 +258,14 @@ void SessionDb::save_commit(const std::string& id, const WindowState& marks,
   }
   // Encoded outside the lock: other sessions' commits go on meanwhile (one
   // session's commits come one at a time, behind its own lock).
-  if (committed && stored && now.has_state && can_encode_change(*stored, *committed)) {
+  if (committed && stored && now.has_state && now.commit == stored_commit &&
+      can_encode_change(*stored, *committed)) {
     const std::string change = encode_state_change(*stored, *committed);
     if (now.change_bytes + change.size() <= now.state_bytes / kChangeShare) {
       std::lock_guard lock(mutex_);
       if (save_change(id, marks, change)) {
         Stored& s = stored_[id];
+        s.commit = marks.commit;
         ++s.next_change;
         s.change_bytes += change.size();
       }
@@ -272,7 +275,7 @@ void SessionDb::save_commit(const std::string& id, const WindowState& marks,
   const std::string state = committed ? encode_state(*committed) : std::string();
   std::lock_guard lock(mutex_);
   if (save_whole(id, marks, committed ? &state : nullptr))
-    stored_[id] = Stored{committed != nullptr, 0, state.size(), 0};
+    stored_[id] = Stored{committed != nullptr, marks.commit, 0, state.size(), 0};
 }
 
 bool SessionDb::update_marks(const std::string& id, const WindowState& marks) {
@@ -362,7 +365,7 @@ void SessionDb::for_each(
       Stored row;
       if (!s.column_null(8)) {
         stored.committed = decode_state(s.column_blob(8));
-        row = Stored{true, 0, s.column_blob(8).size(), 0};
+        row = Stored{true, stored.marks.commit, 0, s.column_blob(8).size(), 0};
       }
       Statement changes(db_, "SELECT seq, change FROM state_changes WHERE id = ?1 ORDER BY seq",
                         path_);

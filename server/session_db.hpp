@@ -77,9 +77,11 @@ class SessionDb {
               const AlignOptions& options, const WindowState& marks);
   // C changed: `committed` (nullptr: the reference state) and the marks.
   // `stored`, when given, is the C the database holds now (the last one
-  // saved or restored): C is then stored as the change from it.
+  // saved or restored), with its commit number: C is then stored as the
+  // change from it, unless the database's last commit has another number
+  // (a caller that lost track gets C stored whole).
   void save_commit(const std::string& id, const WindowState& marks, const AlignmentState* committed,
-                   const AlignmentState* stored = nullptr);
+                   const AlignmentState* stored = nullptr, long stored_commit = -1);
   // The marks alone.
   void save_window(const std::string& id, const WindowState& marks);
   void remove(const std::string& id);
@@ -95,6 +97,7 @@ class SessionDb {
   // changes stored over it.
   struct Stored {
     bool has_state = false;
+    long commit = -1;              // the commit number it was saved with
     long next_change = 0;          // the next change's seq
     std::size_t state_bytes = 0;   // of the stored state
     std::size_t change_bytes = 0;  // of its changes, summed
