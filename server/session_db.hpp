@@ -1,5 +1,8 @@
 // The sessions of ralign-server on disk: one SQLite database in WAL mode,
-// DIR/sessions.sqlite3, one row a session.
+// DIR/sessions.sqlite3. A session has a row of small values in `sessions`
+// (owner, options, window marks) and its large ones in tables of their
+// own, `meshes`, `states` and `state_changes`: SQLite rewrites a whole row
+// on every update, and the marks change every step.
 //
 //   created    id, owner (a hash of the caller's token, never the token),
 //              the reference mesh and the options (state_codec.hpp)
@@ -9,14 +12,14 @@
 //              leaves the previous C or the new one, never a mix. C is
 //              stored whole, or, when the caller says what the database
 //              holds, as the change from it (state_codec.hpp: the nodes
-//              that moved), a row of its own in state_changes; C is then
-//              the row's state with its changes applied in order. Once
+//              that moved), a row of state_changes; C is then the stored
+//              state with its changes applied in order. Once
 //              the changes add up to half the state's size, the next
 //              commit stores C whole again and drops them, so a session
 //              of a million triangles whose curve moves writes what moved,
 //              not the mesh, and a restore reads at most 1.5 states
 //   window     the window marks alone when W moves without a commit
-//   closed     the row is deleted
+//   closed     the session's rows are deleted
 //
 // The pending iteration P is never written: a crash loses at most P. Each
 // write is a committed transaction before the call returns; in WAL mode
@@ -97,7 +100,7 @@ class SessionDb {
   // changes stored over it.
   struct Stored {
     bool has_state = false;
-    long commit = -1;              // the commit number it was saved with
+    long commit = -1;              // the last commit saved, whole or as a change
     long next_change = 0;          // the next change's seq
     std::size_t state_bytes = 0;   // of the stored state
     std::size_t change_bytes = 0;  // of its changes, summed
