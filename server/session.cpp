@@ -69,9 +69,9 @@ StepOutcome Session::step(const StepRequest& request, const StopCheck& stop) {
   WindowState next = marks_;
   std::optional<AlignmentState> undo;
   if (opens) {
-    if (pending_) {
-      undo = aligner_.state();
-      aligner_.commit(*pending_);
+    if (pending_) {  // moved, not copied: swapped back if the step fails
+      undo = aligner_.exchange(std::move(*pending_));
+      pending_.reset();
       next.committed_window = *marks_.window;
       ++next.commit;
     }
@@ -106,7 +106,7 @@ StepOutcome Session::step(const StepRequest& request, const StopCheck& stop) {
       db_->save_window(id_, next);
     }
   } catch (...) {
-    if (undo) aligner_.commit(std::move(*undo));
+    if (undo) pending_ = aligner_.exchange(std::move(*undo));
     throw;
   }
 

@@ -1,6 +1,7 @@
 #include "ralign/aligner.hpp"
 
 #include <memory>
+#include <utility>
 
 #include "ralign/curve_network.hpp"
 #include "ralign/errors.hpp"
@@ -116,6 +117,12 @@ AlignReport Aligner::advance(const std::vector<CurveSpec>& curves, const StopChe
 void Aligner::commit(AlignmentState state) {
   state_ = std::move(state);
   work_.reset();
+}
+
+AlignmentState Aligner::exchange(AlignmentState state) {
+  std::swap(state_, state);
+  work_.reset();
+  return state;
 }
 
 void Aligner::reset() {

@@ -94,6 +94,29 @@ TEST(Aligner, SolveIsPureAndIncompleteStepsDoNotCommit) {
   EXPECT_EQ(al.state().positions, before.positions);
 }
 
+TEST(Aligner, ExchangeCommitsAStateAndGivesBackTheOneItReplaces) {
+  const Mesh grid = triangulated_grid(20, 20, 0, 1, 0, 1);
+  Aligner al(grid), twin(grid);
+  expect_aligned(al, al.align({circle("c", Vec2(0.5, 0.5), 0.25, 16)}));
+  const AlignmentState first = al.state();
+  // A warm step first, so that the in-place work state is loaded: the
+  // exchange must drop it with the state it was loaded from.
+  expect_aligned(al, al.advance({circle("c", Vec2(0.51, 0.5), 0.25, 16)}));
+  Alignment next = al.solve({circle("c", Vec2(0.53, 0.5), 0.25, 16)}, Start::Warm);
+  ASSERT_EQ(next.report.status, AlignStatus::Aligned);
+  const AlignmentState stepped = al.state(), expected = next.state;
+  const AlignmentState replaced = al.exchange(std::move(next.state));
+  EXPECT_EQ(replaced.positions, stepped.positions);
+  EXPECT_EQ(al.state().positions, expected.positions);
+  EXPECT_NE(al.state().positions, first.positions);
+  // The next warm step starts from the exchanged state: as from a commit.
+  twin.commit(expected);
+  const auto c = circle("c", Vec2(0.54, 0.5), 0.25, 16);
+  expect_aligned(al, al.advance({c}));
+  twin.advance({c});
+  EXPECT_EQ(al.state().positions, twin.state().positions);
+}
+
 TEST(Aligner, AStopCheckCancelsBetweenSweepsAndNothingIsCommitted) {
   static_assert(!std::is_base_of_v<InputError, Cancelled>, "a cancelled solve is not bad input");
   Aligner al(triangulated_grid(30, 30, 0, 1, 0, 1));

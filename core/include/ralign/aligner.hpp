@@ -50,6 +50,10 @@ class Aligner {
   AlignReport advance(const std::vector<CurveSpec>& curves, const StopCheck& stop = {});
 
   void commit(AlignmentState state);
+  // commit(state), returning the state it replaces: a caller that may have
+  // to undo the commit keeps that rather than a copy (a large mesh's state
+  // is tens of megabytes).
+  AlignmentState exchange(AlignmentState state);
   void reset();  // back to the reference mesh, no alignment
 
   const Mesh& reference() const { return ref_.mesh; }
