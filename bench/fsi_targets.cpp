@@ -24,6 +24,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -62,7 +63,12 @@ AlignOptions options(ralign::Smoothing smoothing, ralign::Target target, ralign:
 }
 
 void tmop_circle(benchmark::State& state, AlignOptions o) {
+  // The aligner is a session's: built once (with relax_reference, the
+  // relaxation is its set-up), then every solve is timed.
+  const auto t0 = std::chrono::steady_clock::now();
   const ralign::Aligner aligner(ralign::triangulated_grid(64, 64, 0, 1, 0, 1), o);
+  state.counters["setup_ms"] =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const std::vector<ralign::CurveSpec> curves = {circle(0.5, 0.5, 0.25, 24)};
   ralign::AlignReport last;
   for (auto _ : state) {
@@ -241,6 +247,18 @@ void register_all() {
           benchmark::RegisterBenchmark((name + "/n" + std::to_string(n)).c_str(), tmop_circle, o)
               ->Unit(benchmark::kMillisecond);
         }
+      }
+  // From the reference relaxed once per aligner (relax_reference).
+  for (const bool slide : {false, true})
+    for (const Chain ch : {Chain::Projected, Chain::Reference})
+      for (const int n : {1, 2, 4}) {
+        AlignOptions o = options(Smoothing::Global, Target::Ideal, ch, slide);
+        o.n = n;
+        o.relax_reference = true;
+        const std::string name = std::string("tmop_circle/") + (slide ? "sliding" : "fixed") +
+                                 (ch == Chain::Reference ? "/chain_reference" : "") + "/global/n" +
+                                 std::to_string(n) + "/relaxed";
+        benchmark::RegisterBenchmark(name.c_str(), tmop_circle, o)->Unit(benchmark::kMillisecond);
       }
   {  // CG's coarse level (Tuning::Global::coarse_cells) against the diagonal alone
     AlignOptions o = options(Smoothing::Global, Target::Ideal, Chain::Reference, true);

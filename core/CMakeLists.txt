@@ -42,6 +42,7 @@ ralign_add_library(core
   src/quality_warnings.cpp
   src/single_solve.cpp
   src/step_policy.cpp
+  src/relaxed_reference.cpp
   src/aligner.cpp
   src/report.cpp
   src/allocator.cpp

@@ -154,6 +154,7 @@ AlignOptions to_options(const v1::Options& o) {
     a.min_quality = o.min_quality();
   }
   a.slide_boundary = o.slide_boundary();
+  a.relax_reference = o.relax_reference();
   switch (o.smoothing()) {
     case v1::Options::LOCAL:
       a.smoothing = Smoothing::Local;

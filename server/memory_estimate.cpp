@@ -24,14 +24,19 @@ constexpr long kStepPerNode = 80 + 49 + 49 + 48 + 48 + 45 + 129;
 // A step, a triangle: the new qualities (8), the fall-back's (8), the
 // encoded qualities (8), the quality summaries' work (8).
 constexpr long kStepPerTriangle = 32;
+// With relax_reference, the relaxed reference mesh beside the reference: a
+// node's position, topology, size and cold-start state (24 + 9 + 8 + 49),
+// a triangle's indices, topology, locator and quality (12 + 36 + 18 + 8).
+constexpr long kRelaxedPerNode = 24 + 9 + 8 + 49;
+constexpr long kRelaxedPerTriangle = 12 + 36 + 18 + 8;
 // Small things a session holds whatever its size (curves, reports, maps).
 constexpr long kPerSession = 512 * 1024;
 
 }  // namespace
 
-long estimate_session_bytes(long nodes, long triangles) {
-  return kPerSession + (kRestPerNode + kStepPerNode) * nodes +
-         (kRestPerTriangle + kStepPerTriangle) * triangles;
+long estimate_session_bytes(long nodes, long triangles, bool relaxed) {
+  return kPerSession + (kRestPerNode + kStepPerNode + (relaxed ? kRelaxedPerNode : 0)) * nodes +
+         (kRestPerTriangle + kStepPerTriangle + (relaxed ? kRelaxedPerTriangle : 0)) * triangles;
 }
 
 long server_base_bytes() { return 32L << 20; }

@@ -7,8 +7,9 @@
 
 namespace ralign::server {
 
-// Bytes of one session on a mesh of `nodes` nodes and `triangles` triangles.
-long estimate_session_bytes(long nodes, long triangles);
+// Bytes of one session on a mesh of `nodes` nodes and `triangles` triangles;
+// `relaxed`: its options relax the reference (a second reference mesh).
+long estimate_session_bytes(long nodes, long triangles, bool relaxed = false);
 
 // Bytes of the server itself without sessions (gRPC, threads, the
 // database's cache), counted once against the limit.

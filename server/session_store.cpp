@@ -87,7 +87,8 @@ std::shared_ptr<Session> SessionStore::own(std::unique_ptr<Session> session) con
 std::shared_ptr<Session> SessionStore::create(Mesh reference, AlignOptions options,
                                               std::string owner) {
   const long nodes = reference.num_nodes();
-  const long bytes = estimate_session_bytes(nodes, reference.num_triangles());
+  const long bytes =
+      estimate_session_bytes(nodes, reference.num_triangles(), options.relax_reference);
   {  // Room is reserved while the Aligner is built outside the lock.
     std::lock_guard<std::mutex> lock(mutex_);
     check_room_locked(nodes, bytes);
@@ -121,8 +122,8 @@ int SessionStore::restore() {
   int restored = 0;
   db_->for_each(
       [&](StoredSession&& s) {
-        const long bytes =
-            estimate_session_bytes(s.reference.num_nodes(), s.reference.num_triangles());
+        const long bytes = estimate_session_bytes(
+            s.reference.num_nodes(), s.reference.num_triangles(), s.options.relax_reference);
         const std::string id = s.id;
         try {
           auto session = own(std::make_unique<Session>(

@@ -11,8 +11,9 @@ namespace {
 // Version of the formats below; a record of another version is refused.
 // 2: curve pins and wall runs, min_quality; 3: smoothing, target, chain
 // (only the options differ: version 2 records are read, their options
-// with the default smoothing, target and chain).
-constexpr std::uint32_t kFormatVersion = 3;
+// with the default smoothing, target and chain); 4: relax_reference (version
+// 3 options read without it, false).
+constexpr std::uint32_t kFormatVersion = 4;
 constexpr std::uint32_t kOldestReadable = 2;
 
 // Types stored as their bytes in one block: numbers, and fixed arrays of
@@ -358,11 +359,12 @@ std::string encode_options(const AlignOptions& o) {
   Writer w(kOptionsTag);
   // The tuning is not set through the protocol: a session always has the defaults.
   const auto& [n, epsilon, max_iterations, slide_boundary, feature_angle, tolerance,
-               surface_tolerance, smoothing, target, chain, min_quality, tuning] = o;
+               surface_tolerance, smoothing, target, chain, relax_reference, min_quality, tuning] =
+      o;
   (void)tuning;
   w.put(n), w.put(epsilon), w.put(max_iterations), w.put(slide_boundary), w.put(feature_angle),
       w.put(tolerance), w.put(surface_tolerance), w.put(min_quality);
-  w.put(smoothing), w.put(target), w.put(chain);
+  w.put(smoothing), w.put(target), w.put(chain), w.put(relax_reference);
   return w.take();
 }
 
@@ -370,11 +372,12 @@ AlignOptions decode_options(std::string_view bytes) {
   Reader r(bytes, kOptionsTag);
   AlignOptions o;
   auto& [n, epsilon, max_iterations, slide_boundary, feature_angle, tolerance, surface_tolerance,
-         smoothing, target, chain, min_quality, tuning] = o;
+         smoothing, target, chain, relax_reference, min_quality, tuning] = o;
   (void)tuning;
   r.get(n), r.get(epsilon), r.get(max_iterations), r.get(slide_boundary), r.get(feature_angle),
       r.get(tolerance), r.get(surface_tolerance), r.get(min_quality);
   if (r.version() >= 3) r.get(smoothing), r.get(target), r.get(chain);
+  if (r.version() >= 4) r.get(relax_reference);
   r.done();
   return o;
 }

@@ -81,6 +81,7 @@ void to_proto(const AlignOptions& o, v1::Options* out) {
   out->set_chain(o.chain == Chain::Reference ? v1::Options::REFERENCE_CHAIN
                                              : v1::Options::PROJECTED);
   out->set_min_quality(o.min_quality);
+  out->set_relax_reference(o.relax_reference);
 }
 
 AlignStatus to_status(v1::StepResult::Status status) {

@@ -35,6 +35,9 @@ inline void add_alignment_options(CLI::App* cmd, AlignOptions& o) {
                   "chains from the reference mesh every step (the answer does not depend on "
                   "the path)")
       ->transform(CLI::CheckedTransformer(chain_names(), CLI::ignore_case));
+  cmd->add_flag("--relax-reference", o.relax_reference,
+                "Start every solve from the reference mesh relaxed once, without curves, to "
+                "the objective's minimum (plane meshes, ideal target)");
   cmd->add_option("--min-quality", o.min_quality,
                   "A result below this minimum quality is not aligned (exit 1)")
       ->check(CLI::Range(0.0, 1.0))

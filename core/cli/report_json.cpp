@@ -102,7 +102,8 @@ nlohmann::json options_json(const AlignOptions& o) {
           {"tolerance", o.tolerance},
           {"smoothing", to_string(o.smoothing)},
           {"target", to_string(o.target)},
-          {"chain", to_string(o.chain)}};
+          {"chain", to_string(o.chain)},
+          {"relax_reference", o.relax_reference}};
 }
 
 void write_json_file(const std::string& path, const nlohmann::json& j) {

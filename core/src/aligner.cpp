@@ -6,6 +6,7 @@
 #include "ralign/curve_network.hpp"
 #include "ralign/errors.hpp"
 #include "ralign/geometry.hpp"
+#include "ralign/relaxed_reference.hpp"
 #include "ralign/step_motion.hpp"
 
 namespace ralign {
@@ -29,20 +30,37 @@ Aligner::Aligner(Mesh reference, AlignOptions options)
     : ref_(std::move(reference), options.tuning),
       options_(options),
       state_(reference_state(ref_, options_)),
-      reference_state_(state_) {}
+      reference_state_(state_) {
+  relax();
+}
 
 void Aligner::set_options(const AlignOptions& o) {
   options_ = o;
   work_.reset();
   reference_state_ = reference_state(ref_, options_);  // roles follow slide_boundary, feature_angle
+  relax();
+}
+
+AlignOptions Aligner::solve_options() const {
+  AlignOptions o = options_;
+  Tuning::Global& g = o.tuning.global;
+  if (relaxed_) g.coarse_after = g.relaxed_coarse_after;
+  return o;
+}
+
+void Aligner::relax() {
+  relaxed_.reset();
+  if (std::optional<Mesh> m = relaxed_mesh(ref_, options_))
+    relaxed_.emplace(std::move(*m), options_.tuning);
+  cold_start_ = relaxed_ ? reference_state(*relaxed_, options_) : reference_state_;
 }
 
 Aligner::Prepared Aligner::prepare(const std::vector<CurveSpec>& specs) const {
   check_curves(specs);
   Prepared out;
   out.plane = common_plane(specs);
-  out.geometry = make_geometry(ref_, out.plane, options_.tuning, options_.target);
-  out.net = connect_curves(specs, ref_, out.geometry->is_plane(), options_.tuning);
+  out.geometry = make_geometry(solves_ref(), out.plane, options_.tuning, options_.target);
+  out.net = connect_curves(specs, solves_ref(), out.geometry->is_plane(), options_.tuning);
   out.geometry->check_curves(out.net.curves);
   return out;
 }
@@ -64,9 +82,9 @@ Alignment Aligner::solve_prepared(const Prepared& prep, Start start, const StopC
       return a;
     }
     poll_stop(&stop, w ? "before a warm solve" : "before a cold solve");
-    AlignOptions options = options_;
+    AlignOptions options = solve_options();
     options.epsilon *= epsilon_scale;
-    return solve_from(ref_, options, *prep.geometry, curves, w ? state_ : reference_state_, w,
+    return solve_from(solves_ref(), options, *prep.geometry, curves, w ? state_ : cold_start_, w,
                       stop);
   };
   Alignment a = solve_step(solve, warm ? Start::Warm : Start::Cold, options_.tuning,
@@ -102,8 +120,8 @@ AlignReport Aligner::advance(const std::vector<CurveSpec>& curves, const StopChe
   }
   poll_stop(&stop, "before a warm solve");
   const KeepTest keep = [&](const AlignReport& r) { return warm_is_final(r, options_.tuning); };
-  InPlaceResult r =
-      advance_in_place(ref_, options_, *prep.geometry, prep.net.curves, state_, *work_, keep, stop);
+  InPlaceResult r = advance_in_place(solves_ref(), solve_options(), *prep.geometry, prep.net.curves,
+                                     state_, *work_, keep, stop);
   if (r.kept) {
     r.report.snaps = prep.net.snaps;
     r.report.meetings = prep.net.meetings;

@@ -13,7 +13,9 @@
 //   - the Turek-Hron flag aligns under all of them (chain=reference hands
 //     curves that meet the boundary to projecting/smoothing);
 //   - the global phase answers the caller's StopCheck;
-//   - the free nodes' speed limit holds them to the curves' speed.
+//   - the free nodes' speed limit holds them to the curves' speed;
+//   - a relaxed reference (relax_reference) is the grid at its own minimum,
+//     and from it n = 2 passes TMOP's sliding minimum and mean.
 // Figures (and the targets not met) are bench/fsi_targets.cpp's.
 #include <gtest/gtest.h>
 
@@ -24,6 +26,7 @@
 #include "ralign/demo_cases.hpp"
 #include "ralign/io/mesh_io.hpp"
 #include "ralign/quality.hpp"
+#include "ralign/relaxed_reference.hpp"
 
 namespace ralign::e2e {
 namespace {
@@ -102,6 +105,67 @@ TEST(MeshMotion, ExponentFourPassesTmopsSlidingMinimumAndMean) {
   EXPECT_EQ(q.inverted, 0);
   EXPECT_GE(q.min, 0.712);
   EXPECT_GE(q.mean, 0.976);
+}
+
+// relax_reference: the grid is relaxed once, the session's reference and
+// first state stay the grid, and the solve from the relaxed grid passes
+// TMOP's sliding minimum and mean with the paper's n = 2 (the plain grid
+// needs n = 4 for the minimum), a warm step and a reset included.
+TEST(MeshMotion, ARelaxedReferencePassesTmopsSlidingFiguresWithNTwo) {
+  const Mesh grid = triangulated_grid(64, 64, 0, 1, 0, 1);
+  AlignOptions o = with(Smoothing::Global, Target::Ideal, Chain::Projected);
+  o.n = 2;
+  o.slide_boundary = true;
+  o.relax_reference = true;
+  Aligner aligner(grid, o);
+  EXPECT_EQ(aligner.reference().nodes, grid.nodes);
+  EXPECT_EQ(aligner.state().positions, grid.nodes);  // relaxing commits nothing
+  const auto circle_at = [](double x) { return circle("circle", {x, 0.5}, 0.25, 24, 0.0); };
+  for (const double x : {0.5, 0.51}) {
+    const AlignReport r =
+        x == 0.5 ? aligner.align({circle_at(x)}) : aligner.advance({circle_at(x)});
+    ASSERT_EQ(r.status, AlignStatus::Aligned) << r.message;
+    for (const CurveReport& c : r.curves) EXPECT_EQ(c.coverage, 1.0);
+    const QualitySummary q = summarize_quality(aligner.current_mesh());
+    EXPECT_EQ(q.inverted, 0) << x;
+    EXPECT_GE(q.min, 0.712) << x;
+    EXPECT_GE(q.mean, 0.99) << x;  // the plain grid's: 0.978
+  }
+  aligner.reset();
+  EXPECT_EQ(aligner.state().positions, grid.nodes);
+  // The same without relaxing: the minimum stays below TMOP's.
+  o.relax_reference = false;
+  Aligner plain(grid, o);
+  ASSERT_EQ(plain.align({circle_at(0.5)}).status, AlignStatus::Aligned);
+  EXPECT_LT(summarize_quality(plain.current_mesh()).mean, 0.99);
+}
+
+// What relaxing is: the grid at the objective's minimum without curves
+// (every triangle nearer the ideal one, none inverted, the boundary nodes
+// on the boundary), and nothing to do for a reference target.
+TEST(MeshMotion, RelaxingMovesTheGridToItsOwnMinimumOnly) {
+  const Mesh grid = triangulated_grid(24, 24, 0, 1, 0, 1);
+  AlignOptions o;
+  o.slide_boundary = true;
+  o.relax_reference = true;
+  const ReferenceMesh ref(grid, o.tuning);
+  const std::optional<Mesh> relaxed = relaxed_mesh(ref, o);
+  ASSERT_TRUE(relaxed.has_value());
+  EXPECT_EQ(relaxed->triangles, grid.triangles);
+  const QualitySummary before = summarize_quality(grid), after = summarize_quality(*relaxed);
+  EXPECT_EQ(after.inverted, 0);
+  EXPECT_GT(after.mean, before.mean + 0.1);  // 0.866 for right triangles
+  for (int v = 0; v < grid.num_nodes(); ++v) {
+    const Vec3& p = relaxed->nodes[v];
+    EXPECT_TRUE(p.x() >= 0 && p.x() <= 1 && p.y() >= 0 && p.y() <= 1) << v;
+    if (ref.topo.is_boundary_node[v])  // on the square's sides still
+      EXPECT_TRUE(std::min({p.x(), 1 - p.x(), p.y(), 1 - p.y()}) < 1e-12) << v;
+  }
+  o.target = Target::Reference;
+  EXPECT_FALSE(relaxed_mesh(ref, o).has_value());
+  o.target = Target::Ideal;
+  o.relax_reference = false;
+  EXPECT_FALSE(relaxed_mesh(ref, o).has_value());
 }
 
 // A circle moved out and back again: the mesh at the end is the one at the

@@ -81,6 +81,8 @@ class OpenTest(ServerTest):
                          (pb.Options.GLOBAL, pb.Options.REFERENCE, pb.Options.REFERENCE_CHAIN))
         with self.assertRaisesRegex(ValueError, "smoothing"):
             ralign.AlignOptions(smoothing="everywhere").to_proto()
+        self.assertTrue(ralign.AlignOptions(relax_reference=True).to_proto().relax_reference)
+        self.assertFalse(options.to_proto().relax_reference)
         client = self.client(options=options)
         client.open(mesh=grid(16))
         self.assertTrue(client.advance(circle(radius=0.25)).aligned)

@@ -135,6 +135,7 @@ TEST(StateCodec, MeshAndOptionsRoundTrip) {
   o.smoothing = Smoothing::Global;
   o.target = Target::Reference;
   o.chain = Chain::Reference;
+  o.relax_reference = true;
   EXPECT_EQ(encode_options(decode_options(encode_options(o))), encode_options(o));
   const AlignOptions b = decode_options(encode_options(o));
   EXPECT_EQ(b.n, 2);
@@ -148,18 +149,27 @@ TEST(StateCodec, MeshAndOptionsRoundTrip) {
   EXPECT_EQ(b.smoothing, Smoothing::Global);
   EXPECT_EQ(b.target, Target::Reference);
   EXPECT_EQ(b.chain, Chain::Reference);
+  EXPECT_TRUE(b.relax_reference);
 
-  // A version 2 record (before smoothing, target and chain) is read with
-  // their defaults: a session stored by the previous server survives.
+  // Records of earlier versions are read with the defaults of what they
+  // lack: a session stored by a previous server survives. Version 3 had
+  // no relax_reference, version 2 no smoothing, target and chain either.
+  const std::size_t version_byte = 8 + std::string("ralign.AlignOptions").size();
+  std::string v3 = encode_options(o);
+  v3.resize(v3.size() - 1);
+  v3[version_byte] = 3;
+  const AlignOptions before_relax = decode_options(v3);
+  EXPECT_EQ(before_relax.chain, Chain::Reference);
+  EXPECT_FALSE(before_relax.relax_reference);
   std::string v2 = encode_options(o);
-  v2.resize(v2.size() - 3);  // the three option bytes
-  v2[8 + std::string("ralign.AlignOptions").size()] = 2;
+  v2.resize(v2.size() - 4);  // the four option bytes
+  v2[version_byte] = 2;
   const AlignOptions old = decode_options(v2);
   EXPECT_TRUE(same_bits(old.min_quality, 0.3));
   EXPECT_EQ(old.smoothing, Smoothing::Local);
   EXPECT_EQ(old.target, Target::Ideal);
   EXPECT_EQ(old.chain, Chain::Projected);
-  v2[8 + std::string("ralign.AlignOptions").size()] = 1;
+  v2[version_byte] = 1;
   EXPECT_THROW(decode_options(v2), CodecError);
 }
 

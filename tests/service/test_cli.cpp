@@ -144,6 +144,19 @@ TEST_F(CliTest, TrackSendsTheAlignmentOptions) {
     EXPECT_EQ(st["global_phase"]["end"], "converged") << st["global_phase"];
     EXPECT_GT(st["global_phase"]["dofs"].get<int>(), 0);
   }
+  // relax_reference through the proto: the server's solves start from the
+  // grid relaxed (its right triangles sheared towards equilateral ones).
+  const auto [plain_code, plain] = track({"--smoothing", "global", "--slide-boundary"});
+  const auto [relaxed_code, relaxed] =
+      track({"--smoothing", "global", "--slide-boundary", "--relax-reference"});
+  ASSERT_EQ(plain_code, 0);
+  ASSERT_EQ(relaxed_code, 0);
+  EXPECT_EQ(plain["options"]["relax_reference"], false);
+  EXPECT_EQ(relaxed["options"]["relax_reference"], true);
+  for (std::size_t k = 0; k < 3; ++k)
+    EXPECT_GT(relaxed["steps"][k]["quality_after"]["mean"].get<double>(),
+              plain["steps"][k]["quality_after"]["mean"].get<double>() + 0.02)
+        << k;
   EXPECT_EQ(track({"--epsilon", "2"}).first, 2);  // out of range: refused before connecting
 }
 

@@ -39,6 +39,7 @@ class AlignOptions:
     smoothing: str = ""         # "local" or "global" ("" = the server's default)
     target: str = ""            # "ideal" or "reference" (keeps a graded mesh's grading)
     chain: str = ""             # "projected" or "reference" (the mesh depends on the curves only)
+    relax_reference: bool = False  # every solve starts from the reference relaxed once, no curves
 
     def to_proto(self):
         return pb.Options(n=self.n, epsilon=self.epsilon, max_iterations=self.max_iterations,
@@ -47,7 +48,8 @@ class AlignOptions:
                           min_quality=self.min_quality,
                           smoothing=_choice(self.smoothing, "smoothing", _SMOOTHING),
                           target=_choice(self.target, "target", _TARGET),
-                          chain=_choice(self.chain, "chain", _CHAIN))
+                          chain=_choice(self.chain, "chain", _CHAIN),
+                          relax_reference=self.relax_reference)
 
 
 _SMOOTHING = {"": pb.Options.SMOOTHING_UNSPECIFIED, "local": pb.Options.LOCAL,

@@ -50,6 +50,11 @@ struct AlignOptions {
   Smoothing smoothing = Smoothing::Local;
   Target target = Target::Ideal;
   Chain chain = Chain::Projected;
+  // Every solve starts from the reference mesh relaxed once, with no curve,
+  // to the global objective's minimum (relaxed_reference.hpp): plane meshes
+  // aimed at the ideal triangle. The reference mesh itself is unchanged:
+  // the session's first state and what a reset goes back to.
+  bool relax_reference = false;
   // A result whose minimum quality is below this is not aligned (Incomplete,
   // the message names the worst triangles); 0 = no floor.
   double min_quality = 0;

@@ -173,6 +173,11 @@ struct Tuning {
     int coarse_cells = 12;
     double coarse_size = 8;
     int coarse_after = 25;
+    // The same for solves from a relaxed reference (relax_reference): the
+    // mesh is already at its minimum away from the curves, so a step is the
+    // curves' displacement spreading through it, long waves from the first
+    // step. TMOP's circle, sliding, n = 2: 14.8 ms with 25, 11.2 with 0.
+    int relaxed_coarse_after = 0;
     bool exact_hessian = true;  // Cholesky only
   } global;
 
