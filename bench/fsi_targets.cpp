@@ -229,6 +229,12 @@ void graded(benchmark::State& state, AlignOptions o) {
   state.counters["not_aligned"] = failed;
 }
 
+AlignOptions relaxed(ralign::Smoothing smoothing, ralign::Chain chain) {
+  AlignOptions o = options(smoothing, ralign::Target::Ideal, chain, false);
+  o.relax_reference = true;
+  return o;
+}
+
 void register_all() {
   using ralign::Chain;
   using ralign::Smoothing;
@@ -276,6 +282,8 @@ void register_all() {
       {"pitching/global", options(Smoothing::Global, Target::Ideal, Chain::Projected, false)},
       {"pitching/chain_reference",
        options(Smoothing::Local, Target::Ideal, Chain::Reference, false)},
+      {"pitching/global/relaxed", relaxed(Smoothing::Global, Chain::Projected)},
+      {"pitching/chain_reference/relaxed", relaxed(Smoothing::Local, Chain::Reference)},
   };
   for (const auto& s : streams)
     benchmark::RegisterBenchmark(s.name, pitching, s.o)

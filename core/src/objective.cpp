@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "int_power.hpp"
+
 namespace ralign {
 namespace {
 
@@ -110,7 +112,7 @@ double value_of(const LocalMesh& local, const Vec2& x, int n, double delta, doub
     const double h = h_of(t.sigma, delta);
     if (h <= 0.0) return std::numeric_limits<double>::infinity();
     const double f = t.F / (2.0 * h);
-    phi += n == 1 ? f : std::pow(f, n);
+    phi += n == 1 ? f : int_power(f, n);
   }
   return phi;
 }
@@ -179,11 +181,11 @@ ObjectiveValue objective(const LocalMesh& local, const Vec2& x, int n, double de
       out.gradient += grad_f;
       out.hessian += hess_f;
     } else {
-      const double fn1 = std::pow(f, n - 1);
+      const double fn1 = int_power(f, n - 1);
       out.value += fn1 * f;
       out.gradient += n * fn1 * grad_f;
       out.hessian +=
-          n * (fn1 * hess_f + (n - 1) * std::pow(f, n - 2) * grad_f * grad_f.transpose());
+          n * (fn1 * hess_f + (n - 1) * int_power(f, n - 2) * grad_f * grad_f.transpose());
     }
   }
   return out;

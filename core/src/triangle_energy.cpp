@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "int_power.hpp"
+
 namespace ralign {
 namespace {
 
@@ -78,17 +80,9 @@ struct Power {
   double value, d1, d2;  // Phi, dPhi/df, d2Phi/df2
 };
 
-// f^k by multiplication: n is a small integer, and std::pow was an eighth
-// of the global phase's time.
-double ipow(double f, int k) {
-  double r = 1.0;
-  for (int i = 0; i < k; ++i) r *= f;
-  return r;
-}
-
 Power power(double f, int n) {
   if (n == 1) return {f, 1.0, 0.0};
-  return {ipow(f, n), n * ipow(f, n - 1), n * (n - 1.0) * ipow(f, n - 2)};
+  return {int_power(f, n), n * int_power(f, n - 1), n * (n - 1.0) * int_power(f, n - 2)};
 }
 
 }  // namespace
@@ -114,7 +108,7 @@ double triangle_energy(const TriangleTarget& t, const Vec2* p, int n, double del
   if (delta == 0.0 && !(D > 0.0)) return std::numeric_limits<double>::infinity();
   const double h = delta == 0.0 ? D : 0.5 * (D + std::sqrt(D * D + 4 * delta * delta));
   const double f = (j.P * j.P + j.Q * j.Q + j.U * j.U + j.V * j.V) / (2 * h);
-  return n == 1 ? f : ipow(f, n);
+  return n == 1 ? f : int_power(f, n);
 }
 
 namespace {
