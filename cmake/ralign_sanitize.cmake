@@ -58,7 +58,7 @@ endif()
 
 # ctest runs every test (and the servers they start, which inherit the
 # environment) with the options below, unless the variable is set already:
-# whole stack traces, UBSan fatal, TSan with the suppressions of
+# whole stack traces, UBSan fatal, LSan and TSan with the suppressions of
 # tests/sanitizers/ (each entry says why it is not ours to fix). TSan also
 # ignores the interceptors (memcpy, free, sendmsg, ...) called from modules
 # built without it: Debian's gRPC, abseil and protobuf synchronise with
@@ -72,6 +72,9 @@ if(RALIGN_SANITIZE)
     "# Written by cmake/ralign_sanitize.cmake; ctest reads it before the tests.\n"
     "if(NOT DEFINED ENV{ASAN_OPTIONS})\n"
     "  set(ENV{ASAN_OPTIONS} \"detect_leaks=1:check_initialization_order=1:detect_stack_use_after_return=1\")\n"
+    "endif()\n"
+    "if(NOT DEFINED ENV{LSAN_OPTIONS})\n"
+    "  set(ENV{LSAN_OPTIONS} \"suppressions=${supp}/lsan.supp\")\n"
     "endif()\n"
     "if(NOT DEFINED ENV{UBSAN_OPTIONS})\n"
     "  set(ENV{UBSAN_OPTIONS} \"print_stacktrace=1:halt_on_error=1\")\n"
