@@ -50,9 +50,11 @@ AlignOptions Aligner::solve_options() const {
 
 void Aligner::relax() {
   relaxed_.reset();
-  if (std::optional<Mesh> m = relaxed_mesh(ref_, options_))
+  relaxed_start_.reset();
+  if (std::optional<Mesh> m = relaxed_mesh(ref_, options_)) {
     relaxed_.emplace(std::move(*m), options_.tuning);
-  cold_start_ = relaxed_ ? reference_state(*relaxed_, options_) : reference_state_;
+    relaxed_start_ = reference_state(*relaxed_, options_);
+  }
 }
 
 Aligner::Prepared Aligner::prepare(const std::vector<CurveSpec>& specs) const {
@@ -84,7 +86,7 @@ Alignment Aligner::solve_prepared(const Prepared& prep, Start start, const StopC
     poll_stop(&stop, w ? "before a warm solve" : "before a cold solve");
     AlignOptions options = solve_options();
     options.epsilon *= epsilon_scale;
-    return solve_from(solves_ref(), options, *prep.geometry, curves, w ? state_ : cold_start_, w,
+    return solve_from(solves_ref(), options, *prep.geometry, curves, w ? state_ : cold_start(), w,
                       stop);
   };
   Alignment a = solve_step(solve, warm ? Start::Warm : Start::Cold, options_.tuning,

@@ -72,12 +72,14 @@ class Aligner {
   AlignmentState state_;
   AlignmentState reference_state_;  // reference_state(ref_, options_)
   // With options_.relax_reference: ref_ relaxed (relaxed_reference.hpp),
-  // what every solve measures and moves from; a cold solve starts from
-  // cold_start_, reference_state_ or relaxed_'s.
+  // what every solve measures and moves from, and its cold start.
   std::optional<ReferenceMesh> relaxed_;
-  AlignmentState cold_start_;
-  void relax();  // relaxed_ and cold_start_ for options_
+  std::optional<AlignmentState> relaxed_start_;
+  void relax();  // relaxed_ and relaxed_start_ for options_
   const ReferenceMesh& solves_ref() const { return relaxed_ ? *relaxed_ : ref_; }
+  const AlignmentState& cold_start() const {
+    return relaxed_start_ ? *relaxed_start_ : reference_state_;
+  }
   AlignOptions solve_options() const;  // options_, with the tuning of solves from relaxed_
   // state_ loaded for in-place warm steps (advance), built on first use and
   // dropped whenever state_ is replaced; loaded for the curves' plane.
