@@ -39,6 +39,6 @@ add_executable(ralign_bench_fsi fsi_targets.cpp)
 target_link_libraries(ralign_bench_fsi PRIVATE ralign::cases ralign::io ralign::core benchmark::benchmark)
 
 add_executable(ralign_bench_turek_hron turek_hron.cpp)
-target_link_libraries(ralign_bench_turek_hron PRIVATE ralign::cases ralign::io ralign::core
+target_link_libraries(ralign_bench_turek_hron PRIVATE ralign::cases ralign::io ralign::core_internal
   benchmark::benchmark)
 target_compile_definitions(ralign_bench_turek_hron PRIVATE RALIGN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -26,7 +26,7 @@ void set_counters(benchmark::State& state, const AlignReport& r) {
 
 // solve(Cold) on a constructed aligner: projecting/smoothing from the reference mesh.
 void align_cold(benchmark::State& state, double aoa, bool sharp) {
-  const ralign::Aligner aligner(ralign::naca0012_grid());
+  ralign::Aligner aligner(ralign::naca0012_grid());
   const std::vector<ralign::CurveSpec> curves = {ralign::naca0012_curve(aoa, sharp)};
   AlignReport last;
   for (auto _ : state) {

@@ -50,7 +50,7 @@ void print(const std::string& name, const Alignment& a) {
 
 void cold(const std::string& name, const Mesh& mesh, const std::vector<CurveSpec>& curves,
           AlignOptions o = {}) {
-  const Aligner al(mesh, o);
+  Aligner al(mesh, o);
   print(name, al.solve(curves, Start::Cold));
 }
 

@@ -66,7 +66,7 @@ void tmop_circle(benchmark::State& state, AlignOptions o) {
   // The aligner is a session's: built once (with relax_reference, the
   // relaxation is its set-up), then every solve is timed.
   const auto t0 = std::chrono::steady_clock::now();
-  const ralign::Aligner aligner(ralign::triangulated_grid(64, 64, 0, 1, 0, 1), o);
+  ralign::Aligner aligner(ralign::triangulated_grid(64, 64, 0, 1, 0, 1), o);
   state.counters["setup_ms"] =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const std::vector<ralign::CurveSpec> curves = {circle(0.5, 0.5, 0.25, 24)};

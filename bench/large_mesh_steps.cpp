@@ -55,7 +55,7 @@ void warm_step(benchmark::State& state) {
 }
 
 void cold_step(benchmark::State& state) {
-  const ralign::Aligner aligner(large_grid());
+  ralign::Aligner aligner(large_grid());
   int step = 0, failed = 0;
   double worst = 1;
   for (auto _ : state) {

@@ -9,7 +9,7 @@
 namespace {
 
 void align(benchmark::State& state, const ralign::Mesh& mesh) {
-  const ralign::Aligner aligner(mesh);
+  ralign::Aligner aligner(mesh);
   const std::vector<ralign::CurveSpec> curves = {ralign::terrain_curves()[0]};
   ralign::AlignReport last;
   for (auto _ : state) {

@@ -9,8 +9,8 @@
 #include <algorithm>
 #include <string>
 
+#include "geometry/curve_network.hpp"
 #include "ralign/aligner.hpp"
-#include "ralign/curve_network.hpp"
 #include "ralign/demo_cases.hpp"
 #include "ralign/io/mesh_io.hpp"
 
@@ -45,7 +45,7 @@ void warm_step(benchmark::State& state) {
 }
 
 void cold_step(benchmark::State& state) {
-  const ralign::Aligner aligner(channel());
+  ralign::Aligner aligner(channel());
   int k = 1, failed = 0;
   double worst = 1;
   for (auto _ : state) {

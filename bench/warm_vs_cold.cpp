@@ -51,7 +51,7 @@ void warm_step(benchmark::State& state) {
 
 void cold_step(benchmark::State& state) {
   const auto frames = pitching_frames();
-  const ralign::Aligner aligner(ralign::naca0012_grid());
+  ralign::Aligner aligner(ralign::naca0012_grid());
   size_t k = 1;
   double worst = 1;
   int failed = 0;

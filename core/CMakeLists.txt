@@ -1,53 +1,24 @@
 # ralign::core — the mathematics of projecting/smoothing; knows nothing of
-# files or gRPC.
-ralign_add_library(core
-  src/mesh.cpp
-  src/topology.cpp
-  src/boundary.cpp
-  src/quality.cpp
-  src/curve_spec.cpp
-  src/spline.cpp
-  src/segment_index.cpp
-  src/objective.cpp
-  src/triangle_energy.cpp
-  src/local_optimizer.cpp
-  src/curve_search.cpp
-  src/mesh_state.cpp
-  src/schedule.cpp
-  src/reference_mesh.cpp
-  src/problem.cpp
-  src/geometry.cpp
-  src/plane_geometry.cpp
-  src/surface_geometry.cpp
-  src/curve_network.cpp
-  src/projection.cpp
-  src/sweep.cpp
-  src/prescribed_points.cpp
-  src/gap_repair.cpp
-  src/speed_limit.cpp
-  src/warm_start.cpp
-  src/wall_nodes.cpp
-  src/box_grid.cpp
-  src/point_location.cpp
-  src/surface.cpp
-  src/projecting_smoothing.cpp
-  src/coverage.cpp
-  src/global_objective.cpp
-  src/global_smoothing.cpp
-  src/coarse_space.cpp
-  src/reference_chain.cpp
-  src/chain_alignment.cpp
-  src/step_motion.cpp
-  src/option_names.cpp
-  src/quality_warnings.cpp
-  src/single_solve.cpp
-  src/step_policy.cpp
-  src/relaxed_reference.cpp
-  src/aligner.cpp
-  src/report.cpp
-  src/allocator.cpp
-)
+# files or gRPC. src/ holds one folder a layer, bottom to top as listed
+# below; a file includes its own folder and the folders below it only
+# (tests/core_layers checks it). include/ralign/ is the installed face.
+set(ralign_core_layers
+  support mesh metric curves state geometry sweep global chains step)
+set(ralign_core_sources)
+foreach(layer IN LISTS ralign_core_layers)
+  file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/*.cpp)
+  list(APPEND ralign_core_sources ${layer_sources})
+endforeach()
+ralign_add_library(core ${ralign_core_sources})
+target_include_directories(ralign_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(ralign_core PUBLIC Eigen3::Eigen)
+
+# The core's internal headers, for the project's own tests and benchmarks
+# (never installed): a unit test reaches the piece it tests.
+add_library(ralign_core_internal INTERFACE)
+add_library(ralign::core_internal ALIAS ralign_core_internal)
+target_include_directories(ralign_core_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(ralign_core_internal INTERFACE ralign_core)
 
 add_subdirectory(cases)
 add_subdirectory(io)

@@ -104,71 +104,30 @@ io::ReadResult to_mesh(const v1::MeshFile& file) {
   return io::parse_mesh(file.content(), io::format_from_name(file.format()), name);
 }
 
+// A field left 0 (or UNSPECIFIED) keeps the core's default; the values are
+// the core's to check (validate), so the server refuses what the CLI does,
+// in the same words.
 AlignOptions to_options(const v1::Options& o) {
   AlignOptions a;
-  if (o.n() != 0) {
-    if (o.n() < 1 || o.n() > kMaxExponent) {
-      throw InputError("options.n must be an integer from 1 to " + std::to_string(kMaxExponent) +
-                       ", got " + std::to_string(o.n()));
-    }
-    a.n = o.n();
-  }
-  if (o.epsilon() != 0) {
-    if (!(o.epsilon() > 0 && o.epsilon() < 1)) {
-      throw InputError("options.epsilon must be in (0, 1), got " + std::to_string(o.epsilon()));
-    }
-    a.epsilon = o.epsilon();
-  }
-  if (o.max_iterations() != 0) {
-    if (o.max_iterations() < 0) {
-      throw InputError("options.max_iterations must be positive, got " +
-                       std::to_string(o.max_iterations()));
-    }
-    a.max_iterations = o.max_iterations();
-  }
-  if (o.tolerance() != 0) {
-    if (!(o.tolerance() > 0 && std::isfinite(o.tolerance()))) {
-      throw InputError("options.tolerance must be positive, got " + std::to_string(o.tolerance()));
-    }
-    a.tolerance = o.tolerance();
-  }
-  if (o.feature_angle() != 0) {
-    if (!(o.feature_angle() > 0 && o.feature_angle() < 180)) {
-      throw InputError("options.feature_angle must be in (0, 180) degrees, got " +
-                       std::to_string(o.feature_angle()));
-    }
-    a.feature_angle = o.feature_angle();
-  }
-  if (o.surface_tolerance() != 0) {
-    if (!(o.surface_tolerance() > 0 && std::isfinite(o.surface_tolerance()))) {
-      throw InputError("options.surface_tolerance must be positive, got " +
-                       std::to_string(o.surface_tolerance()));
-    }
-    a.surface_tolerance = o.surface_tolerance();
-  }
-  if (o.min_quality() != 0) {
-    if (!(o.min_quality() > 0 && o.min_quality() < 1)) {
-      throw InputError("options.min_quality must be in [0, 1), got " +
-                       std::to_string(o.min_quality()));
-    }
-    a.min_quality = o.min_quality();
-  }
-  a.slide_boundary = o.slide_boundary();
-  a.relax_reference = o.relax_reference();
-  switch (o.smoothing()) {
-    case v1::Options::LOCAL:
-      a.smoothing = Smoothing::Local;
-      break;
-    case v1::Options::GLOBAL:
-      a.smoothing = Smoothing::Global;
-      break;
-    default:
-      break;
-  }
-  if (o.target() == v1::Options::IDEAL) a.target = Target::Ideal;
-  if (o.target() == v1::Options::REFERENCE) a.target = Target::Reference;
-  if (o.chain() == v1::Options::PROJECTED) a.chain = Chain::Projected;
-  if (o.chain() == v1::Options::REFERENCE_CHAIN) a.chain = Chain::Reference;
+  auto& [n, epsilon, max_iterations, slide_boundary, feature_angle, tolerance, surface_tolerance,
+         smoothing, target, chain, relax_reference, min_quality, tuning] = a;
+  (void)tuning;  // not set through the protocol
+  if (o.n() != 0) n = o.n();
+  if (o.epsilon() != 0) epsilon = o.epsilon();
+  if (o.max_iterations() != 0) max_iterations = o.max_iterations();
+  slide_boundary = o.slide_boundary();
+  if (o.feature_angle() != 0) feature_angle = o.feature_angle();
+  if (o.tolerance() != 0) tolerance = o.tolerance();
+  if (o.surface_tolerance() != 0) surface_tolerance = o.surface_tolerance();
+  if (o.smoothing() == v1::Options::LOCAL) smoothing = Smoothing::Local;
+  if (o.smoothing() == v1::Options::GLOBAL) smoothing = Smoothing::Global;
+  if (o.target() == v1::Options::IDEAL) target = Target::Ideal;
+  if (o.target() == v1::Options::REFERENCE) target = Target::Reference;
+  if (o.chain() == v1::Options::PROJECTED) chain = Chain::Projected;
+  if (o.chain() == v1::Options::REFERENCE_CHAIN) chain = Chain::Reference;
+  relax_reference = o.relax_reference();
+  if (o.min_quality() != 0) min_quality = o.min_quality();
+  validate(a);
   return a;
 }
 
@@ -321,28 +280,29 @@ void fill_step_result(const StepOutcome& outcome, const std::vector<Vec3>& refer
   out->set_committed(outcome.committed);
   out->set_commit(outcome.after.commit);
   fill_report(outcome.report, out->mutable_report());
-  const auto& p = outcome.positions;
-  if (p.empty()) return;  // rejected: nothing moved
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p[i] == outcome.base[i]) continue;
-    out->add_moved_nodes(static_cast<int>(i));
-    const Vec3 d = p[i] - outcome.base[i];
+  const std::size_t n = outcome.moved.size();
+  out->mutable_moved_nodes()->Reserve(static_cast<int>(n));
+  out->mutable_displacement()->Reserve(static_cast<int>(3 * n));
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3& p = outcome.moved_to[k];
+    out->add_moved_nodes(outcome.moved[k]);
+    const Vec3 d = p - outcome.moved_from[k];
     out->add_displacement(d.x());
     out->add_displacement(d.y());
     out->add_displacement(d.z());
     if (options.include_total) {
-      const Vec3 t = p[i] - reference[i];
+      const Vec3 t = p - reference[outcome.moved[k]];
       out->add_total_displacement(t.x());
       out->add_total_displacement(t.y());
       out->add_total_displacement(t.z());
     }
     if (options.include_moved_positions) {
-      out->add_moved_positions(p[i].x());
-      out->add_moved_positions(p[i].y());
-      out->add_moved_positions(p[i].z());
+      out->add_moved_positions(p.x());
+      out->add_moved_positions(p.y());
+      out->add_moved_positions(p.z());
     }
   }
-  if (options.include_positions) append_xyz(p, out->mutable_positions());
+  if (options.include_positions) append_xyz(outcome.positions, out->mutable_positions());
 }
 
 namespace {

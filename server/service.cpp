@@ -106,7 +106,8 @@ namespace {
 // AlignRequest and Frame carry the same step.
 template <class Message>
 StepRequest to_step(const Message& m) {
-  StepRequest r{m.window(), m.iteration(), m.converged(), to_curves(m.curves()), std::nullopt};
+  StepRequest r{m.window(),   m.iteration(),        m.converged(), to_curves(m.curves()),
+                std::nullopt, m.include_positions()};
   if (m.has_expect_base_commit()) r.expect_base_commit = m.expect_base_commit();
   return r;
 }

@@ -1,5 +1,6 @@
 #include "session.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -51,6 +52,26 @@ void Session::check_window(long window) const {
   }
 }
 
+namespace {
+
+// The nodes a change moves from `from` (ascending), where they were and
+// where they go: what a step's reply carries.
+void moved_nodes(const AlignmentState& from, const StateChange& change, StepOutcome& out) {
+  std::vector<int> order(change.nodes.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return change.nodes[a] < change.nodes[b]; });
+  for (int i : order) {
+    const int v = change.nodes[i];
+    if (change.positions[i] == from.positions[v]) continue;
+    out.moved.push_back(v);
+    out.moved_from.push_back(from.positions[v]);
+    out.moved_to.push_back(change.positions[i]);
+  }
+}
+
+}  // namespace
+
 StepOutcome Session::step(const StepRequest& request, const StopCheck& stop) {
   std::lock_guard<std::mutex> lock(mutex_);
   touch();
@@ -67,11 +88,12 @@ StepOutcome Session::step(const StepRequest& request, const StopCheck& stop) {
                        std::to_string(*request.expect_base_commit) + "; nothing changed");
   }
   WindowState next = marks_;
-  std::optional<AlignmentState> undo;
+  std::optional<StateChange> opened, undo_opened, undo_step;
   if (opens) {
-    if (pending_) {  // moved, not copied: swapped back if the step fails
-      undo = aligner_.exchange(std::move(*pending_));
+    if (pending_) {  // C := C + P, undone if the step fails
+      opened = std::move(*pending_);
       pending_.reset();
+      undo_opened = aligner_.commit(*opened);
       next.committed_window = *marks_.window;
       ++next.commit;
     }
@@ -80,43 +102,52 @@ StepOutcome Session::step(const StepRequest& request, const StopCheck& stop) {
   }
 
   StepOutcome out;
-  Alignment result;
+  Step result;
   bool commit_now = false;
   try {
-    result = aligner_.solve(request.curves, Start::Warm, stop);
+    result = aligner_.step(request.curves, Start::Warm, stop);
     poll_stop(&stop, "before the step's result was kept");
-    out.base = committed_positions();
     out.base_window = next.committed_window;
     out.base_commit = next.commit;
-    commit_now = request.converged && result.report.status != AlignStatus::Rejected;
+    const bool rejected = result.report.status == AlignStatus::Rejected;
+    if (!rejected) moved_nodes(aligner_.state(), result.change, out);
+    if (!rejected && request.include_positions) {
+      out.positions = aligner_.state().positions;
+      for (int i = 0; i < result.change.size(); ++i)
+        out.positions[result.change.nodes[i]] = result.change.positions[i];
+    }
+    commit_now = request.converged && !rejected;
     if (commit_now) {
       next.committed_window = request.window;
       ++next.commit;
       next.closed = true;
     }
-    // The database holds the committed state as it was before this step
-    // (commit marks_.commit): undo's, when opening the window committed the
-    // pending iteration.
-    const AlignmentState& stored = undo ? *undo : aligner_.state();
-    if (db_ && commit_now) {
-      db_->save_commit(id_, next, &result.state, &stored, marks_.commit);
-    } else if (db_ && undo) {
-      db_->save_commit(id_, next, &aligner_.state(), &stored, marks_.commit);
+    // The database holds C as it was before this step (commit
+    // marks_.commit); what leads from it to the new C is the opened P and,
+    // for a converged step, its own result.
+    std::vector<const StateChange*> changes;
+    if (opened) changes.push_back(&*opened);
+    if (commit_now) {
+      changes.push_back(&result.change);
+      undo_step = aligner_.commit(result.change);
+    }
+    if (db_ && !changes.empty()) {
+      db_->save_commit(id_, next, &aligner_.state(), changes, marks_.commit);
     } else if (db_ && opens) {
       db_->save_window(id_, next);
     }
   } catch (...) {
-    if (undo) pending_ = aligner_.exchange(std::move(*undo));
+    if (undo_step) aligner_.commit(std::move(*undo_step));
+    if (undo_opened) {
+      aligner_.commit(std::move(*undo_opened));
+      pending_ = std::move(opened);
+    }
     throw;
   }
 
-  if (result.report.status != AlignStatus::Rejected) out.positions = result.state.positions;
   if (opens || commit_now) pending_.reset();
-  if (commit_now) {
-    aligner_.commit(std::move(result.state));
-  } else if (result.report.status == AlignStatus::Aligned) {
-    pending_ = std::move(result.state);
-  }
+  if (!commit_now && result.report.status == AlignStatus::Aligned)
+    pending_ = std::move(result.change);
   marks_ = next;
   out.committed = commit_now;
   out.after = marks_;
@@ -129,7 +160,12 @@ MeshSnapshot Session::snapshot(ArraySelection arrays) const {
   std::lock_guard<std::mutex> lock(mutex_);
   MeshSnapshot s;
   if (arrays.committed) s.committed = committed_positions();
-  if (arrays.current) s.current = pending_ ? pending_->positions : committed_positions();
+  if (arrays.current) {
+    s.current = committed_positions();
+    if (pending_)
+      for (int i = 0; i < pending_->size(); ++i)
+        s.current[pending_->nodes[i]] = pending_->positions[i];
+  }
   if (arrays.reference) s.reference = aligner_.reference().nodes;
   if (arrays.triangles) s.triangles = aligner_.reference().triangles;
   s.num_nodes = num_nodes_;

@@ -35,6 +35,7 @@ struct StepRequest {
   bool converged = false;  // the converged iteration of its window: commit it at once
   std::vector<CurveSpec> curves;
   std::optional<long> expect_base_commit;  // refuse the step on any other base
+  bool include_positions = false;          // every node's position in the outcome
 };
 
 // The step's base would not have the commit number the request expects
@@ -43,11 +44,14 @@ struct BaseMismatch : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// What a step did. Positions are empty when the report is Rejected.
+// What a step did; nothing moved when the report is Rejected.
 struct StepOutcome {
   AlignReport report;
-  std::vector<Vec3> base;       // committed positions the step started from
-  std::vector<Vec3> positions;  // positions reached
+  // The nodes moved from the committed positions the step started from,
+  // ascending, with where they were and where they are.
+  std::vector<int> moved;
+  std::vector<Vec3> moved_from, moved_to;
+  std::vector<Vec3> positions;  // every node's, when the request asked for them
   long base_window = -1;        // the window C came from when the step started (-1: reference)
   long base_commit = 0;         // and its commit number
   bool committed = false;       // the positions are C now (a converged step)
@@ -139,7 +143,7 @@ class Session {
   mutable std::mutex mutex_;  // guards everything below
   Aligner aligner_;
   WindowState marks_;
-  std::optional<AlignmentState> pending_;
+  std::optional<StateChange> pending_;  // over the committed state
 
   std::atomic<bool> streaming_{false};
   std::atomic<bool> closed_{false};

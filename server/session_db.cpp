@@ -249,8 +249,8 @@ void SessionDb::insert(const std::string& id, const std::string& owner, const Me
 }
 
 void SessionDb::save_commit(const std::string& id, const WindowState& marks,
-                            const AlignmentState* committed, const AlignmentState* stored,
-                            long stored_commit) {
+                            const AlignmentState* committed,
+                            const std::vector<const StateChange*>& changes, long stored_commit) {
   Stored now;
   {
     std::lock_guard lock(mutex_);
@@ -258,16 +258,24 @@ void SessionDb::save_commit(const std::string& id, const WindowState& marks,
   }
   // Encoded outside the lock: other sessions' commits go on meanwhile (one
   // session's commits come one at a time, behind its own lock).
-  if (committed && stored && now.has_state && now.commit == stored_commit &&
-      can_encode_change(*stored, *committed)) {
-    const std::string change = encode_state_change(*stored, *committed);
-    if (now.change_bytes + change.size() <= now.state_bytes / kChangeShare) {
+  const std::size_t nv = committed ? committed->positions.size() : 0;
+  const std::size_t nt = committed ? committed->triangle_quality.size() : 0;
+  bool as_changes = committed && !changes.empty() && now.has_state && now.commit == stored_commit;
+  for (const StateChange* c : changes) as_changes = as_changes && can_encode_change(*c, nv, nt);
+  if (as_changes) {
+    std::vector<std::string> encoded;
+    std::size_t bytes = 0;
+    for (const StateChange* c : changes) {
+      encoded.push_back(encode_state_change(*c, nv, nt));
+      bytes += encoded.back().size();
+    }
+    if (now.change_bytes + bytes <= now.state_bytes / kChangeShare) {
       std::lock_guard lock(mutex_);
-      if (save_change(id, marks, change)) {
+      if (save_changes(id, marks, encoded)) {
         Stored& s = stored_[id];
         s.commit = marks.commit;
-        ++s.next_change;
-        s.change_bytes += change.size();
+        s.next_change += static_cast<long>(encoded.size());
+        s.change_bytes += bytes;
       }
       return;
     }
@@ -289,15 +297,18 @@ bool SessionDb::update_marks(const std::string& id, const WindowState& marks) {
   return sqlite3_changes(db_) > 0;
 }
 
-bool SessionDb::save_change(const std::string& id, const WindowState& marks,
-                            const std::string& change) {
+bool SessionDb::save_changes(const std::string& id, const WindowState& marks,
+                             const std::vector<std::string>& changes) {
   Transaction tx(*this);
   if (!update_marks(id, marks)) return false;  // closed meanwhile: no orphan change
-  Statement s(db_, "INSERT INTO state_changes (id, seq, change) VALUES (?1, ?2, ?3)", path_);
-  s.text(1, id);
-  s.integer(2, stored_[id].next_change);
-  s.blob(3, change);
-  s.run();
+  long seq = stored_[id].next_change;
+  for (const std::string& change : changes) {
+    Statement s(db_, "INSERT INTO state_changes (id, seq, change) VALUES (?1, ?2, ?3)", path_);
+    s.text(1, id);
+    s.integer(2, seq++);
+    s.blob(3, change);
+    s.run();
+  }
   tx.commit();
   return true;
 }

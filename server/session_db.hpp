@@ -39,6 +39,7 @@
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "ralign/alignment_state.hpp"
 #include "ralign/mesh.hpp"
@@ -79,12 +80,13 @@ class SessionDb {
   void insert(const std::string& id, const std::string& owner, const Mesh& reference,
               const AlignOptions& options, const WindowState& marks);
   // C changed: `committed` (nullptr: the reference state) and the marks.
-  // `stored`, when given, is the C the database holds now (the last one
-  // saved or restored), with its commit number: C is then stored as the
-  // change from it, unless the database's last commit has another number
-  // (a caller that lost track gets C stored whole).
+  // `changes`, when given, lead in order from the C the database holds now
+  // (the last one saved or restored, commit number `stored_commit`) to
+  // `committed`: C is then stored as those changes, unless the database's
+  // last commit has another number (a caller that lost track gets C stored
+  // whole) or the changes have grown to half the state.
   void save_commit(const std::string& id, const WindowState& marks, const AlignmentState* committed,
-                   const AlignmentState* stored = nullptr, long stored_commit = -1);
+                   const std::vector<const StateChange*>& changes = {}, long stored_commit = -1);
   // The marks alone.
   void save_window(const std::string& id, const WindowState& marks);
   void remove(const std::string& id);
@@ -110,7 +112,8 @@ class SessionDb {
   void exec(const char* sql);
   // Under mutex_, in a transaction: false when the row is gone (closed).
   bool update_marks(const std::string& id, const WindowState& marks);
-  bool save_change(const std::string& id, const WindowState& marks, const std::string& change);
+  bool save_changes(const std::string& id, const WindowState& marks,
+                    const std::vector<std::string>& changes);
   bool save_whole(const std::string& id, const WindowState& marks, const std::string* state);
 
   std::string dir_, path_;

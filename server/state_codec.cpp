@@ -214,17 +214,6 @@ constexpr std::string_view kMeshTag = "ralign.Mesh";
 constexpr std::string_view kOptionsTag = "ralign.AlignOptions";
 constexpr std::string_view kChangeTag = "ralign.AlignmentStateChange";
 
-// Equal to the bit (a NaN equals itself, 0 and -0 differ): a change must
-// give back exactly what was stored.
-template <class T>
-bool same_bits(const T& a, const T& b) {
-  return std::memcmp(&a, &b, sizeof(T)) == 0;
-}
-
-bool same_place(const CurvePlace& a, const CurvePlace& b) {
-  return a.curve == b.curve && a.segment == b.segment && same_bits(a.t, b.t) && a.pin == b.pin;
-}
-
 }  // namespace
 
 std::string encode_state(const AlignmentState& s) {
@@ -252,41 +241,23 @@ AlignmentState decode_state(std::string_view bytes) {
   return s;
 }
 
-bool can_encode_change(const AlignmentState& from, const AlignmentState& to) {
-  const std::size_t n = to.positions.size();
-  return from.positions.size() == n && from.role.size() == n && from.place.size() == n &&
-         to.role.size() == n && to.place.size() == n &&
-         from.triangle_quality.size() == to.triangle_quality.size() &&
-         n <= static_cast<std::size_t>(INT32_MAX) &&
-         to.triangle_quality.size() <= static_cast<std::size_t>(INT32_MAX);
+bool can_encode_change(const StateChange& change, std::size_t num_nodes,
+                       std::size_t num_triangles) {
+  return !change.whole_quality && num_nodes <= static_cast<std::size_t>(INT32_MAX) &&
+         num_triangles <= static_cast<std::size_t>(INT32_MAX);
 }
 
-std::string encode_state_change(const AlignmentState& from, const AlignmentState& to) {
-  const auto& [positions, role, place, extra_places, curves, aligned, quality, has_quality,
-               triangle_quality] = to;
-  std::vector<std::int32_t> nodes, triangles;
-  std::vector<Vec3> at;
-  std::vector<NodeRole> roles;
-  std::vector<CurvePlace> places;
-  std::vector<double> qualities;
-  for (std::size_t v = 0; v < positions.size(); ++v) {
-    if (same_bits(positions[v], from.positions[v]) && role[v] == from.role[v] &&
-        same_place(place[v], from.place[v]))
-      continue;
-    nodes.push_back(static_cast<std::int32_t>(v));
-    at.push_back(positions[v]);
-    roles.push_back(role[v]);
-    places.push_back(place[v]);
-  }
-  for (std::size_t t = 0; t < triangle_quality.size(); ++t)
-    if (!same_bits(triangle_quality[t], from.triangle_quality[t])) {
-      triangles.push_back(static_cast<std::int32_t>(t));
-      qualities.push_back(triangle_quality[t]);
-    }
+std::string encode_state_change(const StateChange& c, std::size_t num_nodes,
+                                std::size_t num_triangles) {
+  const auto& [nodes, at, roles, places, triangles, qualities, whole_quality, extra_places, curves,
+               aligned, quality, has_quality] = c;
+  (void)whole_quality;  // can_encode_change: never set here
+  std::vector<std::int32_t> node_ids(nodes.begin(), nodes.end()),
+      triangle_ids(triangles.begin(), triangles.end());
   Writer w(kChangeTag);
-  w.put(static_cast<std::uint64_t>(positions.size()));
-  w.put(static_cast<std::uint64_t>(triangle_quality.size()));
-  w.put(nodes), w.put(at), w.put(roles), w.put(places), w.put(triangles), w.put(qualities);
+  w.put(static_cast<std::uint64_t>(num_nodes));
+  w.put(static_cast<std::uint64_t>(num_triangles));
+  w.put(node_ids), w.put(at), w.put(roles), w.put(places), w.put(triangle_ids), w.put(qualities);
   w.put(extra_places), w.put(curves), w.put(aligned), w.put(quality), w.put(has_quality);
   return w.take();
 }

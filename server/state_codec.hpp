@@ -31,13 +31,15 @@ struct CodecError : std::runtime_error {
 std::string encode_state(const AlignmentState& state);
 AlignmentState decode_state(std::string_view bytes);
 
-// What changed from one state to the next, so that a commit stores what it
-// moved rather than the whole mesh: the nodes whose position, role or
-// place differ, the triangles whose quality differs, and the state's small
-// parts (curves, summary) whole. Applied to `from`, it gives `to` bit for
-// bit. Only between states of the same sizes (can_encode_change).
-bool can_encode_change(const AlignmentState& from, const AlignmentState& to);
-std::string encode_state_change(const AlignmentState& from, const AlignmentState& to);
+// A step's change (the core's StateChange, made over a state of
+// num_nodes nodes and num_triangles triangle qualities), so that a commit
+// stores what it moved rather than the whole mesh: its nodes, triangles
+// and the state's small parts (curves, summary). Applied to the state it
+// was made over, it gives the new state bit for bit. Not for a change that
+// replaces every quality (can_encode_change): that state is stored whole.
+bool can_encode_change(const StateChange& change, std::size_t num_nodes, std::size_t num_triangles);
+std::string encode_state_change(const StateChange& change, std::size_t num_nodes,
+                                std::size_t num_triangles);
 // Throws CodecError, leaving `state` as it was, when the change is damaged
 // or made for a state of other sizes.
 void apply_state_change(AlignmentState& state, std::string_view change);

@@ -19,13 +19,15 @@ else()
                  "the tests on its files will skip (set RALIGN_SHARED_DIR)")
 endif()
 
-# One test binary a folder; every .cpp in it is a test file.
+# One test binary a folder; every .cpp in it (and in its subfolders, which
+# mirror the layers of core/src) is a test file.
 function(ralign_test_binary name dir)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   if(NOT sources)
     return()
   endif()
   add_executable(${name} ${sources})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     RALIGN_SHARED_DIR="${RALIGN_SHARED_DIR}"
@@ -34,14 +36,22 @@ function(ralign_test_binary name dir)
   gtest_discover_tests(${name} TEST_PREFIX "${dir}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-ralign_test_binary(ralign_core_tests core ralign::cases ralign::core)
+ralign_test_binary(ralign_core_tests core ralign::cases ralign::core_internal)
 ralign_test_binary(ralign_io_tests io ralign::io ralign::core)
-ralign_test_binary(ralign_e2e_tests e2e ralign::cases ralign::io ralign::core nlohmann_json::nlohmann_json)
+ralign_test_binary(ralign_e2e_tests e2e ralign::cases ralign::io ralign::core_internal
+  nlohmann_json::nlohmann_json)
 # Debian's python3 carries grpcio, protobuf, numpy and dolfin; another python3
 # first on PATH may not.
 find_program(RALIGN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT RALIGN_PYTHON3)
   find_program(RALIGN_PYTHON3 python3)
+endif()
+# The core's layers (core/CMakeLists.txt): every include points to its own
+# folder or below.
+if(RALIGN_PYTHON3)
+  add_test(NAME core.layers
+    COMMAND ${RALIGN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py
+      ${PROJECT_SOURCE_DIR}/core)
 endif()
 if(RALIGN_BUILD_SERVICE)
   # The server's parts alone: the state encoding, the session database.

@@ -158,6 +158,7 @@ int track(const TrackArgs& a) {
   ralign::io::ReadResult read;
   std::vector<ralign::CurveDocument> frames;
   try {
+    ralign::validate(a.align);
     read = ralign::io::read_mesh(a.mesh);
     frames = ralign::io::read_curve_stream(a.frames);
     if (!a.out_dir.empty()) std::filesystem::create_directories(a.out_dir);

@@ -68,20 +68,24 @@ void to_proto(const std::vector<CurveSpec>& curves, v1::CurveSet* out) {
   }
 }
 
+// Every field by name: one added to AlignOptions stops this from compiling.
 void to_proto(const AlignOptions& o, v1::Options* out) {
-  out->set_n(o.n);
-  out->set_epsilon(o.epsilon);
-  out->set_max_iterations(o.max_iterations);
-  out->set_slide_boundary(o.slide_boundary);
-  out->set_tolerance(o.tolerance);
-  out->set_feature_angle(o.feature_angle);
-  out->set_surface_tolerance(o.surface_tolerance);
-  out->set_smoothing(o.smoothing == Smoothing::Global ? v1::Options::GLOBAL : v1::Options::LOCAL);
-  out->set_target(o.target == Target::Reference ? v1::Options::REFERENCE : v1::Options::IDEAL);
-  out->set_chain(o.chain == Chain::Reference ? v1::Options::REFERENCE_CHAIN
-                                             : v1::Options::PROJECTED);
-  out->set_min_quality(o.min_quality);
-  out->set_relax_reference(o.relax_reference);
+  const auto& [n, epsilon, max_iterations, slide_boundary, feature_angle, tolerance,
+               surface_tolerance, smoothing, target, chain, relax_reference, min_quality, tuning] =
+      o;
+  (void)tuning;  // not set through the protocol
+  out->set_n(n);
+  out->set_epsilon(epsilon);
+  out->set_max_iterations(max_iterations);
+  out->set_slide_boundary(slide_boundary);
+  out->set_feature_angle(feature_angle);
+  out->set_tolerance(tolerance);
+  out->set_surface_tolerance(surface_tolerance);
+  out->set_smoothing(smoothing == Smoothing::Global ? v1::Options::GLOBAL : v1::Options::LOCAL);
+  out->set_target(target == Target::Reference ? v1::Options::REFERENCE : v1::Options::IDEAL);
+  out->set_chain(chain == Chain::Reference ? v1::Options::REFERENCE_CHAIN : v1::Options::PROJECTED);
+  out->set_relax_reference(relax_reference);
+  out->set_min_quality(min_quality);
 }
 
 AlignStatus to_status(v1::StepResult::Status status) {

@@ -38,12 +38,13 @@ nlohmann::json inputs_json(const AlignArgs& args, const Mesh& mesh) {
 
 int run_align(const AlignArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
+  validate(args.options);
   io::format_from_path(args.out);  // an unknown output format is bad input: fail before aligning
   const io::ReadResult in = read_input_mesh(args.mesh);
   const CurveDocument doc = io::read_curve_document(args.curves);
   spdlog::info("read {}: {} curves", args.curves, doc.curves.size());
 
-  const Aligner aligner(in.mesh, args.options);
+  Aligner aligner(in.mesh, args.options);
   const Alignment a = aligner.solve(doc.curves, Start::Cold);
 
   OutputPaths paths{args.out, args.report, args.picture, std::nullopt, args.mesh};

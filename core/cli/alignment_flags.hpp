@@ -1,25 +1,22 @@
 // The alignment options (AlignOptions) as command-line flags, the same in
-// `ralign align`, `ralign track` and `ralign-client track`.
+// `ralign align`, `ralign track` and `ralign-client track`. Their values are
+// checked by the core's validate() (options.hpp), as the server checks
+// them, so every front end refuses the same values with the same words.
 #pragma once
 
 #include <CLI/CLI.hpp>
 
-#include "ralign/option_names.hpp"
 #include "ralign/options.hpp"
 
 namespace ralign::cli {
 
 inline void add_alignment_options(CLI::App* cmd, AlignOptions& o) {
   cmd->add_option("--max-iterations", o.max_iterations, "Projecting/smoothing sweeps")
-      ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   cmd->add_option("--epsilon", o.epsilon,
                   "Admissibility threshold: sigma > epsilon * sigma_ref (section 4.2)")
-      ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  cmd->add_option("--n", o.n, "Exponent n of the objective's norm, eq. (1)")
-      ->check(CLI::Range(1, kMaxExponent))
-      ->capture_default_str();
+  cmd->add_option("--n", o.n, "Exponent n of the objective's norm, eq. (1)")->capture_default_str();
   cmd->add_flag("--slide-boundary", o.slide_boundary,
                 "Let boundary nodes slide along the boundary (corners stay)");
   cmd->add_option("--smoothing", o.smoothing,
@@ -40,7 +37,6 @@ inline void add_alignment_options(CLI::App* cmd, AlignOptions& o) {
                 "the objective's minimum (plane meshes, ideal target)");
   cmd->add_option("--min-quality", o.min_quality,
                   "A result below this minimum quality is not aligned (exit 1)")
-      ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
 }
 

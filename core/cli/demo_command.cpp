@@ -75,7 +75,7 @@ int run_surface_demo(const DemoArgs& args) {
               "min q start>end", "mean start>end", "iter", "flip", "ms");
   bool all_aligned = true;
   for (const SurfaceCase& c : cases) {
-    const Aligner aligner(c.mesh);
+    Aligner aligner(c.mesh);
     const Alignment a = aligner.solve(c.curves, Start::Cold);
     const std::string base = (std::filesystem::path(args.out_dir) / c.name).string();
     OutputPaths paths{base + ".vtu", base + ".json", base + ".svg",
@@ -108,7 +108,7 @@ int run_demo(const DemoArgs& args) {
               "mean q", "cover/iter", "invert", "ms", "paper: min  mean  iter");
   bool all_aligned = true;
   for (const DemoCase& c : kCases) {
-    const Aligner aligner(grid);
+    Aligner aligner(grid);
     const Alignment a = aligner.solve({naca0012_curve(c.aoa, c.sharp)}, Start::Cold);
     const std::string base = (std::filesystem::path(args.out_dir) / case_name(c)).string();
     OutputPaths paths{base + ".vtu", base + ".json", base + ".svg",

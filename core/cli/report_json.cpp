@@ -5,8 +5,6 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "ralign/option_names.hpp"
-
 namespace ralign::cli {
 namespace {
 
@@ -93,17 +91,25 @@ nlohmann::json report_json(const AlignReport& r) {
           {"motion_ratio", r.motion_ratio}};
 }
 
+// Every field by name (option_fields()): one added to AlignOptions stops
+// this from compiling.
 nlohmann::json options_json(const AlignOptions& o) {
-  return {{"n", o.n},
-          {"epsilon", o.epsilon},
-          {"max_iterations", o.max_iterations},
-          {"slide_boundary", o.slide_boundary},
-          {"min_quality", o.min_quality},
-          {"tolerance", o.tolerance},
-          {"smoothing", to_string(o.smoothing)},
-          {"target", to_string(o.target)},
-          {"chain", to_string(o.chain)},
-          {"relax_reference", o.relax_reference}};
+  const auto& [n, epsilon, max_iterations, slide_boundary, feature_angle, tolerance,
+               surface_tolerance, smoothing, target, chain, relax_reference, min_quality, tuning] =
+      o;
+  (void)tuning;  // not a user's option
+  return {{"n", n},
+          {"epsilon", epsilon},
+          {"max_iterations", max_iterations},
+          {"slide_boundary", slide_boundary},
+          {"feature_angle", feature_angle},
+          {"tolerance", tolerance},
+          {"surface_tolerance", surface_tolerance},
+          {"smoothing", to_string(smoothing)},
+          {"target", to_string(target)},
+          {"chain", to_string(chain)},
+          {"relax_reference", relax_reference},
+          {"min_quality", min_quality}};
 }
 
 void write_json_file(const std::string& path, const nlohmann::json& j) {

@@ -75,14 +75,14 @@ void print_row(const std::string& name, int triangles, const AlignReport& r, dou
 
 bool run_case(const DemoArgs& args, const std::string& name, const Mesh& mesh,
               const std::vector<CurveSpec>& curves) {
-  const Aligner aligner(mesh);
+  Aligner aligner(mesh);
   const Alignment a = aligner.solve(curves, Start::Cold);
   const std::string base = (fs::path(args.out_dir) / name).string();
   write_alignment_outputs(
       aligner.reference(), a,
       {base + ".vtu", base + ".json", base + ".svg", curves_box(a.state.curves, 0.08), name},
       {{"case", name}});
-  print_row(name, mesh.num_triangles(), a.report, aligner.reference_mesh().quality.min);
+  print_row(name, mesh.num_triangles(), a.report, aligner.reference_min_quality());
   if (a.report.status != AlignStatus::Aligned) spdlog::error("{}: {}", name, a.report.message);
   return a.report.status == AlignStatus::Aligned;
 }

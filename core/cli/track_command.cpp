@@ -29,17 +29,18 @@ std::string step_name(std::size_t k) {
 }
 
 // A frame the aligner refuses (a curve leaving the mesh) is a rejected step,
-// as in a server's Track stream: the state stays, the stream goes on.
-Alignment solve_frame(const Aligner& aligner, const CurveDocument& frame, std::size_t k,
-                      const std::string& source) {
+// as in a server's Track stream: the state stays, the stream goes on, and
+// the report gives the figures of the mesh it leaves.
+Step step_frame(Aligner& aligner, const CurveDocument& frame, std::size_t k,
+                const std::string& source) {
   try {
-    return aligner.solve(frame.curves, Start::Warm);
+    return aligner.step(frame.curves, Start::Warm);
   } catch (const InputError& e) {
-    Alignment a;
-    a.state = aligner.state();
-    a.report.status = AlignStatus::Rejected;
-    a.report.message = source + ": frame " + std::to_string(k) + ": " + e.what();
-    return a;
+    Step s;
+    s.report.status = AlignStatus::Rejected;
+    s.report.message = source + ": frame " + std::to_string(k) + ": " + e.what();
+    s.report.quality_before = s.report.quality_after = aligner.state().quality;
+    return s;
   }
 }
 
@@ -54,6 +55,7 @@ nlohmann::json step_json(std::size_t k, const CurveDocument& frame, const AlignR
 }  // namespace
 
 int run_track(const TrackArgs& args) {
+  validate(args.options);
   const io::ReadResult in = io::read_mesh(args.mesh);
   for (const std::string& w : in.warnings) spdlog::warn("{}", w);
   const std::vector<CurveDocument> frames = io::read_curve_stream(args.frames);
@@ -70,12 +72,19 @@ int run_track(const TrackArgs& args) {
         "steps");
   int counts[3] = {0, 0, 0};  // aligned, incomplete, rejected
   for (std::size_t k = 0; k < frames.size(); ++k) {
-    const Alignment a = solve_frame(aligner, frames[k], k, args.frames);
-    const AlignReport& r = a.report;
-    if (r.status == AlignStatus::Aligned) aligner.commit(a.state);
-    // A rejected step leaves the mesh as it was; its file shows that mesh.
-    const AlignmentState& shown = r.status == AlignStatus::Rejected ? aligner.state() : a.state;
+    Step s = step_frame(aligner, frames[k], k, args.frames);
+    const AlignReport& r = s.report;
+    if (r.status == AlignStatus::Aligned) aligner.commit(std::move(s.change));
     if (!args.out_dir.empty()) {
+      // An aligned step is committed now; an incomplete one's mesh is
+      // written but not kept; a rejected step's file shows the mesh it left.
+      AlignmentState incomplete;
+      if (r.status == AlignStatus::Incomplete) {
+        incomplete = aligner.state();
+        apply_change(incomplete, std::move(s.change));
+      }
+      const AlignmentState& shown =
+          r.status == AlignStatus::Incomplete ? incomplete : aligner.state();
       io::write_mesh((fs::path(args.out_dir) / step_name(k)).string(),
                      mesh_at(aligner.reference(), shown),
                      output_fields(aligner.reference(), shown));

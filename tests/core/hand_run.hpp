@@ -7,13 +7,13 @@
 #include <memory>
 #include <vector>
 
+#include "curves/segment_index.hpp"
+#include "geometry/geometry.hpp"
 #include "ralign/curve_spec.hpp"
-#include "ralign/geometry.hpp"
-#include "ralign/mesh_state.hpp"
-#include "ralign/problem.hpp"
-#include "ralign/reference_mesh.hpp"
-#include "ralign/schedule.hpp"
-#include "ralign/segment_index.hpp"
+#include "state/mesh_state.hpp"
+#include "state/reference_mesh.hpp"
+#include "state/schedule.hpp"
+#include "sweep/problem.hpp"
 
 namespace ralign::test {
 

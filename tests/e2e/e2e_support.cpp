@@ -12,9 +12,10 @@
 #include <random>
 #include <sstream>
 
+#include "mesh/topology.hpp"
 #include "ralign/demo_cases.hpp"
 #include "ralign/quality.hpp"
-#include "ralign/topology.hpp"
+#include "step/aligner_impl.hpp"
 
 namespace ralign::e2e {
 namespace {
@@ -89,10 +90,10 @@ Figures expect_aligned(const std::string& name, const Mesh& input, const Aligner
   // Boundary nodes stay on the reference boundary, and where they were
   // unless they slide (off by default) or take a curve's place on it.
   const Topology topo = build_topology(input);
-  const Boundary& boundary = aligner.reference_mesh().boundary;
+  const Boundary& boundary = aligner.impl().ref.boundary;
   for (int v = 0; v < input.num_nodes(); ++v) {
     if (!topo.is_boundary_node[v]) continue;
-    const double size = aligner.reference_mesh().node_size[v];
+    const double size = aligner.impl().ref.node_size[v];
     EXPECT_LE(boundary.nearest(out.xy(v)).distance, 1e-9 * size)
         << name << ": boundary node " << v << " is off the boundary";
     if (!aligner.options().slide_boundary && state.role[v] != NodeRole::Pinned) {
@@ -114,7 +115,7 @@ Figures expect_aligned(const std::string& name, const Mesh& input, const Aligner
       continue;
     }
     const Curve& c = state.curves[p.curve];
-    const double tol = curve_tolerance(aligner.reference_mesh(), v);
+    const double tol = curve_tolerance(aligner.impl().ref, v);
     EXPECT_LT((c.segments[p.segment].eval(p.t) - out.xy(v)).norm(), tol)
         << name << ": node " << v << " is off curve '" << c.id << "' at its place";
     EXPECT_LT(distance_to_curve(c, out.xy(v)), tol) << name << ": node " << v;
@@ -122,8 +123,7 @@ Figures expect_aligned(const std::string& name, const Mesh& input, const Aligner
 
   fig.min_coverage = report.curves.empty() ? 0.0 : 1.0;
   for (size_t c = 0; c < report.curves.size() && c < state.curves.size(); ++c) {
-    expect_curve_interpolated(name, state.curves[c], report.curves[c], out,
-                              aligner.reference_mesh());
+    expect_curve_interpolated(name, state.curves[c], report.curves[c], out, aligner.impl().ref);
     fig.min_coverage = std::min(fig.min_coverage, report.curves[c].coverage);
   }
   fig.min_quality = qs.min;

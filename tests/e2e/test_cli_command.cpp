@@ -5,10 +5,12 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "e2e_support.hpp"
 #include "ralign/demo_cases.hpp"
 #include "ralign/io/mesh_io.hpp"
+#include "ralign/options.hpp"
 
 namespace ralign::e2e {
 namespace {
@@ -204,8 +206,10 @@ TEST_F(RalignCommand, MeshIndexOutOfRange) {
 
 TEST_F(RalignCommand, UsageErrors) {
   expect_bad_input(run("align --mesh grid.msh --curves disc.json"), {"--out"});
-  expect_bad_input(run("align --mesh grid.msh --curves disc.json --out o.vtu --n 9"), {"--n"});
-  expect_bad_input(run("align --mesh grid.msh --curves disc.json --out o.vtu --n 0"), {"--n"});
+  expect_bad_input(run("align --mesh grid.msh --curves disc.json --out o.vtu --n 9"),
+                   {"n must be an integer from 1 to 8, got 9"});
+  expect_bad_input(run("align --mesh grid.msh --curves disc.json --out o.vtu --n 0"),
+                   {"n must be an integer from 1 to 8, got 0"});
   expect_bad_input(run("frobnicate"), {"subcommand"});
   expect_bad_input(run(""), {"subcommand"});
 }
@@ -278,6 +282,16 @@ TEST_F(RalignCommand, TrackWithoutOutDirWritesTheReportAlone) {
   EXPECT_NE(r.out.find("step_0002.vtu: aligned"), std::string::npos) << r.out;
   for (const auto& e : fs::directory_iterator(dir_))
     EXPECT_NE(e.path().extension(), ".vtu") << e.path();
+}
+
+// The report's echo of the options names every one (option_fields).
+TEST_F(RalignCommand, TheReportEchoesEveryOption) {
+  write_frames("frames.jsonl", moving_disc(1));
+  ASSERT_EQ(run("track --mesh grid.msh --frames frames.jsonl --report report.json").exit_code, 0);
+  const nlohmann::json options = nlohmann::json::parse(read_text(dir_ / "report.json"))["options"];
+  std::set<std::string> echoed;
+  for (const auto& [name, value] : options.items()) echoed.insert(name);
+  EXPECT_EQ(echoed, std::set<std::string>(option_fields().begin(), option_fields().end()));
 }
 
 TEST_F(RalignCommand, TrackRefusesAMalformedStreamNamingTheLine) {

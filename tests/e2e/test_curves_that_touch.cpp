@@ -10,6 +10,7 @@
 #include "e2e_support.hpp"
 #include "ralign/demo_cases.hpp"
 #include "ralign/errors.hpp"
+#include "step/aligner_impl.hpp"
 
 namespace ralign::e2e {
 namespace {
@@ -46,7 +47,7 @@ TEST(CurvesThatTouch, EndOnAStraightWall) {
   EXPECT_GE(f.min_quality, 0.3);
   const int end = node_at(al, {0.35, 0.0});
   ASSERT_GE(end, 0);
-  EXPECT_TRUE(al.topology().is_boundary_node[end]);
+  EXPECT_TRUE(al.impl().ref.topo.is_boundary_node[end]);
   EXPECT_EQ(r.snaps.size(), 0u);  // given on the wall: nothing to snap
 }
 
@@ -96,7 +97,7 @@ TEST(CurvesThatTouch, EndsOnACurvedWall) {
       EXPECT_GE(f.min_quality, 0.3) << "r0 " << r0 << " angle " << a;
       const int end = al.state().role.size() ? curve(r, "ray").nodes.front() : -1;
       ASSERT_GE(end, 0);
-      EXPECT_TRUE(al.topology().is_boundary_node[end]) << "r0 " << r0 << " angle " << a;
+      EXPECT_TRUE(al.impl().ref.topo.is_boundary_node[end]) << "r0 " << r0 << " angle " << a;
     }
   }
 }
@@ -194,7 +195,7 @@ TEST(CurvesThatTouch, CurveAlongAWallForPartOfItsLength) {
     const Figures f = expect_aligned("along a wall", mesh, al, r);
     EXPECT_GE(f.min_quality, 0.3);
     int on_wall = 0;
-    for (int v : curve(r, "hug").nodes) on_wall += al.topology().is_boundary_node[v];
+    for (int v : curve(r, "hug").nodes) on_wall += al.impl().ref.topo.is_boundary_node[v];
     EXPECT_GE(on_wall, 10) << "the bottom side from x = 0.2 to 0.5 holds 10 nodes";
     EXPECT_EQ(al.state().curves[0].wall_runs.size(), 1u);
   }

@@ -23,10 +23,11 @@
 #include <cmath>
 
 #include "e2e_support.hpp"
+#include "global/relaxed_reference.hpp"
 #include "ralign/demo_cases.hpp"
 #include "ralign/io/mesh_io.hpp"
 #include "ralign/quality.hpp"
-#include "ralign/relaxed_reference.hpp"
+#include "step/aligner_impl.hpp"
 
 namespace ralign::e2e {
 namespace {
@@ -354,10 +355,10 @@ TEST(MeshMotion, TheGlobalPhaseCanBeCancelled) {
   const std::vector<CurveSpec> curves = {circle("c", {0.5, 0.5}, 0.25, 24, 0.0)};
   int polls = 0;
   const StopCheck count = [&] { return ++polls, false; };
-  const Aligner local(grid);
+  Aligner local(grid);
   ASSERT_EQ(local.solve(curves, Start::Cold, count).report.status, AlignStatus::Aligned);
   const int local_polls = polls;
-  const Aligner global(grid, with(Smoothing::Global, Target::Ideal, Chain::Projected));
+  Aligner global(grid, with(Smoothing::Global, Target::Ideal, Chain::Projected));
   polls = 0;
   const StopCheck late = [&] { return ++polls > local_polls; };
   EXPECT_THROW(global.solve(curves, Start::Cold, late), Cancelled);

@@ -8,6 +8,7 @@
 
 #include "ralign/aligner.hpp"
 #include "ralign/demo_cases.hpp"
+#include "step/aligner_impl.hpp"
 
 namespace ralign {
 namespace {
@@ -28,7 +29,7 @@ TEST(SlidingBoundary, PaperMeanQualityIsReached) {
     const Mesh m = al.current_mesh();
     const double x0 = -0.5, x1 = 1.55, y0 = -0.6375, y1 = 0.6375;
     for (int v = 0; v < m.num_nodes(); ++v) {
-      if (!al.topology().is_boundary_node[v]) continue;
+      if (!al.impl().ref.topo.is_boundary_node[v]) continue;
       const Vec3& ref = grid.nodes[v];
       const Vec3& now = m.nodes[v];
       auto on = [](double a, double b) { return std::abs(a - b) < 1e-12; };

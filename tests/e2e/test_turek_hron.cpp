@@ -12,6 +12,7 @@
 #include "e2e_support.hpp"
 #include "ralign/demo_cases.hpp"
 #include "ralign/io/mesh_io.hpp"
+#include "step/aligner_impl.hpp"
 
 namespace ralign::e2e {
 namespace {
@@ -24,7 +25,7 @@ Mesh read(const std::string& name) {
 void expect_rooted(const Aligner& al, const AlignReport& r, const std::string& name) {
   ASSERT_EQ(r.curves.size(), 1u);
   for (int v : {r.curves[0].nodes.front(), r.curves[0].nodes.back()}) {
-    EXPECT_TRUE(al.topology().is_boundary_node[v]) << name << ": node " << v;
+    EXPECT_TRUE(al.impl().ref.topo.is_boundary_node[v]) << name << ": node " << v;
     const Vec2 x = al.current_mesh().xy(v);
     EXPECT_NEAR((x - Vec2(0.2, 0.2)).norm(), 0.05, 1e-4) << name << ": off the cylinder";
   }

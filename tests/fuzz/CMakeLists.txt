@@ -6,7 +6,7 @@
 set(bodies msh41 msh22 vtk vtu obj off curve_json curve_stream)
 
 add_library(ralign_fuzz_bodies STATIC fuzz_bodies.cpp)
-target_link_libraries(ralign_fuzz_bodies PUBLIC ralign::io ralign::core ralign::cases)
+target_link_libraries(ralign_fuzz_bodies PUBLIC ralign::io ralign::core_internal ralign::cases)
 
 if(RALIGN_BUILD_SERVICE)
   find_package(Protobuf REQUIRED)

@@ -4,11 +4,12 @@
 #include <cmath>
 #include <optional>
 
+#include "mesh/topology.hpp"
 #include "ralign/aligner.hpp"
 #include "ralign/demo_cases.hpp"
 #include "ralign/errors.hpp"
 #include "ralign/io/curve_json.hpp"
-#include "ralign/topology.hpp"
+#include "step/aligner_impl.hpp"
 
 namespace ralign::fuzz {
 
@@ -36,7 +37,7 @@ void check_result(const Aligner& aligner, const Alignment& a) {
   if (a.report.status == AlignStatus::Rejected) return;
   const auto& p = a.state.positions;
   require(p.size() == ref.nodes.size(), "a position a node");
-  const Topology& topo = aligner.topology();
+  const Topology& topo = aligner.impl().ref.topo;
   for (int v = 0; v < ref.num_nodes(); ++v) {
     require(p[v].allFinite(), "finite positions");
     if (topo.triangles_begin(v) == topo.triangles_end(v))

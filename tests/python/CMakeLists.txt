@@ -5,6 +5,7 @@
 set(python_env
   "PYTHONPATH=${RALIGN_PYTHON_DIR}:${CMAKE_CURRENT_SOURCE_DIR}"
   "RALIGN_SERVER=$<TARGET_FILE:ralign-server>"
+  "RALIGN_CLI=$<TARGET_FILE:ralign>"
   "RALIGN_SHARED_DIR=${RALIGN_SHARED_DIR}")
 
 function(ralign_python_test name)
@@ -14,7 +15,7 @@ function(ralign_python_test name)
     TIMEOUT 600 SKIP_RETURN_CODE 77 LABELS python)
 endfunction()
 
-foreach(module client curves wire recovery security)
+foreach(module client curves wire recovery security options)
   ralign_python_test(python.${module} run.py test_${module})
 endforeach()
 ralign_python_test(python.pip_install pip_install.py ${RALIGN_PYTHON_DIR})

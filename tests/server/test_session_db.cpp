@@ -165,8 +165,11 @@ TEST_F(SessionDbTest, CommitsAreStoredAsChangesAndReadBackBitForBit) {
     AlignmentState stored = al.state();  // the reference: stored as no row
     for (int step = 0; step < 12; ++step) {
       ASSERT_EQ(al.advance({circle_at(0.4 + 0.004 * step)}).status, AlignStatus::Aligned);
-      db.save_commit("s", WindowState{step, false, step, step + 1}, &al.state(),
-                     step == 0 ? nullptr : &stored, step);
+      const StateChange change = change_between(stored, al.state());
+      db.save_commit(
+          "s", WindowState{step, false, step, step + 1}, &al.state(),
+          step == 0 ? std::vector<const StateChange*>{} : std::vector<const StateChange*>{&change},
+          step);
       stored = al.state();
       changes.push_back(rows(file, "SELECT count(*) FROM state_changes"));
     }
@@ -188,12 +191,14 @@ TEST_F(SessionDbTest, CommitsAreStoredAsChangesAndReadBackBitForBit) {
   // Restored, the next commit is a change over what was read back.
   ASSERT_EQ(al.advance({circle_at(0.5)}).status, AlignStatus::Aligned);
   const long before = rows(file, "SELECT count(*) FROM state_changes");
-  db.save_commit("s", WindowState{12, false, 12, 13}, &al.state(), &*back[0].committed, 12);
+  const StateChange over_restored = change_between(*back[0].committed, al.state());
+  db.save_commit("s", WindowState{12, false, 12, 13}, &al.state(), {&over_restored}, 12);
   EXPECT_EQ(rows(file, "SELECT count(*) FROM state_changes"), before + 1);
   // A caller whose base is not the database's last commit gets C stored whole.
   const AlignmentState moved = al.state();
   ASSERT_EQ(al.advance({circle_at(0.52)}).status, AlignStatus::Aligned);
-  db.save_commit("s", WindowState{13, false, 13, 14}, &al.state(), &moved, 12);
+  const StateChange over_moved = change_between(moved, al.state());
+  db.save_commit("s", WindowState{13, false, 13, 14}, &al.state(), {&over_moved}, 12);
   EXPECT_EQ(rows(file, "SELECT count(*) FROM state_changes"), 0);
   EXPECT_EQ(encode_state(*read_all(db)[0].committed), encode_state(al.state()));
   // A reset drops the state and its changes.

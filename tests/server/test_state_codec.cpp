@@ -113,7 +113,7 @@ TEST(StateCodec, ARoundTripGivesBackEveryFieldBitForBit) {
 }
 
 TEST(StateCodec, TheReferenceStateToo) {
-  const Aligner al(triangulated_grid(6, 5, 0, 1, 0, 1));
+  Aligner al(triangulated_grid(6, 5, 0, 1, 0, 1));
   expect_same_state(al.state(), decode_state(encode_state(al.state())));
 }
 
@@ -203,10 +203,17 @@ AlignmentState next_state(const AlignmentState& from) {
   return al.state();
 }
 
+// The stored change from one state to another.
+std::string encode_between(const AlignmentState& from, const AlignmentState& to) {
+  return encode_state_change(change_between(from, to), to.positions.size(),
+                             to.triangle_quality.size());
+}
+
 TEST(StateCodec, AChangeGivesBackTheNextStateBitForBitAndIsSmall) {
   const AlignmentState from = aligned_state(), to = next_state(from);
-  ASSERT_TRUE(can_encode_change(from, to));
-  const std::string change = encode_state_change(from, to);
+  const StateChange step = change_between(from, to);
+  ASSERT_TRUE(can_encode_change(step, to.positions.size(), to.triangle_quality.size()));
+  const std::string change = encode_between(from, to);
   AlignmentState back = from;
   apply_state_change(back, change);
   expect_same_state(to, back);
@@ -216,14 +223,14 @@ TEST(StateCodec, AChangeGivesBackTheNextStateBitForBitAndIsSmall) {
       << change.size() << " of " << encode_state(to).size() << " bytes";
   // No change at all: the small parts alone.
   AlignmentState same = to;
-  apply_state_change(same, encode_state_change(to, to));
+  apply_state_change(same, encode_between(to, to));
   expect_same_state(to, same);
-  EXPECT_LT(encode_state_change(to, to).size(), change.size() / 10);
+  EXPECT_LT(encode_between(to, to).size(), change.size() / 10);
 }
 
 TEST(StateCodec, ADamagedChangeIsRefusedAndLeavesTheStateAsItWas) {
   const AlignmentState from = aligned_state(), to = next_state(from);
-  const std::string change = encode_state_change(from, to);
+  const std::string change = encode_between(from, to);
   const auto refused = [&](const std::string& bytes, AlignmentState over, const std::string& says) {
     const std::string before = encode_state(over);
     try {
@@ -238,8 +245,7 @@ TEST(StateCodec, ADamagedChangeIsRefusedAndLeavesTheStateAsItWas) {
   refused(change + "x", from, "left over");
   refused(encode_state(to), from, "not a ralign.AlignmentStateChange record");
   // Made for another mesh.
-  const Aligner small(triangulated_grid(6, 5, 0, 1, 0, 1));
-  EXPECT_FALSE(can_encode_change(small.state(), to));
+  Aligner small(triangulated_grid(6, 5, 0, 1, 0, 1));
   refused(change, small.state(), "a change for");
 }
 

@@ -7,7 +7,7 @@ documented.
 """
 
 import enum
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from typing import List, Optional
 
 import numpy as np
@@ -42,14 +42,14 @@ class AlignOptions:
     relax_reference: bool = False  # every solve starts from the reference relaxed once, no curves
 
     def to_proto(self):
-        return pb.Options(n=self.n, epsilon=self.epsilon, max_iterations=self.max_iterations,
-                          slide_boundary=self.slide_boundary, tolerance=self.tolerance,
-                          feature_angle=self.feature_angle, surface_tolerance=self.surface_tolerance,
-                          min_quality=self.min_quality,
-                          smoothing=_choice(self.smoothing, "smoothing", _SMOOTHING),
-                          target=_choice(self.target, "target", _TARGET),
-                          chain=_choice(self.chain, "chain", _CHAIN),
-                          relax_reference=self.relax_reference)
+        """Every field by its name, so that a field added here without its
+        proto field (or the other way round, tests/python) fails. The
+        values are the server's to check: it refuses what the CLI does, in
+        the same words."""
+        values = {f.name: getattr(self, f.name) for f in fields(self)}
+        for name, choices in (("smoothing", _SMOOTHING), ("target", _TARGET), ("chain", _CHAIN)):
+            values[name] = _choice(values[name], name, choices)
+        return pb.Options(**values)
 
 
 _SMOOTHING = {"": pb.Options.SMOOTHING_UNSPECIFIED, "local": pb.Options.LOCAL,

@@ -52,4 +52,36 @@ struct AlignmentState {
   std::vector<double> triangle_quality;
 };
 
+// What a step changes in the state it started from: the nodes whose
+// position, role or curve place differ, with their new values, the
+// triangles whose quality differs, and the state's small parts whole. A
+// warm step on a large mesh changes a small part of it, so this is what
+// the step costs to keep, to send and to store.
+struct StateChange {
+  std::vector<int> nodes;  // each once
+  std::vector<Vec3> positions;
+  std::vector<NodeRole> role;
+  std::vector<CurvePlace> place;
+  // The new qualities: of every triangle (whole_quality) or of `triangles`.
+  std::vector<int> triangles;
+  std::vector<double> triangle_quality;
+  bool whole_quality = false;
+  // The new state's small parts.
+  std::vector<std::pair<int, CurvePlace>> extra_places;
+  std::vector<Curve> curves;
+  bool aligned = false;
+  QualitySummary quality;
+  bool has_quality = false;
+
+  int size() const { return static_cast<int>(nodes.size()); }
+};
+
+// Applies `change` to `state` (of the mesh it was made for) and returns the
+// change that undoes it. Costs what the change holds.
+StateChange apply_change(AlignmentState& state, StateChange change);
+
+// The change from `from` to `to`, two states of one mesh: every node and
+// triangle compared.
+StateChange change_between(const AlignmentState& from, const AlignmentState& to);
+
 }  // namespace ralign

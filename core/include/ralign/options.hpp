@@ -1,6 +1,13 @@
 // Parameters of projecting/smoothing. Defaults reproduce the paper's set-up.
 // When a run stops is said in tuning.hpp, beside the constants it uses.
+// validate() is the one check of them: every front end (the CLI, the
+// server, and through it the Python client) calls it, so all refuse the
+// same values with the same words.
 #pragma once
+
+#include <map>
+#include <string>
+#include <vector>
 
 #include "ralign/tuning.hpp"
 
@@ -60,5 +67,26 @@ struct AlignOptions {
   double min_quality = 0;
   Tuning tuning;  // the constants set by measurement (not in the CLI or the protocol)
 };
+
+// Throws InputError naming the option, the values it takes and the value
+// given ("epsilon must be in (0, 1), got 1.5"), or the combination refused.
+void validate(const AlignOptions& o);
+
+// The names of AlignOptions' fields a user sets (all but tuning), in
+// declaration order: what every representation (the protocol, the CLI, the
+// Python client, the stored session, the report's echo) must carry. A field
+// added to AlignOptions stops options.cpp from compiling until it is named
+// here; the tests hold each representation against this list.
+const std::vector<std::string>& option_fields();
+
+// The names of the choices, as the CLI, the reports and the protocol's
+// documentation spell them: smoothing local|global, target
+// ideal|reference, chain projected|reference.
+const char* to_string(Smoothing s);
+const char* to_string(Target t);
+const char* to_string(Chain c);
+const std::map<std::string, Smoothing>& smoothing_names();
+const std::map<std::string, Target>& target_names();
+const std::map<std::string, Chain>& chain_names();
 
 }  // namespace ralign
