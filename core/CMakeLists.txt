@@ -46,8 +46,14 @@ ralign_add_library(core
   src/aligner.cpp
   src/report.cpp
   src/allocator.cpp
+  src/mesh/tet_faces.cpp
+  src/mesh/tet_mesh.cpp
+  src/mesh/tet_topology.cpp
 )
 target_link_libraries(ralign_core PUBLIC Eigen3::Eigen)
+# Internal headers in layer folders (support < mesh < metric < surfaces),
+# included as "<folder>/name.hpp".
+target_include_directories(ralign_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 add_subdirectory(cases)
 add_subdirectory(io)

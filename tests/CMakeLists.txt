@@ -35,6 +35,8 @@ function(ralign_test_binary name dir)
 endfunction()
 
 ralign_test_binary(ralign_core_tests core ralign::cases ralign::core)
+# The unit tests of internal pieces include them from the core's layer folders.
+target_include_directories(ralign_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 ralign_test_binary(ralign_io_tests io ralign::io ralign::core)
 ralign_test_binary(ralign_e2e_tests e2e ralign::cases ralign::io ralign::core nlohmann_json::nlohmann_json)
 # Debian's python3 carries grpcio, protobuf, numpy and dolfin; another python3
