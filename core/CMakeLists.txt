@@ -49,6 +49,8 @@ ralign_add_library(core
   src/mesh/tet_faces.cpp
   src/mesh/tet_mesh.cpp
   src/mesh/tet_topology.cpp
+  src/metric/tet_quality.cpp
+  src/metric/tet_objective.cpp
 )
 target_link_libraries(ralign_core PUBLIC Eigen3::Eigen)
 # Internal headers in layer folders (support < mesh < metric < surfaces),
