@@ -51,6 +51,8 @@ ralign_add_library(core
   src/mesh/tet_topology.cpp
   src/metric/tet_quality.cpp
   src/metric/tet_objective.cpp
+  src/support/aabb_tree.cpp
+  src/surfaces/space_curve.cpp
 )
 target_link_libraries(ralign_core PUBLIC Eigen3::Eigen)
 # Internal headers in layer folders (support < mesh < metric < surfaces),
