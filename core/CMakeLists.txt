@@ -53,6 +53,14 @@ ralign_add_library(core
   src/metric/tet_objective.cpp
   src/support/aabb_tree.cpp
   src/surfaces/space_curve.cpp
+  src/surfaces/pn_triangle.cpp
+  src/surfaces/patch_closest.cpp
+  src/surfaces/surface_edges.cpp
+  src/surfaces/surface_check.cpp
+  src/surfaces/surface_features.cpp
+  src/surfaces/sector_normals.cpp
+  src/surfaces/smooth_surface.cpp
+  src/surfaces/smooth_surface_queries.cpp
 )
 target_link_libraries(ralign_core PUBLIC Eigen3::Eigen)
 # Internal headers in layer folders (support < mesh < metric < surfaces),
