@@ -51,6 +51,7 @@ ralign_add_library(core
   src/mesh/tet_topology.cpp
   src/metric/tet_quality.cpp
   src/metric/tet_objective.cpp
+  src/metric/tet_local_optimizer.cpp
   src/support/aabb_tree.cpp
   src/surfaces/space_curve.cpp
   src/surfaces/pn_triangle.cpp
