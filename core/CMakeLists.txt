@@ -62,6 +62,7 @@ ralign_add_library(core
   src/surfaces/sector_normals.cpp
   src/surfaces/smooth_surface.cpp
   src/surfaces/smooth_surface_queries.cpp
+  src/surfaces/surface_charts.cpp
 )
 target_link_libraries(ralign_core PUBLIC Eigen3::Eigen)
 # Internal headers in layer folders (support < mesh < metric < surfaces),

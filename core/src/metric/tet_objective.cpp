@@ -38,13 +38,9 @@ TetTerms terms(const TetLocalMesh& local, int m, const Vec3& x) {
   return t;
 }
 
-inline double h_of(double s, double delta) {
-  return delta == 0.0 ? s : 0.5 * (s + std::sqrt(s * s + 4.0 * delta * delta));
-}
-
 // One term |S|^2 / (3 h^(2/3)), +infinity where h <= 0.
 inline double term_value(const TetTerms& t, double delta) {
-  const double h = h_of(t.sigma, delta);
+  const double h = h_sigma(t.sigma, delta);
   if (h <= 0.0) return std::numeric_limits<double>::infinity();
   return t.F / (3.0 * std::cbrt(h * h));
 }

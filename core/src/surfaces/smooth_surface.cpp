@@ -53,8 +53,8 @@ std::pair<Vec3, double> corner_normal(const BezierTriangle& p, int i) {
   const Vec3 b = Vec3::Unit(i);
   // Edges k != i meet at vertex i; each runs from vertex k+1 to k+2.
   const EdgeControls e1 = p.edge((i + 1) % 3), e2 = p.edge((i + 2) % 3);
-  const Vec3 t1 = e1[3] == e1[0] ? Vec3::Zero() : Vec3(e1[2] - e1[3]);  // ends at vertex i
-  const Vec3 t2 = e2[1] - e2[0];                                        // starts at vertex i
+  const Vec3 t1 = e1[2] - e1[3];  // e1 ends at vertex i
+  const Vec3 t2 = e2[1] - e2[0];  // e2 starts there
   return {p.normal(b[0], b[1]), std::atan2(t1.cross(t2).norm(), t1.dot(t2))};
 }
 
