@@ -1,18 +1,29 @@
-# ralign::io — mesh file formats and the JSON curve document.
+# ralign::io — mesh file formats, surface triangulations and the JSON
+# curve and surface documents.
 ralign_add_library(io
   src/text_scanner.cpp
+  src/element_types.cpp
+  src/element_split.cpp
+  src/data_arrays.cpp
   src/gmsh_reader.cpp
   src/vtk_reader.cpp
   src/vtu_reader.cpp
   src/obj_reader.cpp
   src/off_reader.cpp
+  src/output_mesh.cpp
+  src/write_common.cpp
   src/vtu_writer.cpp
   src/vtk_writer.cpp
   src/msh_writer.cpp
   src/obj_writer.cpp
   src/off_writer.cpp
+  src/unwritten_extras.cpp
   src/mesh_io.cpp
+  src/volume_mesh_io.cpp
   src/curve_json.cpp
+  # TEMPORARY: the core's tet_mesh.hpp functions until the 3-D core branch
+  # merges (then this line and the file go).
+  src/tet_mesh_stub_for_io_branch.cpp
 )
 target_link_libraries(ralign_io PUBLIC ralign::core)
 # nlohmann_json is header-only and used only inside src/: wrapping it in

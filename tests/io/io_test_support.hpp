@@ -12,6 +12,7 @@
 
 #include "ralign/errors.hpp"
 #include "ralign/io/mesh_io.hpp"
+#include "ralign/tet_mesh.hpp"
 
 namespace ralign::io::test {
 
@@ -79,6 +80,45 @@ inline void expect_same_bits(const Mesh& expected, const Mesh& actual) {
     }
   }
   EXPECT_EQ(expected.triangles, actual.triangles);
+}
+
+// The unit cube's Kuhn triangulation (8 nodes, 6 tetrahedra around the
+// diagonal 0-7, node i at (i & 1, i >> 1 & 1, i >> 2)), every tetrahedron
+// positively oriented, with coordinates perturbed so that they do not print
+// short and z values at the edges of the double range, as awkward_mesh.
+inline TetMesh awkward_tet_mesh() {
+  TetMesh m;
+  const double z_extra[8] = {-0.0,
+                             std::numeric_limits<double>::denorm_min(),
+                             1.0 / 3.0 * 1e-3,
+                             -1e-7,
+                             2.5e-310,
+                             0.0,
+                             1e-3 * M_PI,
+                             0.1e-2};
+  for (int i = 0; i < 8; ++i) {
+    m.nodes.emplace_back((i & 1) + 0.01 * std::sin(1.0 + i),
+                         (i >> 1 & 1) + 0.01 * std::cos(2.0 * i), (i >> 2) + z_extra[i]);
+  }
+  const int axis[3] = {1, 2, 4};
+  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (const auto& p : perms) {
+    Tet t = {0, axis[p[0]], axis[p[0]] + axis[p[1]], 7};
+    m.tets.push_back(t);
+    if (signed_volume(m, m.num_tets() - 1) < 0) std::swap(m.tets.back()[2], m.tets.back()[3]);
+  }
+  return m;
+}
+
+inline void expect_same_bits(const TetMesh& expected, const TetMesh& actual) {
+  ASSERT_EQ(expected.num_nodes(), actual.num_nodes());
+  for (int i = 0; i < expected.num_nodes(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(bits(expected.nodes[i][k]), bits(actual.nodes[i][k]))
+          << "node " << i << " coordinate " << k;
+    }
+  }
+  EXPECT_EQ(expected.tets, actual.tets);
 }
 
 inline std::filesystem::path shared_dir() { return RALIGN_SHARED_DIR; }

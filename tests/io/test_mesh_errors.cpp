@@ -170,14 +170,17 @@ TEST(MeshErrors, NonFiniteCoordinates) {
             "t.off:4: x coordinate is not a finite number: 'NaN'");
 }
 
-// --- structural problems found by check_mesh: "source: <first issue>" ---
+// --- structural problems found by check_mesh: "source:line: <first issue>",
+// the line of the triangle it names ("source: <issue>" when it names none) ---
 
-// The message parse_mesh must give for a mesh check_mesh refuses, and the kind of the issue.
-std::string issue_message(const Mesh& mesh, const std::string& source, MeshIssue::Kind kind) {
+// The message parse_mesh must give for a mesh check_mesh refuses, and the
+// kind of the issue; `line` is the line of the triangle at issue (0: none).
+std::string issue_message(const Mesh& mesh, const std::string& source, MeshIssue::Kind kind,
+                          int line = 0) {
   std::vector<MeshIssue> issues = check_mesh(mesh, 1);
   if (issues.empty()) return "check_mesh found no issue";
   EXPECT_EQ(issues.front().kind, kind);
-  return source + ": " + issues.front().message;
+  return source + (line ? ":" + std::to_string(line) : "") + ": " + issues.front().message;
 }
 
 Mesh obj_mesh(std::vector<Vec3> nodes, std::vector<Triangle> triangles) {
@@ -199,20 +202,20 @@ TEST(MeshErrors, NoTriangle) {
 TEST(MeshErrors, DegenerateTriangles) {
   const std::string square = "v 0 0\nv 1 0\nv 1 1\nv 0 1\nv 2 2\n";
   std::vector<Vec3> nodes = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {2, 2, 0}};
-  EXPECT_EQ(
-      mesh_error(square + "f 1 2 3\nf 1 1 3\n", MeshFormat::Obj, "t.obj"),
-      issue_message(obj_mesh(nodes, {{0, 1, 2}, {0, 0, 2}}), "t.obj", MeshIssue::Kind::Degenerate));
+  EXPECT_EQ(mesh_error(square + "f 1 2 3\nf 1 1 3\n", MeshFormat::Obj, "t.obj"),
+            issue_message(obj_mesh(nodes, {{0, 1, 2}, {0, 0, 2}}), "t.obj",
+                          MeshIssue::Kind::Degenerate, 7));
   // Collinear: (0,0), (1,1), (2,2).
-  EXPECT_EQ(
-      mesh_error(square + "f 1 2 3\nf 1 3 5\n", MeshFormat::Obj, "t.obj"),
-      issue_message(obj_mesh(nodes, {{0, 1, 2}, {0, 2, 4}}), "t.obj", MeshIssue::Kind::Degenerate));
+  EXPECT_EQ(mesh_error(square + "f 1 2 3\nf 1 3 5\n", MeshFormat::Obj, "t.obj"),
+            issue_message(obj_mesh(nodes, {{0, 1, 2}, {0, 2, 4}}), "t.obj",
+                          MeshIssue::Kind::Degenerate, 7));
 }
 
 TEST(MeshErrors, RepeatedTriangle) {
   std::vector<Vec3> nodes = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-  EXPECT_EQ(
-      mesh_error("v 0 0\nv 1 0\nv 0 1\nf 1 2 3\nf 2 3 1\n", MeshFormat::Obj, "t.obj"),
-      issue_message(obj_mesh(nodes, {{0, 1, 2}, {1, 2, 0}}), "t.obj", MeshIssue::Kind::Repeated));
+  EXPECT_EQ(mesh_error("v 0 0\nv 1 0\nv 0 1\nf 1 2 3\nf 2 3 1\n", MeshFormat::Obj, "t.obj"),
+            issue_message(obj_mesh(nodes, {{0, 1, 2}, {1, 2, 0}}), "t.obj",
+                          MeshIssue::Kind::Repeated, 5));
 }
 
 // --- files that are not what they claim, and unknown formats ---

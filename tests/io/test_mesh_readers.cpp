@@ -55,9 +55,9 @@ TEST(GmshReader, Msh41WithArbitraryTagsEntitiesAndOtherElements) {
   ASSERT_EQ(r.warnings.size(), 2u);
   EXPECT_EQ(
       r.warnings[0],
-      "a.msh: skipped 2 elements of Gmsh type 1 (2-node line); only 3-node triangles (type 2) "
-      "are read");
-  EXPECT_TRUE(contains(r.warnings[1], "skipped 1 element of Gmsh type 15 (point)"));
+      "a.msh: 2 elements of Gmsh type 1 (2-node line) are not part of the triangle mesh; an MSH "
+      "output keeps them");
+  EXPECT_TRUE(contains(r.warnings[1], "1 element of Gmsh type 15 (point) is not part"));
 }
 
 TEST(GmshReader, Msh22WithTagsAndLines) {
@@ -70,8 +70,7 @@ TEST(GmshReader, Msh22WithTagsAndLines) {
       "3 2 3 1 2 3 5 8 9\n"
       "4 1 2 7 1 6 8\n"
       "$EndElements\n";
-  expect_square_with_warning(text, MeshFormat::Gmsh, "b.msh",
-                             "b.msh: skipped 2 elements of Gmsh type 1");
+  expect_square_with_warning(text, MeshFormat::Gmsh, "b.msh", "b.msh: 2 elements of Gmsh type 1");
 }
 
 TEST(GmshReader, LineElementsOnlyWarn) {
@@ -81,7 +80,7 @@ TEST(GmshReader, LineElementsOnlyWarn) {
       "$Elements\n2\n1 1 0 1 2\n2 2 0 1 2 3\n$EndElements\n";
   ReadResult r = parse_mesh(text, MeshFormat::Gmsh, "lines.msh");
   EXPECT_EQ(r.mesh.num_triangles(), 1);
-  EXPECT_TRUE(one_warning(r, "skipped 1 element of Gmsh type 1 (2-node line)"));
+  EXPECT_TRUE(one_warning(r, "1 element of Gmsh type 1 (2-node line) is not part"));
 }
 
 TEST(GmshReader, CrLfLineEndings) {
@@ -99,14 +98,15 @@ TEST(VtkReader, PolydataPolygonsSkippingLines) {
   std::string text = std::string(kVtkHead) + "DATASET POLYDATA\n" + kVtkPoints +
                      "LINES 1 3\n2 0 1\nPOLYGONS 2 8\n3 0 1 2\n3 0 2 3\n"
                      "POINT_DATA 4\nSCALARS q float 1\nLOOKUP_TABLE default\n1 2 3 4\n";
-  expect_square_with_warning(text, MeshFormat::Vtk, "p.vtk", "p.vtk: skipped 1 cell of LINES");
+  expect_square_with_warning(text, MeshFormat::Vtk, "p.vtk",
+                             "p.vtk: 1 cell of VTK type 3 (line) is not part");
 }
 
 TEST(VtkReader, UnstructuredGridSkipsOtherCellTypes) {
   std::string text = std::string(kVtkHead) + "DATASET UNSTRUCTURED_GRID\n" + kVtkPoints +
                      "CELLS 4 14\n3 0 1 2\n2 0 1\n3 0 2 3\n2 1 2\nCELL_TYPES 4\n5\n3\n5\n3\n";
   expect_square_with_warning(text, MeshFormat::Vtk, "u.vtk",
-                             "u.vtk: skipped 2 cells of VTK type 3 (line)");
+                             "u.vtk: 2 cells of VTK type 3 (line) are not part");
 }
 
 TEST(VtkReader, Version5OffsetsAndConnectivity) {
@@ -137,7 +137,8 @@ TEST(VtuReader, AsciiArraysWithAVertexCell) {
       "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3 4 7</DataArray>\n"
       "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">5 1 5</DataArray>\n"
       "</Cells></Piece></UnstructuredGrid></VTKFile>\n";
-  expect_square_with_warning(text, MeshFormat::Vtu, "a.vtu", "a.vtu: skipped 1 cell of VTK type 1");
+  expect_square_with_warning(text, MeshFormat::Vtu, "a.vtu",
+                             "a.vtu: 1 cell of VTK type 1 (vertex) is not part");
 }
 
 TEST(ObjReader, SlashFormsNegativeIndicesAndIgnoredLines) {

@@ -6,18 +6,19 @@
 #include <string>
 
 #include "formats.hpp"
+#include "raw_mesh.hpp"
 #include "text_scanner.hpp"
 
 namespace ralign::io::detail {
 
 namespace {
 
-void add_vertex(const std::vector<std::string_view>& tokens, const TextScanner& in, Mesh& mesh) {
+void add_vertex(const std::vector<std::string_view>& tokens, const TextScanner& in, RawMesh& raw) {
   if (tokens.size() < 3) in.fail("a vertex needs at least x and y");
   double x = in.finite(tokens[1], "x coordinate");
   double y = in.finite(tokens[2], "y coordinate");
   double z = tokens.size() > 3 ? in.finite(tokens[3], "z coordinate") : 0.0;
-  mesh.nodes.emplace_back(x, y, z);
+  raw.nodes.emplace_back(x, y, z);
 }
 
 int vertex_index(std::string_view ref, const TextScanner& in, int count) {
@@ -31,22 +32,22 @@ int vertex_index(std::string_view ref, const TextScanner& in, int count) {
   return static_cast<int>(i);
 }
 
-void add_face(const std::vector<std::string_view>& tokens, const TextScanner& in, Mesh& mesh) {
+void add_face(const std::vector<std::string_view>& tokens, const TextScanner& in, RawMesh& raw) {
   const std::size_t n = tokens.size() - 1;
   if (n != 3) {
-    in.fail("face " + std::to_string(mesh.num_triangles()) + " has " + std::to_string(n) +
+    in.fail("face " + std::to_string(raw.size()) + " has " + std::to_string(n) +
             " vertices; only triangles are supported");
   }
-  Triangle t;
-  for (int k = 0; k < 3; ++k) t[k] = vertex_index(tokens[k + 1], in, mesh.num_nodes());
-  mesh.triangles.push_back(t);
+  const int count = static_cast<int>(raw.nodes.size());
+  for (int k = 0; k < 3; ++k) raw.connectivity.push_back(vertex_index(tokens[k + 1], in, count));
+  raw.close_element(ElementKind::Triangle, 0, in.line());
 }
 
 }  // namespace
 
-Mesh read_obj(std::string_view text, const std::string& source, Warnings& /*warnings*/) {
+RawMesh read_obj(std::string_view text, const std::string& source, Warnings& /*warnings*/) {
   TextScanner in(text, source, 1, '#');
-  Mesh mesh;
+  RawMesh mesh;
   while (!in.eof()) {
     std::vector<std::string_view> tokens = split_tokens(in.rest_of_line());
     if (tokens.empty()) continue;

@@ -5,13 +5,13 @@
 
 namespace ralign::io::detail {
 
-std::string write_obj(const Mesh& mesh) {
+std::string write_obj(const OutputMesh& mesh) {
   std::ostringstream out;
   use_round_trip_precision(out);
-  out << "# ralign mesh: " << mesh.num_nodes() << " nodes, " << mesh.num_triangles()
-      << " triangles\n";
+  out << "# ralign mesh: " << mesh.nodes.size() << " nodes, " << mesh.count() << " triangles\n";
   for (const Vec3& p : mesh.nodes) out << "v " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
-  for (const Triangle& t : mesh.triangles) {
+  for (std::size_t f = 0; f < mesh.count(); ++f) {
+    const int* t = mesh.cell(f);
     out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
   }
   return out.str();

@@ -3,6 +3,7 @@
 // on the face's line. The variants COFF, NOFF, STOFF, ... carry extra
 // per-vertex values after x y z on each vertex line, which are ignored.
 #include "formats.hpp"
+#include "raw_mesh.hpp"
 #include "text_scanner.hpp"
 
 namespace ralign::io::detail {
@@ -28,32 +29,34 @@ bool read_header(TextScanner& in) {
   return header != "OFF";
 }
 
-void read_face(TextScanner& in, Mesh& mesh) {
-  const std::string name = "face " + std::to_string(mesh.num_triangles());
+void read_face(TextScanner& in, RawMesh& raw) {
+  const std::string name = "face " + std::to_string(raw.size());
   long long k = in.count("number of face vertices");
+  const int line = in.line();
   if (k != 3)
     in.fail(name + " has " + std::to_string(k) + " vertices; only triangles are supported");
-  Triangle t;
-  for (int& v : t) {
-    v = in.index("vertex index");
-    if (v < 0 || v >= mesh.num_nodes()) {
+  const int count = static_cast<int>(raw.nodes.size());
+  for (int j = 0; j < 3; ++j) {
+    int v = in.index("vertex index");
+    if (v < 0 || v >= count) {
       in.fail(name + " refers to vertex " + std::to_string(v) + "; the file has " +
-              std::to_string(mesh.num_nodes()) + " vertices");
+              std::to_string(count) + " vertices");
     }
+    raw.connectivity.push_back(v);
   }
   in.rest_of_line();  // an optional colour
-  mesh.triangles.push_back(t);
+  raw.close_element(ElementKind::Triangle, 0, line);
 }
 
 }  // namespace
 
-Mesh read_off(std::string_view text, const std::string& source, Warnings& /*warnings*/) {
+RawMesh read_off(std::string_view text, const std::string& source, Warnings& /*warnings*/) {
   TextScanner in(text, source, 1, '#');
   const bool vertex_extras = read_header(in);
   long long vertices = in.count("number of vertices");
   long long faces = in.count("number of faces");
   in.integer("number of edges");
-  Mesh mesh;
+  RawMesh mesh;
   mesh.nodes.reserve(vertices);
   for (long long i = 0; i < vertices; ++i) {
     double x = in.finite("x coordinate");

@@ -60,6 +60,10 @@ std::string count_of(long long n, const std::string& noun) {
   return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
 }
 
+std::string count_of(long long n, const std::string& one, const std::string& many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
 TextScanner::TextScanner(std::string_view text, std::string source, int first_line, char comment)
     : text_(text),
       source_(std::move(source)),

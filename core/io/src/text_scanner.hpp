@@ -15,8 +15,9 @@ bool parse_integer(std::string_view token, long long& value);
 bool parse_real(std::string_view token, double& value);
 // Splits a line at whitespace.
 std::vector<std::string_view> split_tokens(std::string_view line);
-// "1 triangle", "3 triangles".
+// "1 triangle", "3 triangles"; "1 tetrahedron", "3 tetrahedra" with the plural given.
 std::string count_of(long long n, const std::string& noun);
+std::string count_of(long long n, const std::string& one, const std::string& many);
 
 class TextScanner {
  public:
@@ -44,7 +45,8 @@ class TextScanner {
   double real(std::string_view token, const char* what) const;
   double finite(std::string_view token, const char* what) const;
 
-  int line() const { return token_line_; }  // line of the last token read
+  int line() const { return token_line_; }       // line of the last token read
+  std::size_t position() const { return pos_; }  // offset of what comes next in the text
   const std::string& source() const { return source_; }
   [[noreturn]] void fail(const std::string& what) const;  // MeshError "source:line: what"
   [[noreturn]] void fail_at(int line, const std::string& what) const;

@@ -1,12 +1,14 @@
-// Legacy VTK ASCII: POLYDATA (POLYGONS, which must be triangles) and
-// UNSTRUCTURED_GRID (CELLS + CELL_TYPES, type 5 triangles; other cell types
-// skipped with a warning). Cell lists may be classic ("n i1 .. in" a cell)
-// or the OFFSETS/CONNECTIVITY arrays of file version 5. Attribute data
-// (POINT_DATA, CELL_DATA) ends the part that is read.
+// Legacy VTK ASCII: POLYDATA (VERTICES, LINES, POLYGONS, which must be
+// triangles, TRIANGLE_STRIPS) and UNSTRUCTURED_GRID (CELLS + CELL_TYPES, any
+// cell types). Cell lists may be classic ("n i1 .. in" a cell) or the
+// OFFSETS/CONNECTIVITY arrays of file version 5. The attribute data that
+// follows (POINT_DATA, CELL_DATA) is carried: an attribute that cannot be
+// read is left out with a warning, since the mesh does not depend on it.
 #include <algorithm>
 #include <cctype>
-#include <map>
 
+#include "data_arrays.hpp"
+#include "element_types.hpp"
 #include "formats.hpp"
 #include "ralign/errors.hpp"
 #include "text_scanner.hpp"
@@ -14,8 +16,6 @@
 namespace ralign::io::detail {
 
 namespace {
-
-constexpr int kVtkTriangle = 5;
 
 // Cell c has points connectivity[offsets[c] .. offsets[c + 1]) and starts on line[c].
 struct CellList {
@@ -29,11 +29,12 @@ struct CellList {
 
 struct VtkFile {
   std::string dataset;  // POLYDATA or UNSTRUCTURED_GRID
-  Mesh mesh;            // points only, until the cells are resolved
+  std::vector<Vec3> nodes;
   bool has_points = false;
-  CellList cells;  // CELLS or POLYGONS
+  CellList cells;  // CELLS, or POLYDATA's POLYGONS
   bool has_cells = false;
-  std::vector<int> types;  // CELL_TYPES
+  CellList vertices, lines, strips;  // POLYDATA's other cells
+  std::vector<int> types;            // CELL_TYPES
   bool has_types = false;
   int types_line = 0;
 };
@@ -42,28 +43,6 @@ std::string upper(std::string_view s) {
   std::string u(s);
   std::transform(u.begin(), u.end(), u.begin(), [](unsigned char c) { return std::toupper(c); });
   return u;
-}
-
-const char* cell_name(int type) {
-  static const std::map<int, const char*> kNames = {
-      {1, "vertex"},
-      {2, "poly-vertex"},
-      {3, "line"},
-      {4, "poly-line"},
-      {6, "triangle strip"},
-      {7, "polygon"},
-      {8, "pixel"},
-      {9, "quad"},
-      {10, "tetra"},
-      {12, "hexahedron"},
-      {13, "wedge"},
-      {14, "pyramid"},
-      {21, "quadratic edge"},
-      {22, "quadratic triangle"},
-      {23, "quadratic quad"},
-  };
-  auto it = kNames.find(type);
-  return it == kNames.end() ? "cell" : it->second;
 }
 
 std::string read_header(TextScanner& in) {
@@ -86,27 +65,27 @@ void read_points(TextScanner& in, VtkFile& f) {
   if (f.has_points) in.fail("a second POINTS section");
   long long n = in.count("number of points");
   in.token("point data type");  // float, double, ...: all read as double
-  f.mesh.nodes.reserve(n);
+  f.nodes.reserve(n);
   for (long long i = 0; i < n; ++i) {
     double x = in.finite("x coordinate");
     double y = in.finite("y coordinate");
     double z = in.finite("z coordinate");
-    f.mesh.nodes.emplace_back(x, y, z);
+    f.nodes.emplace_back(x, y, z);
   }
   f.has_points = true;
 }
 
-int read_point_index(TextScanner& in, const Mesh& mesh, const std::string& cell) {
+int read_point_index(TextScanner& in, std::size_t points, const std::string& cell) {
   long long i = in.integer("point index");
-  if (i < 0 || i >= mesh.num_nodes()) {
+  if (i < 0 || i >= static_cast<long long>(points)) {
     in.fail(cell + " refers to point " + std::to_string(i) + "; the file has " +
-            std::to_string(mesh.num_nodes()) + " points");
+            std::to_string(points) + " points");
   }
   return static_cast<int>(i);
 }
 
 // Classic layout: n cells, each "k i1 .. ik"; size counts every number.
-CellList read_classic_cells(TextScanner& in, long long n, long long size, const Mesh& mesh,
+CellList read_classic_cells(TextScanner& in, long long n, long long size, std::size_t points,
                             const char* what) {
   CellList cells;
   for (long long c = 0; c < n; ++c) {
@@ -114,7 +93,7 @@ CellList read_classic_cells(TextScanner& in, long long n, long long size, const 
     cells.line.push_back(in.line());
     const std::string name = std::string(what) + " " + std::to_string(c);
     for (long long j = 0; j < k; ++j)
-      cells.connectivity.push_back(read_point_index(in, mesh, name));
+      cells.connectivity.push_back(read_point_index(in, points, name));
     cells.offsets.push_back(static_cast<long long>(cells.connectivity.size()));
   }
   long long total = n + static_cast<long long>(cells.connectivity.size());
@@ -143,7 +122,7 @@ std::vector<long long> read_offsets(TextScanner& in, long long n, long long size
 }
 
 // Version 5 layout: "OFFSETS type" with n offsets, "CONNECTIVITY type" with size indices.
-CellList read_offset_cells(TextScanner& in, long long n, long long size, const Mesh& mesh,
+CellList read_offset_cells(TextScanner& in, long long n, long long size, std::size_t points,
                            const char* what) {
   CellList cells;
   in.token("OFFSETS");
@@ -158,7 +137,7 @@ CellList read_offset_cells(TextScanner& in, long long n, long long size, const M
                              cells.offsets.begin()) -
             1;
     cells.connectivity.push_back(
-        read_point_index(in, mesh, std::string(what) + " " + std::to_string(c)));
+        read_point_index(in, points, std::string(what) + " " + std::to_string(c)));
     while (cells.size() < count && cells.offsets[cells.size()] <= j)
       cells.line.push_back(in.line());
   }
@@ -170,8 +149,8 @@ CellList read_cells(TextScanner& in, const VtkFile& f, const char* what) {
   if (!f.has_points) in.fail(std::string(what) + "s come before POINTS");
   long long n = in.count("number of cells");
   long long size = in.count("cell list size");
-  if (upper(in.peek()) == "OFFSETS") return read_offset_cells(in, n, size, f.mesh, what);
-  return read_classic_cells(in, n, size, f.mesh, what);
+  if (upper(in.peek()) == "OFFSETS") return read_offset_cells(in, n, size, f.nodes.size(), what);
+  return read_classic_cells(in, n, size, f.nodes.size(), what);
 }
 
 void read_cell_types(TextScanner& in, VtkFile& f) {
@@ -182,16 +161,27 @@ void read_cell_types(TextScanner& in, VtkFile& f) {
   f.has_types = true;
 }
 
-// FIELD name n, then n arrays "name components tuples type" and their values.
-void skip_field(TextScanner& in) {
+// FIELD name n, then n arrays "name components tuples type" and their
+// values; `out` (when given) receives the arrays of `tuples` tuples.
+void read_field(TextScanner& in, long long tuples, std::vector<DataArray>* out) {
   in.token("field name");
   long long arrays = in.count("number of arrays");
   for (long long a = 0; a < arrays; ++a) {
-    in.token("array name");
-    long long components = in.count("number of components");
-    long long tuples = in.count("number of tuples");
-    in.token("data type");
-    for (long long v = 0; v < components * tuples; ++v) in.token("field value");
+    if (upper(in.peek()) == "METADATA") {  // version 5 writes it after an array
+      in.token("METADATA");
+      in.rest_of_line();
+      while (!in.eof() && !split_tokens(in.rest_of_line()).empty()) {
+      }
+    }
+    DataArray d;
+    d.name = std::string(in.token("array name"));
+    d.components = static_cast<int>(in.count("number of components"));
+    long long n = in.count("number of tuples");
+    std::string_view type = in.token("data type");
+    d.type = vtu_type_of_legacy(type);
+    if (d.type.empty()) in.fail("unknown data type '" + std::string(type) + "'");
+    for (long long v = 0; v < d.components * n; ++v) d.values.push_back(in.real("field value"));
+    if (out && n == tuples) out->push_back(std::move(d));
   }
 }
 
@@ -202,7 +192,7 @@ void skip_metadata(TextScanner& in) {
   }
 }
 
-void read_section(TextScanner& in, const std::string& key, VtkFile& f, Warnings& warnings) {
+void read_section(TextScanner& in, const std::string& key, VtkFile& f) {
   const bool poly = f.dataset == "POLYDATA";
   if (key == "POINTS") {
     read_points(in, f);
@@ -211,13 +201,13 @@ void read_section(TextScanner& in, const std::string& key, VtkFile& f, Warnings&
     f.cells = read_cells(in, f, poly ? "polygon" : "cell");
     f.has_cells = true;
   } else if (poly && (key == "VERTICES" || key == "LINES" || key == "TRIANGLE_STRIPS")) {
-    CellList skipped = read_cells(in, f, "cell");
-    warnings.push_back(in.source() + ": skipped " + count_of(skipped.size(), "cell") + " of " +
-                       key + "; only POLYGONS (triangles) are read");
+    CellList& list = key == "VERTICES" ? f.vertices : key == "LINES" ? f.lines : f.strips;
+    if (list.size() > 0) in.fail("a second " + key + " section");
+    list = read_cells(in, f, "cell");
   } else if (!poly && key == "CELL_TYPES") {
     read_cell_types(in, f);
   } else if (key == "FIELD") {
-    skip_field(in);
+    read_field(in, 0, nullptr);  // the dataset's field data: not per point or cell
   } else if (key == "METADATA") {
     skip_metadata(in);
   } else {
@@ -225,65 +215,155 @@ void read_section(TextScanner& in, const std::string& key, VtkFile& f, Warnings&
   }
 }
 
-Triangle triangle_of(const CellList& cells, int c) {
-  const int* p = cells.connectivity.data() + cells.offsets[c];
-  return {p[0], p[1], p[2]};
+void add_cells(RawMesh& raw, const CellList& cells, int c, int type) {
+  raw.connectivity.insert(raw.connectivity.end(), cells.connectivity.begin() + cells.offsets[c],
+                          cells.connectivity.begin() + cells.offsets[c + 1]);
+  raw.close_element(vtk_kind(type), type, cells.line[c]);
 }
 
-void resolve_polygons(const TextScanner& in, VtkFile& f) {
+// VTK's order of POLYDATA's cells (their cell data follows it): vertices,
+// lines, polygons, strips.
+void resolve_polydata(const TextScanner& in, const VtkFile& f, RawMesh& raw) {
+  for (int c = 0; c < f.vertices.size(); ++c)
+    add_cells(raw, f.vertices, c, f.vertices.points(c) == 1 ? 1 : 2);
+  for (int c = 0; c < f.lines.size(); ++c)
+    add_cells(raw, f.lines, c, f.lines.points(c) == 2 ? 3 : 4);
   for (int c = 0; c < f.cells.size(); ++c) {
     if (f.cells.points(c) != 3) {
       in.fail_at(f.cells.line[c], "polygon " + std::to_string(c) + " has " +
                                       std::to_string(f.cells.points(c)) +
                                       " vertices; only triangles are supported");
     }
-    f.mesh.triangles.push_back(triangle_of(f.cells, c));
+    add_cells(raw, f.cells, c, kVtkTriangle);
   }
+  for (int c = 0; c < f.strips.size(); ++c) add_cells(raw, f.strips, c, 6);
 }
 
-void resolve_cells(const TextScanner& in, VtkFile& f, Warnings& warnings) {
+void resolve_grid(const TextScanner& in, const VtkFile& f, RawMesh& raw) {
   if (f.has_cells != f.has_types)
     throw MeshError(in.source() + ": CELLS and CELL_TYPES must come together");
   if (f.cells.size() != static_cast<int>(f.types.size())) {
     in.fail_at(f.types_line, std::to_string(f.types.size()) + " cell types for " +
                                  std::to_string(f.cells.size()) + " cells");
   }
-  std::map<int, long long> skipped;
   for (int c = 0; c < f.cells.size(); ++c) {
-    if (f.types[c] != kVtkTriangle) {
-      ++skipped[f.types[c]];
-    } else if (f.cells.points(c) != 3) {
-      in.fail_at(f.cells.line[c], "cell " + std::to_string(c) + " is a triangle (type 5) with " +
+    const int type = f.types[c];
+    const long long want = type == kVtkTriangle ? 3 : type == kVtkTetrahedron ? 4 : 0;
+    if (want != 0 && f.cells.points(c) != want) {
+      in.fail_at(f.cells.line[c], "cell " + std::to_string(c) + " is a " + vtk_type(type)->name +
+                                      " (type " + std::to_string(type) + ") with " +
                                       std::to_string(f.cells.points(c)) + " points");
-    } else {
-      f.mesh.triangles.push_back(triangle_of(f.cells, c));
+    }
+    add_cells(raw, f.cells, c, type);
+  }
+}
+
+// --- attribute data ---
+
+// SCALARS, VECTORS, NORMALS, TENSORS, ... of `tuples` points or cells.
+DataArray read_attribute(TextScanner& in, const std::string& key, long long tuples) {
+  DataArray d;
+  d.name = std::string(in.token("attribute name"));
+  long long components = 1;
+  if (key == "COLOR_SCALARS") {
+    components = in.count("number of colour values");
+    d.type = "Float32";
+  } else {
+    if (key == "TEXTURE_COORDINATES") components = in.count("texture dimension");
+    std::string_view type = in.token("data type");
+    d.type = vtu_type_of_legacy(type);
+    if (d.type.empty()) in.fail("unknown data type '" + std::string(type) + "'");
+    if (key == "VECTORS" || key == "NORMALS") components = 3;
+    if (key == "TENSORS") components = 9;
+    if (key == "TENSORS6") components = 6;
+    if (key == "SCALARS") {
+      long long given = 0;
+      if (parse_integer(in.peek(), given)) components = in.count("number of components");
+      if (upper(in.peek()) == "LOOKUP_TABLE") {
+        in.token("LOOKUP_TABLE");
+        in.token("lookup table name");
+      }
     }
   }
-  for (const auto& [type, count] : skipped) {
-    warnings.push_back(in.source() + ": skipped " + count_of(count, "cell") + " of VTK type " +
-                       std::to_string(type) + " (" + cell_name(type) +
-                       "); only triangles (type 5) are read");
+  d.components = static_cast<int>(components);
+  d.values.reserve(tuples * components);
+  for (long long v = 0; v < tuples * components; ++v) d.values.push_back(in.real("data value"));
+  return d;
+}
+
+bool is_attribute(const std::string& key) {
+  for (const char* k : {"SCALARS", "COLOR_SCALARS", "VECTORS", "NORMALS", "TENSORS", "TENSORS6",
+                        "TEXTURE_COORDINATES", "GLOBAL_IDS", "PEDIGREE_IDS"}) {
+    if (key == k) return true;
+  }
+  return false;
+}
+
+// POINT_DATA n / CELL_DATA n, each followed by its attributes, to the end.
+void read_attributes(TextScanner& in, std::string key, std::size_t points, std::size_t cells,
+                     MeshExtras& extras) {
+  std::vector<DataArray>* out = nullptr;
+  long long tuples = 0;
+  while (true) {
+    if (key == "POINT_DATA" || key == "CELL_DATA") {
+      const bool point = key == "POINT_DATA";
+      tuples = in.count("number of tuples");
+      const std::size_t expected = point ? points : cells;
+      if (static_cast<std::size_t>(tuples) != expected)
+        in.fail(key + " " + std::to_string(tuples) + " for " + std::to_string(expected) +
+                (point ? " points" : " cells"));
+      out = point ? &extras.point_data : &extras.cell_data;
+    } else if (!out) {
+      in.fail("unexpected keyword '" + key + "'");
+    } else if (is_attribute(key)) {
+      out->push_back(read_attribute(in, key, tuples));
+    } else if (key == "FIELD") {
+      read_field(in, tuples, out);
+    } else if (key == "LOOKUP_TABLE") {  // a colour table of SCALARS: not data
+      in.token("lookup table name");
+      long long size = in.count("lookup table size");
+      for (long long v = 0; v < 4 * size; ++v) in.real("lookup table value");
+    } else if (key == "METADATA") {
+      skip_metadata(in);
+    } else {
+      in.fail("unexpected keyword '" + key + "' in the attribute data");
+    }
+    if (in.at_end()) return;
+    key = upper(in.token("keyword"));
   }
 }
 
 }  // namespace
 
-Mesh read_vtk(std::string_view text, const std::string& source, Warnings& warnings) {
+RawMesh read_vtk(std::string_view text, const std::string& source, Warnings& warnings) {
   TextScanner in(text, source);
   VtkFile f;
   f.dataset = read_header(in);
+  std::string key;
   while (!in.at_end()) {
-    std::string key = upper(in.token("keyword"));
-    if (key == "POINT_DATA" || key == "CELL_DATA") break;  // attributes: not part of the mesh
-    read_section(in, key, f, warnings);
+    key = upper(in.token("keyword"));
+    if (key == "POINT_DATA" || key == "CELL_DATA") break;
+    read_section(in, key, f);
+    key.clear();
   }
   if (!f.has_points) throw MeshError(source + ": no POINTS section");
+  RawMesh raw;
+  raw.extras.element_types = ElementTypes::Vtk;
   if (f.dataset == "POLYDATA") {
-    resolve_polygons(in, f);
+    resolve_polydata(in, f, raw);
   } else {
-    resolve_cells(in, f, warnings);
+    resolve_grid(in, f, raw);
   }
-  return std::move(f.mesh);
+  raw.nodes = std::move(f.nodes);
+  if (!key.empty()) {
+    try {
+      read_attributes(in, key, raw.nodes.size(), raw.size(), raw.extras);
+    } catch (const MeshError& e) {
+      warnings.push_back(std::string(e.what()) +
+                         "; the point and cell data from there on are not carried");
+    }
+  }
+  return raw;
 }
 
 }  // namespace ralign::io::detail

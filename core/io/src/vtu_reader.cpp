@@ -1,7 +1,8 @@
-// VTK XML UnstructuredGrid (.vtu) with ASCII DataArrays: the Points array
-// and the connectivity/offsets/types arrays of Cells; type 5 cells are
-// triangles, other cell types are skipped with a warning. Binary and
-// appended data are refused.
+// VTK XML UnstructuredGrid (.vtu) with ASCII DataArrays: the Points array,
+// the connectivity/offsets/types arrays of Cells (every cell type), and the
+// arrays of PointData and CellData, carried for the writer. Binary and
+// appended points or cells are refused; a data array that cannot be carried
+// (binary, a string, the wrong size) is left out with a warning.
 //
 // This is not a general XML parser: it finds the few elements it needs by
 // name, which suffices for what VTK, ParaView, meshio and vtu_writer.cpp write.
@@ -9,6 +10,8 @@
 #include <map>
 #include <optional>
 
+#include "data_arrays.hpp"
+#include "element_types.hpp"
 #include "formats.hpp"
 #include "ralign/errors.hpp"
 #include "text_scanner.hpp"
@@ -16,8 +19,6 @@
 namespace ralign::io::detail {
 
 namespace {
-
-constexpr int kVtkTriangle = 5;
 
 struct XmlElement {
   std::map<std::string, std::string, std::less<>> attributes;
@@ -209,34 +210,74 @@ void check_indices(const VtuCells& c, long long points, const std::string& sourc
   }
 }
 
-std::vector<Triangle> triangles_of(const VtuCells& c, const std::string& source,
-                                   Warnings& warnings) {
-  std::vector<Triangle> triangles;
-  std::map<long long, long long> skipped;
+void add_cells(const VtuCells& c, const std::string& source, RawMesh& raw) {
   for (std::size_t i = 0; i < c.types.size(); ++i) {
-    long long begin = i ? c.offsets[i - 1] : 0;
-    long long size = c.offsets[i] - begin;
-    if (c.types[i] != kVtkTriangle) {
-      ++skipped[c.types[i]];
-    } else if (size != 3) {
+    const long long begin = i ? c.offsets[i - 1] : 0;
+    const long long size = c.offsets[i] - begin;
+    const int type = static_cast<int>(c.types[i]);
+    const long long want = type == kVtkTriangle ? 3 : type == kVtkTetrahedron ? 4 : 0;
+    if (want != 0 && size != want) {
       fail(source, c.type_line[i],
-           "cell " + std::to_string(i) + " is a triangle (type 5) with " + std::to_string(size) +
-               " points");
-    } else {
-      const long long* p = c.connectivity.data() + begin;
-      triangles.push_back({static_cast<int>(p[0]), static_cast<int>(p[1]), static_cast<int>(p[2])});
+           "cell " + std::to_string(i) + " is a " + vtk_type(type)->name + " (type " +
+               std::to_string(type) + ") with " + std::to_string(size) + " points");
     }
+    for (long long j = begin; j < c.offsets[i]; ++j)
+      raw.connectivity.push_back(static_cast<int>(c.connectivity[j]));
+    raw.close_element(vtk_kind(type), type, c.type_line[i]);
   }
-  for (const auto& [type, count] : skipped) {
-    warnings.push_back(source + ": skipped " + count_of(count, "cell") + " of VTK type " +
-                       std::to_string(type) + "; only triangles (type 5) are read");
+}
+
+// The arrays of <PointData> or <CellData>, each of `tuples` tuples; one that
+// cannot be carried is left out with a warning.
+void read_data(std::string_view text, const XmlElement& piece, std::string_view element,
+               std::size_t tuples, const std::string& source, std::vector<DataArray>& out,
+               Warnings& warnings) {
+  std::size_t from = piece.body.data() - text.data();
+  auto parent = find_element(text, element, from, from + piece.body.size(), source);
+  if (!parent) return;
+  from = parent->body.data() - text.data();
+  const std::size_t to = from + parent->body.size();
+  while (auto a = find_element(text, "DataArray", from, to, source)) {
+    from = a->end;
+    const std::string name = attribute(*a, "Name");
+    const std::string where = source + ":" + std::to_string(a->line) + ": " + std::string(element) +
+                              " array '" + name + "'";
+    DataArray d;
+    d.name = name;
+    d.type = attribute(*a, "type");
+    long long components = 1;
+    if (!attribute(*a, "NumberOfComponents").empty() &&
+        (!parse_integer(attribute(*a, "NumberOfComponents"), components) || components < 1)) {
+      warnings.push_back(where + " has no valid NumberOfComponents; not carried");
+      continue;
+    }
+    d.components = static_cast<int>(components);
+    if (attribute(*a, "format") != "ascii" || !is_known_vtu_type(d.type)) {
+      warnings.push_back(where + " (format=\"" + attribute(*a, "format") + "\", type=\"" + d.type +
+                         "\") is not ASCII numbers; not carried");
+      continue;
+    }
+    TextScanner in(a->body, source, a->line);
+    try {
+      while (!in.at_end()) d.values.push_back(in.real("data value"));
+    } catch (const MeshError& e) {
+      warnings.push_back(std::string(e.what()) + "; " + std::string(element) + " array '" + name +
+                         "' not carried");
+      continue;
+    }
+    if (d.values.size() != tuples * d.components) {
+      warnings.push_back(where + " has " + std::to_string(d.values.size()) + " values, not " +
+                         std::to_string(tuples) + " x " + std::to_string(d.components) +
+                         "; not carried");
+      continue;
+    }
+    out.push_back(std::move(d));
   }
-  return triangles;
 }
 
 }  // namespace
 
-Mesh read_vtu(std::string_view text, const std::string& source, Warnings& warnings) {
+RawMesh read_vtu(std::string_view text, const std::string& source, Warnings& warnings) {
   XmlElement file = require_element(text, "VTKFile", 0, text.size(), source);
   if (attribute(file, "type") != "UnstructuredGrid") {
     fail(source, file.line,
@@ -254,12 +295,15 @@ Mesh read_vtu(std::string_view text, const std::string& source, Warnings& warnin
       static_cast<std::size_t>(cells) > text.size()) {
     fail(source, piece.line, "NumberOfPoints or NumberOfCells is too large for the file");
   }
-  Mesh mesh;
-  mesh.nodes = read_points(text, piece, points, source);
+  RawMesh raw;
+  raw.extras.element_types = ElementTypes::Vtk;
+  raw.nodes = read_points(text, piece, points, source);
   VtuCells c = read_cells(text, piece, cells, source);
   check_indices(c, points, source);
-  mesh.triangles = triangles_of(c, source, warnings);
-  return mesh;
+  add_cells(c, source, raw);
+  read_data(text, piece, "PointData", points, source, raw.extras.point_data, warnings);
+  read_data(text, piece, "CellData", cells, source, raw.extras.cell_data, warnings);
+  return raw;
 }
 
 }  // namespace ralign::io::detail
