@@ -10,6 +10,7 @@ ralign_add_library(io
   src/vtu_reader.cpp
   src/obj_reader.cpp
   src/off_reader.cpp
+  src/stl_reader.cpp
   src/output_mesh.cpp
   src/write_common.cpp
   src/vtu_writer.cpp
@@ -20,6 +21,9 @@ ralign_add_library(io
   src/unwritten_extras.cpp
   src/mesh_io.cpp
   src/volume_mesh_io.cpp
+  src/surface_topology.cpp
+  src/surface_check.cpp
+  src/surface_io.cpp
   src/curve_json.cpp
   # TEMPORARY: the core's tet_mesh.hpp functions until the 3-D core branch
   # merges (then this line and the file go).

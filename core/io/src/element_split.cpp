@@ -46,23 +46,24 @@ void keep_gmsh_tags(const RawMesh& raw, std::size_t e, GmshExtras& gmsh) {
   if (!raw.physical.empty()) gmsh.element_physicals.push_back(raw.physical[e]);
 }
 
-void warn_left_out(const std::map<int, long long>& left_out, const RawMesh& raw,
-                   ElementKind mesh_kind, const std::string& source,
-                   std::vector<std::string>& warnings) {
+void warn_left_out(const std::map<int, long long>& left_out, const RawMesh& raw, const char* noun,
+                   bool kept, const std::string& source, std::vector<std::string>& warnings) {
   const bool gmsh = raw.extras.element_types == ElementTypes::Gmsh;
-  const char* mesh = mesh_kind == ElementKind::Triangle ? "triangle mesh" : "tetrahedral mesh";
+  const char* what = !kept  ? "ignored"
+                     : gmsh ? "an MSH output keeps them"
+                            : "a VTU or VTK output keeps them";
   for (const auto& [type, count] : left_out) {
     warnings.push_back(source + ": " + count_of(count, gmsh ? "element" : "cell") + " of " +
                        type_label(raw.extras.element_types, type) + " " +
-                       (count == 1 ? "is" : "are") + " not part of the " + mesh + "; " +
-                       (gmsh ? "an MSH output keeps them" : "a VTU or VTK output keeps them"));
+                       (count == 1 ? "is" : "are") + " not part of the " + noun + "; " + what);
   }
 }
 
 }  // namespace
 
 MeshElements split_elements(RawMesh& raw, ElementKind mesh_kind, int arity,
-                            const std::string& source, std::vector<std::string>& warnings) {
+                            const std::string& source, std::vector<std::string>& warnings,
+                            const char* noun, bool kept) {
   MeshElements m;
   MeshExtras& extras = raw.extras;
   const bool copies_possible = !raw.physical.empty();  // MSH 2.2
@@ -80,7 +81,7 @@ MeshElements split_elements(RawMesh& raw, ElementKind mesh_kind, int arity,
     m.lines.push_back(raw.line[e]);
     keep_gmsh_tags(raw, e, extras.gmsh);
   }
-  warn_left_out(left_out, raw, mesh_kind, source, warnings);
+  warn_left_out(left_out, raw, noun, kept, source, warnings);
   return m;
 }
 

@@ -21,8 +21,10 @@ struct MeshElements {
 // element repeated in the same entity is the copy Gmsh writes for each more
 // physical group, and stays an other element. One warning a type left out
 // of the mesh, e.g. "a.msh: 2 elements of Gmsh type 1 (2-node line) are not
-// part of the triangle mesh; an MSH output keeps them".
+// part of the triangle mesh; an MSH output keeps them"; `noun` names the
+// mesh ("triangle mesh"), and without `kept` the warning says "ignored".
 MeshElements split_elements(RawMesh& raw, ElementKind mesh_kind, int arity,
-                            const std::string& source, std::vector<std::string>& warnings);
+                            const std::string& source, std::vector<std::string>& warnings,
+                            const char* noun, bool kept = true);
 
 }  // namespace ralign::io::detail

@@ -27,6 +27,8 @@ RawMesh read_vtk(std::string_view text, const std::string& source, Warnings& war
 RawMesh read_vtu(std::string_view text, const std::string& source, Warnings& warnings);
 RawMesh read_obj(std::string_view text, const std::string& source, Warnings& warnings);
 RawMesh read_off(std::string_view text, const std::string& source, Warnings& warnings);
+// ASCII or binary, told apart by the size a binary file's facet count gives.
+RawMesh read_stl(std::string_view bytes, const std::string& source);
 
 std::string write_vtu(const OutputMesh& mesh, const MeshFields& fields, const MeshExtras& extras);
 std::string write_vtk(const OutputMesh& mesh, const MeshFields& fields, const MeshExtras& extras);

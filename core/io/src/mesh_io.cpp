@@ -81,7 +81,7 @@ Mesh take_triangles(RawMesh& raw, const std::string& source, std::vector<std::st
     throw MeshError(source + ": " + count_of(tets, "tetrahedron", "tetrahedra") +
                     ": a volume mesh, not a triangle mesh (read it with read_volume_mesh)");
   }
-  MeshElements e = split_elements(raw, ElementKind::Triangle, 3, source, warnings);
+  MeshElements e = split_elements(raw, ElementKind::Triangle, 3, source, warnings, "triangle mesh");
   Mesh mesh;
   mesh.nodes = std::move(raw.nodes);
   mesh.triangles.resize(e.lines.size());

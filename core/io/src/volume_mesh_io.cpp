@@ -37,8 +37,8 @@ std::string no_tetrahedra(const detail::RawMesh& raw, const std::string& source)
 TetMesh take_tets(detail::RawMesh& raw, const std::string& source,
                   std::vector<std::string>& warnings, std::vector<int>& lines) {
   if (!raw.has(detail::ElementKind::Tetrahedron)) throw MeshError(no_tetrahedra(raw, source));
-  detail::MeshElements e =
-      detail::split_elements(raw, detail::ElementKind::Tetrahedron, 4, source, warnings);
+  detail::MeshElements e = detail::split_elements(raw, detail::ElementKind::Tetrahedron, 4, source,
+                                                  warnings, "tetrahedral mesh");
   TetMesh mesh;
   mesh.nodes = std::move(raw.nodes);
   mesh.tets.resize(e.lines.size());
