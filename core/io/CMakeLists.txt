@@ -25,6 +25,7 @@ ralign_add_library(io
   src/surface_check.cpp
   src/surface_io.cpp
   src/curve_json.cpp
+  src/surface_json.cpp
   # TEMPORARY: the core's tet_mesh.hpp functions until the 3-D core branch
   # merges (then this line and the file go).
   src/tet_mesh_stub_for_io_branch.cpp

@@ -10,12 +10,14 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "json_support.hpp"
 #include "ralign/errors.hpp"
 
 namespace ralign::io {
 
 namespace {
 
+using detail::fits;
 using nlohmann::json;
 
 [[noreturn]] void fail(const std::string& where, const std::string& what) {
@@ -29,13 +31,6 @@ std::string curve_name(const json& curve, std::size_t index) {
     return "curve '" + id->get<std::string>() + "'";
   }
   return "curve " + std::to_string(index);
-}
-
-bool fits(const json& v, long long lo, long long hi) {
-  if (v.is_number_unsigned())
-    return v.get<unsigned long long>() <= static_cast<unsigned long long>(hi);
-  long long x = v.get<long long>();
-  return x >= lo && x <= hi;
 }
 
 Vec2 parse_point(const json& p, const std::string& where) {
@@ -136,13 +131,6 @@ CurveDocument parse_document(const json& j, const std::string& source) {
   return doc;  // unknown keys: ignored
 }
 
-// nlohmann's what() starts with "[json.exception.parse_error.101] ": noise for a user.
-std::string without_exception_id(const char* what) {
-  std::string s(what);
-  std::size_t close = s.rfind("] ", s.find(':'));
-  return s.front() == '[' && close != std::string::npos ? s.substr(close + 2) : s;
-}
-
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CurveError("cannot open " + path + ": " + std::strerror(errno));
@@ -154,15 +142,7 @@ std::string read_text(const std::string& path) {
 }  // namespace
 
 CurveDocument parse_curve_document(const std::string& json_text, const std::string& source) {
-  json j;
-  try {
-    j = json::parse(json_text);
-  } catch (const json::parse_error& e) {
-    fail(source,
-         "invalid JSON at byte " + std::to_string(e.byte) + ": " + without_exception_id(e.what()));
-  } catch (const json::exception& e) {  // e.g. out_of_range: a number too large for a double
-    fail(source, "invalid JSON: " + without_exception_id(e.what()));
-  }
+  const json j = detail::parse_json<CurveError>(json_text, source);
   CurveDocument doc = parse_document(j, source);
   try {
     check_curves(doc.curves);
