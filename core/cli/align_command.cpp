@@ -21,6 +21,11 @@ io::ReadResult read_input_mesh(const std::string& path) {
   for (const std::string& w : in.warnings) spdlog::warn("{}", w);
   spdlog::info("read {}: {} nodes, {} triangles", path, in.mesh.num_nodes(),
                in.mesh.num_triangles());
+  if (in.flipped > 0)
+    spdlog::info(
+        "{}: {} triangles given the other way round: aligned oriented, written back in "
+        "the vertex order given",
+        path, in.flipped);
   return in;
 }
 
@@ -46,7 +51,7 @@ int run_align(const AlignArgs& args) {
   const Aligner aligner(in.mesh, args.options);
   const Alignment a = aligner.solve(doc.curves, Start::Cold);
 
-  OutputPaths paths{args.out, args.report, args.picture, std::nullopt, args.mesh};
+  OutputPaths paths{args.out, args.report, args.picture, std::nullopt, args.mesh, &in.extras};
   if (args.zoom.size() == 4) {
     const std::vector<double>& z = args.zoom;
     Box2 box;

@@ -9,6 +9,15 @@
 
 namespace ralign::cli {
 
+void write_mesh_with_input(const std::string& path, const Mesh& mesh, const io::MeshFields& fields,
+                           const io::MeshExtras* input) {
+  static const io::MeshExtras kNone;
+  const io::MeshExtras& extras = input ? *input : kNone;
+  for (const std::string& note : io::unwritten_extras(extras, io::format_from_path(path), fields))
+    spdlog::warn("{}: {}", path, note);
+  io::write_mesh(path, mesh, fields, extras);
+}
+
 void write_alignment_outputs(const Mesh& reference, const Alignment& a, const OutputPaths& paths,
                              const nlohmann::json& extra) {
   const Mesh aligned = mesh_at(reference, a.state);
@@ -16,7 +25,7 @@ void write_alignment_outputs(const Mesh& reference, const Alignment& a, const Ou
     if (a.report.status == AlignStatus::Rejected) {
       spdlog::error("alignment rejected: {} not written", paths.mesh);
     } else {
-      io::write_mesh(paths.mesh, aligned, output_fields(reference, a.state));
+      write_mesh_with_input(paths.mesh, aligned, output_fields(reference, a.state), paths.input);
       spdlog::debug("wrote {}", paths.mesh);
     }
   }

@@ -43,6 +43,14 @@ Alignment solve_frame(const Aligner& aligner, const CurveDocument& frame, std::s
   }
 }
 
+// The step files keep the input's extras (its triangles' vertex order, its
+// VTU/VTK data); what VTU cannot keep of them is said once, not every step.
+void say_unwritten(const io::MeshExtras& extras, const Aligner& aligner) {
+  const io::MeshFields fields = output_fields(aligner.reference(), aligner.state());
+  for (const std::string& note : io::unwritten_extras(extras, io::MeshFormat::Vtu, fields))
+    spdlog::warn("step files: {}", note);
+}
+
 nlohmann::json step_json(std::size_t k, const CurveDocument& frame, const AlignReport& r) {
   nlohmann::json j = report_json(r);
   j["index"] = k;
@@ -61,6 +69,7 @@ int run_track(const TrackArgs& args) {
   if (!args.out_dir.empty()) fs::create_directories(args.out_dir);
 
   Aligner aligner(in.mesh, args.options);
+  if (!args.out_dir.empty()) say_unwritten(in.extras, aligner);
   std::optional<JsonStream> report;  // opened first: a path that cannot be written fails at once
   if (!args.report.empty())
     report.emplace(
@@ -77,8 +86,8 @@ int run_track(const TrackArgs& args) {
     const AlignmentState& shown = r.status == AlignStatus::Rejected ? aligner.state() : a.state;
     if (!args.out_dir.empty()) {
       io::write_mesh((fs::path(args.out_dir) / step_name(k)).string(),
-                     mesh_at(aligner.reference(), shown),
-                     output_fields(aligner.reference(), shown));
+                     mesh_at(aligner.reference(), shown), output_fields(aligner.reference(), shown),
+                     in.extras);
     }
     ++counts[r.status == AlignStatus::Aligned ? 0 : r.status == AlignStatus::Incomplete ? 1 : 2];
     if (report) report->append(step_json(k, frames[k], r));

@@ -66,14 +66,19 @@ MeshElements split_elements(RawMesh& raw, ElementKind mesh_kind, int arity,
                             const char* noun, bool kept) {
   MeshElements m;
   MeshExtras& extras = raw.extras;
-  const bool copies_possible = !raw.physical.empty();  // MSH 2.2
-  std::unordered_map<CopyKey, std::size_t, CopyKeyHash> first_copy;
+  const bool copies_possible = !raw.physical.empty();        // MSH 2.2
+  std::unordered_map<CopyKey, int, CopyKeyHash> first_copy;  // -> mesh element
   std::map<int, long long> left_out;
   for (std::size_t e = 0; e < raw.size(); ++e) {
     bool mine = raw.kind[e] == mesh_kind;
-    if (mine && copies_possible) mine = first_copy.emplace(copy_key(raw, e), e).second;
+    int copy_of = -1;
+    if (mine && copies_possible) {
+      auto [it, fresh] = first_copy.emplace(copy_key(raw, e), static_cast<int>(m.lines.size()));
+      if (!fresh) mine = false, copy_of = it->second;
+    }
     if (!mine) {
       extras.other_elements.push_back(other_element(raw, e));
+      extras.other_elements.back().copy_of = copy_of;
       if (raw.kind[e] != mesh_kind) ++left_out[raw.type[e]];
       continue;
     }

@@ -65,7 +65,8 @@ int slot_type(const MshPlan& p, const FileSlot& s) {
 
 // A node with no block of its own (a 2.2 file has none) goes with the
 // entity of the lowest-dimensional element that holds it, as a boundary
-// node belongs to its boundary curve.
+// node belongs to its boundary curve; a node in no element with the mesh's
+// first element.
 void derive_node_entities(MshPlan& p) {
   std::vector<int> dim(p.mesh.nodes.size(), std::numeric_limits<int>::max());
   for (const FileSlot& s : p.order) {
@@ -82,7 +83,7 @@ void derive_node_entities(MshPlan& p) {
     }
   }
   for (int& e : p.node_entity)
-    if (e < 0) e = default_entity(p);
+    if (e < 0) e = p.element_entity.empty() ? default_entity(p) : p.element_entity.front();
 }
 
 void resolve_entities(MshPlan& p) {
@@ -222,11 +223,14 @@ void write_element_line(std::ostream& out, const MshPlan& p, const FileSlot& s) 
 
 // Runs of consecutive elements of one entity and type are the blocks. An
 // element of an entity of unknown dimension (an MSH 2.2 type Gmsh's table
-// here does not know) has no place in 4.1 and is left out.
+// here does not know) has no place in 4.1 and is left out, and so are 2.2's
+// copies of an element for its other groups (the entity holds the groups).
 void write_elements_41(std::ostream& out, const MshPlan& p) {
   std::vector<FileSlot> kept;
-  for (const FileSlot& s : p.order)
+  for (const FileSlot& s : p.order) {
+    if (s.other && p.other(s.index).copy_of >= 0) continue;
     if (p.entities[slot_entity(p, s)].dim >= 0) kept.push_back(s);
+  }
   std::vector<std::size_t> starts;
   long long lo = std::numeric_limits<long long>::max(), hi = std::numeric_limits<long long>::min();
   for (std::size_t i = 0; i < kept.size(); ++i) {

@@ -32,6 +32,10 @@ struct FileElement {
   long long tag = 0;         // Gmsh element tag
   int entity = -1;           // Gmsh: index into GmshExtras::entities, -1 none
   int physical = 0;          // MSH 2.2: the element's own physical tag (0 none)
+  // MSH 2.2: the mesh element this one repeats for another physical group
+  // (Gmsh writes an element once a group); -1 otherwise. Written back in
+  // 2.2; in 4.1 the entity's physical tags say it instead.
+  int copy_of = -1;
 };
 
 // $PhysicalNames: a physical group's dimension, tag and name.
