@@ -3,7 +3,8 @@
 # and with -DRALIGN_BUILD_FUZZ=ON (clang) each body is also a libFuzzer
 # target, fuzz_<body>, built by the target ralign_fuzzers. scripts/fuzz runs
 # them; corpus/<body>/ holds the seeds and every input that once failed.
-set(bodies msh41 msh22 vtk vtu obj off curve_json curve_stream)
+set(bodies msh41 msh22 vtk vtu obj off curve_json curve_stream volume_msh stl surface_json
+  surface_stream)
 
 add_library(ralign_fuzz_bodies STATIC fuzz_bodies.cpp)
 target_link_libraries(ralign_fuzz_bodies PUBLIC ralign::io ralign::core ralign::cases)

@@ -8,6 +8,9 @@
 #include "ralign/demo_cases.hpp"
 #include "ralign/errors.hpp"
 #include "ralign/io/curve_json.hpp"
+#include "ralign/io/surface_io.hpp"
+#include "ralign/io/surface_json.hpp"
+#include "ralign/io/volume_mesh_io.hpp"
 #include "ralign/topology.hpp"
 
 namespace ralign::fuzz {
@@ -121,6 +124,44 @@ bool aligner_for(const std::vector<CurveDocument>& docs, std::optional<Aligner>&
   return true;
 }
 
+// The file's extras as a reader found them: what a written file must give again.
+bool same_extras(const io::MeshExtras& a, const io::MeshExtras& b) {
+  if (a.reoriented.size() != b.reoriented.size() ||
+      a.other_elements.size() != b.other_elements.size())
+    return false;
+  for (std::size_t k = 0; k < a.reoriented.size(); ++k)
+    if (a.reoriented[k].element != b.reoriented[k].element ||
+        a.reoriented[k].nodes != b.reoriented[k].nodes)
+      return false;
+  for (std::size_t k = 0; k < a.other_elements.size(); ++k) {
+    const io::FileElement &x = a.other_elements[k], &y = b.other_elements[k];
+    if (x.type != y.type || x.nodes != y.nodes || x.position != y.position || x.tag != y.tag)
+      return false;
+  }
+  return a.gmsh.node_tags == b.gmsh.node_tags && a.gmsh.element_tags == b.gmsh.element_tags &&
+         a.point_data.size() == b.point_data.size() && a.cell_data.size() == b.cell_data.size();
+}
+
+// Surfaces as documents compare by every field.
+bool same_surfaces(const SurfaceDocument& a, const SurfaceDocument& b) {
+  if (a.step != b.step || !(a.time == b.time) || a.surfaces.size() != b.surfaces.size())
+    return false;
+  for (std::size_t s = 0; s < a.surfaces.size(); ++s) {
+    const SurfaceSpec &x = a.surfaces[s], &y = b.surfaces[s];
+    if (x.id != y.id || !(x.feature_angle == y.feature_angle) ||
+        x.feature_edges != y.feature_edges || x.prescribed != y.prescribed ||
+        x.triangulation.nodes != y.triangulation.nodes ||
+        x.triangulation.triangles != y.triangulation.triangles)
+      return false;
+  }
+  return true;
+}
+
+// A document or frame that names a surface file: not followed by the fuzzer.
+bool names_a_file(std::string_view bytes) {
+  return bytes.find("\"file\"") != std::string_view::npos;
+}
+
 }  // namespace
 
 void mesh_input(io::MeshFormat format, std::string_view bytes) {
@@ -133,7 +174,84 @@ void mesh_input(io::MeshFormat format, std::string_view bytes) {
   const io::ReadResult again = io::parse_mesh(io::format_mesh(read.mesh, format), format, "again");
   require(again.mesh.nodes == read.mesh.nodes, "written nodes read back bit-identical");
   require(again.mesh.triangles == read.mesh.triangles, "written triangles read back the same");
+  const io::ReadResult whole =
+      io::parse_mesh(io::format_mesh(read.mesh, format, {}, read.extras), format, "whole");
+  require(whole.mesh.nodes == read.mesh.nodes && whole.mesh.triangles == read.mesh.triangles,
+          "written with its extras, the mesh reads back the same");
+  require(same_extras(whole.extras, read.extras), "written with its extras, they read back");
   align_check(read.mesh, circle_inside(read.mesh));
+}
+
+void volume_msh_input(std::string_view bytes) {
+  io::VolumeReadResult read;
+  try {
+    read = io::parse_volume_mesh(std::string(bytes), io::MeshFormat::Gmsh, "fuzz");
+  } catch (const InputError&) {
+    return;
+  }
+  require(check_tet_mesh(read.mesh, 1).empty() && count_inverted(read.mesh) == read.inverted,
+          "an accepted tetrahedral mesh is valid and its inverted count right");
+  const io::VolumeReadResult bare = io::parse_volume_mesh(
+      io::format_mesh(read.mesh, io::MeshFormat::Gmsh), io::MeshFormat::Gmsh, "bare");
+  require(
+      bare.mesh.nodes == read.mesh.nodes && bare.mesh.tets == read.mesh.tets && bare.flipped == 0,
+      "written tetrahedra read back bit-identical and oriented");
+  const io::VolumeReadResult whole =
+      io::parse_volume_mesh(io::format_mesh(read.mesh, io::MeshFormat::Gmsh, {}, read.extras),
+                            io::MeshFormat::Gmsh, "whole");
+  require(whole.mesh.nodes == read.mesh.nodes && whole.mesh.tets == read.mesh.tets,
+          "written with its extras, the tetrahedral mesh reads back the same");
+  require(same_extras(whole.extras, read.extras), "written with its extras, they read back");
+}
+
+void stl_input(std::string_view bytes) {
+  io::SurfaceReadResult read;
+  try {
+    read = io::parse_surface(std::string(bytes), io::SurfaceFormat::Stl, "fuzz");
+  } catch (const InputError&) {
+    return;
+  }
+  require(io::check_surface(read.surface, 1).empty(), "an accepted surface passes check_surface");
+  Mesh oriented = read.surface;
+  require(io::orient_surface(oriented) == 0, "an accepted surface is oriented already");
+  const io::SurfaceReadResult obj = io::parse_surface(
+      io::format_mesh(read.surface, io::MeshFormat::Obj), io::SurfaceFormat::Obj, "obj");
+  require(obj.surface.nodes == read.surface.nodes &&
+              obj.surface.triangles == read.surface.triangles && obj.flipped == 0,
+          "a surface written as OBJ reads back bit-identical");
+}
+
+void surface_document_input(std::string_view bytes) {
+  if (names_a_file(bytes)) return;
+  SurfaceDocument doc;
+  try {
+    doc = io::parse_surface_document(std::string(bytes), "fuzz");
+  } catch (const InputError&) {
+    return;
+  }
+  require(same_surfaces(doc, io::parse_surface_document(io::to_json(doc), "again")),
+          "a surface document reads back equal from to_json");
+  const std::vector<SurfaceDocument> frame =
+      io::parse_surface_stream(io::to_json_frame(doc) + "\n", "frame", &doc);
+  require(frame.size() == 1 && same_surfaces(frame[0], doc),
+          "a document's own vertices read back as a frame of it");
+}
+
+void surface_stream_input(std::string_view bytes) {
+  if (names_a_file(bytes)) return;
+  std::vector<SurfaceDocument> frames;
+  try {
+    frames = io::parse_surface_stream(std::string(bytes), "fuzz");
+  } catch (const InputError&) {
+    return;
+  }
+  if (frames.empty()) return;
+  std::string text = io::to_json(frames.front()) + "\n";
+  for (std::size_t k = 1; k < frames.size(); ++k) text += io::to_json_frame(frames[k]) + "\n";
+  const std::vector<SurfaceDocument> again = io::parse_surface_stream(text, "again");
+  require(again.size() == frames.size(), "a stream written back has its frames");
+  for (std::size_t k = 0; k < frames.size(); ++k)
+    require(same_surfaces(frames[k], again[k]), "each frame of a stream reads back equal");
 }
 
 void curve_document_input(std::string_view bytes) {
@@ -181,6 +299,10 @@ void run_body(const std::string& name, std::string_view bytes) {
   if (name == "off") return mesh_input(io::MeshFormat::Off, bytes);
   if (name == "curve_json") return curve_document_input(bytes);
   if (name == "curve_stream") return curve_stream_input(bytes);
+  if (name == "volume_msh") return volume_msh_input(bytes);
+  if (name == "stl") return stl_input(bytes);
+  if (name == "surface_json") return surface_document_input(bytes);
+  if (name == "surface_stream") return surface_stream_input(bytes);
 #if RALIGN_FUZZ_SERVER  // built with the service
   if (name == "server_request") return server_request_input(bytes);
 #endif
