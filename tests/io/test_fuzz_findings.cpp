@@ -1,7 +1,11 @@
 // Inputs the fuzzers found (issue 13), through the readers and on into an
 // alignment, the way `ralign align` takes them.
+#include <fstream>
+#include <sstream>
+
 #include "io_test_support.hpp"
 #include "ralign/aligner.hpp"
+#include "ralign/io/volume_mesh_io.hpp"
 
 namespace ralign::io {
 namespace {
@@ -74,6 +78,55 @@ TEST(FuzzFindings, CurveTenBillionElementsLong) {
   const std::string error = test::error_of<CurveError>([&] { al.align({c}); });
   EXPECT_EQ(error.rfind("curve 'long' leaves the mesh near (", 0), 0u) << error;
   for (int v = 0; v < r.mesh.num_nodes(); ++v) EXPECT_EQ(al.state().positions[v], r.mesh.nodes[v]);
+}
+
+// Data arrays no writer can write back (fuzz_vtk, fuzz_vtu: the written
+// file was refused as extras that do not fit): a legacy SCALARS of 0
+// components, a VTU DataArray without a Name. Left out with a warning; the
+// mesh is read, and written with its extras it reads back.
+TEST(FuzzFindings, DataArraysThatCannotBeWrittenAreLeftOut) {
+  const std::string vtk =
+      "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
+      "0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\nPOINT_DATA 3\nSCALARS q float 0\n"
+      "LOOKUP_TABLE default\n1 2 3\n";
+  const ReadResult v = parse_mesh(vtk, MeshFormat::Vtk, "z.vtk");
+  EXPECT_TRUE(v.extras.point_data.empty());
+  EXPECT_EQ(v.warnings.at(0),
+            "z.vtk:10: SCALARS q has no components; the point and cell data "
+            "from there on are not carried");
+  EXPECT_NO_THROW(format_mesh(v.mesh, MeshFormat::Vtk, {}, v.extras));
+  const std::string vtu =
+      "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece NumberOfPoints=\"3\" "
+      "NumberOfCells=\"1\">\n<PointData><DataArray type=\"Float64\"(Name=\"q\" "
+      "format=\"ascii\">1 2 3</DataArray></PointData>\n"
+      "<Points><DataArray NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0"
+      "</DataArray></Points>\n<Cells><DataArray Name=\"connectivity\" format=\"ascii\">0 1 2"
+      "</DataArray><DataArray Name=\"offsets\" format=\"ascii\">3</DataArray>"
+      "<DataArray Name=\"types\" format=\"ascii\">5</DataArray></Cells></Piece>"
+      "</UnstructuredGrid></VTKFile>\n";
+  const ReadResult u = parse_mesh(vtu, MeshFormat::Vtu, "n.vtu");
+  EXPECT_TRUE(u.extras.point_data.empty());
+  EXPECT_EQ(u.warnings.at(0), "n.vtu:2: PointData array without a Name; not carried");
+  EXPECT_NO_THROW(format_mesh(u.mesh, MeshFormat::Vtu, {}, u.extras));
+}
+
+// A tangled tetrahedral mesh whose total volume is about zero
+// (fuzz_volume_msh): orientation followed the sign of a sum of cancelling
+// terms, summed in an order that depends on the vertex order, so the
+// oriented mesh written and read back was flipped whole. Now a component
+// of about zero volume keeps the orientation most tetrahedra were given.
+TEST(FuzzFindings, TangledMeshOfZeroVolumeReadsBackAsWritten) {
+  const auto path = std::filesystem::path(RALIGN_SOURCE_DIR) /
+                    "tests/fuzz/corpus/volume_msh/found-tangled-zero-total-volume.msh";
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  const VolumeReadResult r = parse_volume_mesh(text.str(), MeshFormat::Gmsh, "tangled.msh");
+  ASSERT_GT(r.inverted, 0);
+  const VolumeReadResult back =
+      parse_volume_mesh(format_mesh(r.mesh, MeshFormat::Gmsh), MeshFormat::Gmsh, "back");
+  EXPECT_EQ(back.flipped, 0);
+  EXPECT_EQ(back.mesh.tets, r.mesh.tets);
 }
 
 }  // namespace

@@ -132,6 +132,24 @@ TEST(GmshExtras, SectionsNotReadComeBackVerbatim) {
   EXPECT_TRUE(contains(out, "$EndElements\n$NodeData\n1\n\"p\"\n1\n0.0\n3\n0\n1\n3\n1 0.5\n"));
 }
 
+// Found by fuzz_msh41: a lone CR before "$EndNodeData" was erased, which
+// joined the last value and the end tag into one token, and the written file
+// did not read. CRLF becomes LF; a lone CR a space.
+TEST(GmshExtras, CarriageReturnsInAKeptSection) {
+  const std::string text =
+      "$MeshFormat\r\n4.1 0 8\r\n$EndMeshFormat\r\n"
+      "$Nodes\n1 3 1 3\n2 1 0 3\n1\n2\n3\n0 0 0\n1 0 0\n0 1 0\n$EndNodes\n"
+      "$Elements\n1 1 1 1\n2 1 2 1\n1 1 2 3\n$EndElements\n"
+      "$NodeData\r\n1\r\n\"p\"\n1\n0.0\n3\n0\n1\n1\n1 0.5\r$EndNodeData\n";
+  const ReadResult r = parse_mesh(text, MeshFormat::Gmsh, "cr.msh");
+  ASSERT_EQ(r.extras.gmsh.tail_sections.size(), 1u);
+  EXPECT_EQ(r.extras.gmsh.tail_sections[0],
+            "$NodeData\n1\n\"p\"\n1\n0.0\n3\n0\n1\n1\n1 0.5 $EndNodeData");
+  const std::string out = format_mesh(r.mesh, MeshFormat::Gmsh, {}, r.extras);
+  EXPECT_EQ(parse_mesh(out, MeshFormat::Gmsh, "out").extras.gmsh.tail_sections,
+            r.extras.gmsh.tail_sections);
+}
+
 TEST(GmshExtras, GroupsInAVtuAreSaidToBeLost) {
   const ReadResult r = read_mesh((data_dir() / "tagged_channel.msh").string());
   const std::vector<std::string> notes = unwritten_extras(r.extras, MeshFormat::Vtu);

@@ -54,8 +54,11 @@ TEST(Writers, VtuHasFieldsAsFloat64Arrays) {
   EXPECT_TRUE(contains(text, "Name=\"q&amp;&lt;&gt;\""));
   EXPECT_TRUE(contains(text, "0.33333333333333331"));  // 17 significant digits
   EXPECT_TRUE(contains(text, "NumberOfPoints=\"9\" NumberOfCells=\"8\""));
-  // The reader skips the fields and still finds the same mesh.
-  test::expect_same_bits(mesh, parse_mesh(text, MeshFormat::Vtu, "f.vtu").mesh);
+  // The reader finds the same mesh, and the fields as data arrays, names unescaped.
+  const ReadResult back = parse_mesh(text, MeshFormat::Vtu, "f.vtu");
+  test::expect_same_bits(mesh, back.mesh);
+  ASSERT_EQ(back.extras.cell_data.size(), 1u);
+  EXPECT_EQ(back.extras.cell_data[0].name, "q&<>");
 }
 
 TEST(Writers, VtkHasPointAndCellScalars) {

@@ -264,8 +264,18 @@ void keep_section(GmshReader& r, std::string_view name, bool before_nodes) {
     t = r.in.token(end.c_str());
   } while (t != end);
   const std::size_t stop = t.data() + t.size() - r.text.data();
-  std::string section(r.text.substr(start, stop - start));
-  section.erase(std::remove(section.begin(), section.end(), '\r'), section.end());
+  // CRLF becomes LF (the writer writes LF); a lone CR is whitespace to the
+  // reader and stays so as a space (found by fuzzing: erased, it joined
+  // "0.5\r$EndNodeData" into one token).
+  std::string section;
+  for (std::size_t i = start; i < stop; ++i) {
+    const char c = r.text[i];
+    if (c != '\r') {
+      section += c;
+    } else if (i + 1 >= stop || r.text[i + 1] != '\n') {
+      section += ' ';
+    }
+  }
   (before_nodes ? r.gmsh().head_sections : r.gmsh().tail_sections).push_back(std::move(section));
 }
 

@@ -2,6 +2,7 @@
 // 3-D, closed or open, checked through its edges and the fans around its
 // vertices, and oriented across edges. Nothing is measured in a plane.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <numeric>
 #include <queue>
@@ -177,19 +178,23 @@ std::vector<MeshIssue> check_surface(const Mesh& surface, int max_issues) {
 int orient_surface(Mesh& surface) {
   const detail::SurfaceTopology topo = detail::surface_topology(surface);
   const std::size_t pieces = topo.closed.size();
-  std::vector<double> volume(pieces, 0.0);
+  std::vector<double> volume(pieces, 0.0), magnitude(pieces, 0.0);
   std::vector<long long> flipped(pieces, 0), size(pieces, 0);
   for (int f = 0; f < surface.num_triangles(); ++f) {
     const Triangle& t = surface.triangles[f];
     const int c = topo.component[f];
     const double v = surface.nodes[t[0]].dot(surface.nodes[t[1]].cross(surface.nodes[t[2]]));
     volume[c] += topo.flip[f] ? -v : v;
+    magnitude[c] += std::abs(v);
     flipped[c] += topo.flip[f];
     ++size[c];
   }
   std::vector<char> reverse(pieces);
   for (std::size_t c = 0; c < pieces; ++c) {
-    const bool by_volume = topo.closed[c] && volume[c] != 0.0;
+    // A volume of about zero (a closed surface through itself) has a sign
+    // that depends on the order of the sum: orienting by it would not give
+    // the same surface twice. Below a relative 1e-9 the majority decides.
+    const bool by_volume = topo.closed[c] && std::abs(volume[c]) > 1e-9 * magnitude[c];
     // Reversing the piece's flips keeps the triangles given the other way.
     reverse[c] = by_volume ? volume[c] < 0.0 : 2 * flipped[c] > size[c];
   }

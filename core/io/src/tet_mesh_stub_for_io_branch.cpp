@@ -253,9 +253,27 @@ int count_inverted(const TetMesh& mesh) {
 
 int orient_consistently(TetMesh& mesh) {
   const Orientation o = propagate(mesh, tet_neighbours(mesh));
+  // A tangled component can have a total volume of about zero, whose sign
+  // then depends on the order of the sum: found by fuzzing, such a mesh
+  // written and read back was flipped whole. Below a relative 1e-9 the
+  // component keeps the orientation most of its tetrahedra were given.
+  const std::size_t pieces = o.volume.size();
+  std::vector<double> magnitude(pieces, 0.0);
+  std::vector<long long> against(pieces, 0), size(pieces, 0);
+  for (int t = 0; t < mesh.num_tets(); ++t) {
+    const int c = o.component[t];
+    magnitude[c] += std::abs(signed_volume(mesh, t));
+    against[c] += o.flip[t];
+    ++size[c];
+  }
+  std::vector<char> reverse(pieces);
+  for (std::size_t c = 0; c < pieces; ++c) {
+    reverse[c] =
+        std::abs(o.volume[c]) > 1e-9 * magnitude[c] ? o.volume[c] < 0.0 : 2 * against[c] > size[c];
+  }
   int flipped = 0;
   for (int t = 0; t < mesh.num_tets(); ++t) {
-    if (o.flip[t] != (o.volume[o.component[t]] < 0.0)) {
+    if (o.flip[t] != static_cast<bool>(reverse[o.component[t]])) {
       std::swap(mesh.tets[t][2], mesh.tets[t][3]);
       ++flipped;
     }

@@ -45,8 +45,7 @@ class TextScanner {
   double real(std::string_view token, const char* what) const;
   double finite(std::string_view token, const char* what) const;
 
-  int line() const { return token_line_; }       // line of the last token read
-  std::size_t position() const { return pos_; }  // offset of what comes next in the text
+  int line() const { return token_line_; }  // line of the last token read
   const std::string& source() const { return source_; }
   [[noreturn]] void fail(const std::string& what) const;  // MeshError "source:line: what"
   [[noreturn]] void fail_at(int line, const std::string& what) const;

@@ -176,6 +176,7 @@ void read_field(TextScanner& in, long long tuples, std::vector<DataArray>* out) 
     DataArray d;
     d.name = std::string(in.token("array name"));
     d.components = static_cast<int>(in.count("number of components"));
+    if (d.components < 1) in.fail("field array " + d.name + " has no components");
     long long n = in.count("number of tuples");
     std::string_view type = in.token("data type");
     d.type = vtu_type_of_legacy(type);
@@ -279,14 +280,17 @@ DataArray read_attribute(TextScanner& in, const std::string& key, long long tupl
     if (key == "SCALARS") {
       long long given = 0;
       if (parse_integer(in.peek(), given)) components = in.count("number of components");
+      if (components < 1) in.fail(key + " " + d.name + " has no components");
       if (upper(in.peek()) == "LOOKUP_TABLE") {
         in.token("LOOKUP_TABLE");
         in.token("lookup table name");
       }
     }
   }
+  // Found by fuzzing: "SCALARS name float 0" gave an array of no
+  // components, which no writer can write.
+  if (components < 1) in.fail(key + " " + d.name + " has no components");
   d.components = static_cast<int>(components);
-  d.values.reserve(tuples * components);
   for (long long v = 0; v < tuples * components; ++v) d.values.push_back(in.real("data value"));
   return d;
 }

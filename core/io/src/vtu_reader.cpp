@@ -7,6 +7,7 @@
 // This is not a general XML parser: it finds the few elements it needs by
 // name, which suffices for what VTK, ParaView, meshio and vtu_writer.cpp write.
 #include <algorithm>
+#include <cstring>
 #include <map>
 #include <optional>
 
@@ -31,6 +32,27 @@ int line_at(std::string_view text, std::size_t pos) {
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
 }
 
+// XML's five entities in an attribute value (a DataArray's Name may hold
+// them: vtu_writer.cpp escapes what it writes).
+std::string xml_unescape(std::string_view s) {
+  static const std::pair<const char*, char> kEntities[] = {
+      {"&amp;", '&'}, {"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'}, {"&apos;", '\''}};
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    bool replaced = false;
+    for (const auto& [entity, c] : kEntities) {
+      if (s.substr(i, std::strlen(entity)) == entity) {
+        out += c;
+        i += std::strlen(entity) - 1;
+        replaced = true;
+        break;
+      }
+    }
+    if (!replaced) out += s[i];
+  }
+  return out;
+}
+
 std::size_t parse_attributes(std::string_view text, std::size_t pos, XmlElement& e) {
   while (pos < text.size() && text[pos] != '>') {
     std::size_t eq = text.find('=', pos);
@@ -42,7 +64,7 @@ std::size_t parse_attributes(std::string_view text, std::size_t pos, XmlElement&
     std::string_view key = text.substr(pos, eq - pos);
     key.remove_prefix(std::min(key.find_first_not_of(" \t\r\n/"), key.size()));
     key = key.substr(0, key.find_last_not_of(" \t\r\n") + 1);
-    e.attributes.emplace(std::string(key), std::string(text.substr(q1 + 1, q2 - q1 - 1)));
+    e.attributes.emplace(std::string(key), xml_unescape(text.substr(q1 + 1, q2 - q1 - 1)));
     pos = q2 + 1;
   }
   return pos;
@@ -242,6 +264,12 @@ void read_data(std::string_view text, const XmlElement& piece, std::string_view 
     const std::string name = attribute(*a, "Name");
     const std::string where = source + ":" + std::to_string(a->line) + ": " + std::string(element) +
                               " array '" + name + "'";
+    // Found by fuzzing: an array without a name cannot be written back.
+    if (name.empty()) {
+      warnings.push_back(source + ":" + std::to_string(a->line) + ": " + std::string(element) +
+                         " array without a Name; not carried");
+      continue;
+    }
     DataArray d;
     d.name = name;
     d.type = attribute(*a, "type");
