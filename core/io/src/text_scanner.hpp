@@ -15,8 +15,9 @@ bool parse_integer(std::string_view token, long long& value);
 bool parse_real(std::string_view token, double& value);
 // Splits a line at whitespace.
 std::vector<std::string_view> split_tokens(std::string_view line);
-// "1 triangle", "3 triangles".
+// "1 triangle", "3 triangles"; "1 tetrahedron", "3 tetrahedra" with the plural given.
 std::string count_of(long long n, const std::string& noun);
+std::string count_of(long long n, const std::string& one, const std::string& many);
 
 class TextScanner {
  public:
