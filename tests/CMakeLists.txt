@@ -53,6 +53,14 @@ if(RALIGN_PYTHON3)
     COMMAND ${RALIGN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py
       ${PROJECT_SOURCE_DIR}/core)
 endif()
+# The 3-D cases (examples/meshes/make_tet_cases.py) and their independent checker
+# (tests/tets/check_alignment.py), on body-fitted Gmsh meshes and hand-spoilt ones; exit 77
+# without Gmsh's Python API.
+if(RALIGN_PYTHON3)
+  add_test(NAME tets.check_alignment
+    COMMAND ${RALIGN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tets/test_check_alignment.py)
+  set_tests_properties(tets.check_alignment PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
 if(RALIGN_BUILD_SERVICE)
   # The server's parts alone: the state encoding, the session database.
   ralign_test_binary(ralign_server_tests server ralign_server_parts ralign::cases)
