@@ -1,5 +1,5 @@
-"""What both FEniCS examples share: a ralign mesh (nodes, triangles) as a dolfin Mesh, a
-coefficient per cell, and the connection to ralign-server."""
+"""What the FEniCS examples share: a ralign mesh (nodes, triangles or tetrahedra) as a dolfin
+Mesh, a coefficient per cell, and the connection to ralign-server."""
 
 import contextlib
 import os
@@ -69,21 +69,31 @@ def grid(n):
 def dolfin_mesh(dolfin, nodes, triangles):
     """A dolfin Mesh with the given node and triangle order (vertex i is node i, cell j is
     triangle j), so that ralign's arrays map onto it one to one."""
+    return _dolfin_mesh(dolfin, "triangle", np.asarray(nodes, dtype=float)[:, :2], triangles)
+
+
+def dolfin_tet_mesh(dolfin, nodes, tets):
+    """As dolfin_mesh for tetrahedra: nodes (#nodes, 3), tets (#tets, 4)."""
+    return _dolfin_mesh(dolfin, "tetrahedron", np.asarray(nodes, dtype=float), tets)
+
+
+def _dolfin_mesh(dolfin, cell, nodes, cells):
     mesh = dolfin.Mesh()
     editor = dolfin.MeshEditor()
-    editor.open(mesh, "triangle", 2, 2)
+    dim = nodes.shape[1]
+    editor.open(mesh, cell, dim, dim)
     editor.init_vertices(len(nodes))
-    editor.init_cells(len(triangles))
-    for i, p in enumerate(np.asarray(nodes, dtype=float)[:, :2]):
+    editor.init_cells(len(cells))
+    for i, p in enumerate(nodes):
         editor.add_vertex(i, p)
-    for j, t in enumerate(np.asarray(triangles, dtype=np.uintp)):
-        editor.add_cell(j, t)
+    for j, c in enumerate(np.asarray(cells, dtype=np.uintp)):
+        editor.add_cell(j, c)
     editor.close()
     return mesh
 
 
 def centroids(mesh):
-    """(#cells, 2): the centroid of every cell, from the mesh's current coordinates."""
+    """(#cells, dim): the centroid of every cell, from the mesh's current coordinates."""
     return mesh.coordinates()[mesh.cells()].mean(axis=1)
 
 

@@ -29,3 +29,8 @@ ralign_python_test(examples.fenics_interface_convergence ${fenics}/interface_con
   --levels 16 32 64 128 --check --start-server $<TARGET_FILE:ralign-server>)
 ralign_python_test(examples.fenics_moving_interface ${fenics}/moving_interface.py
   --check --start-server $<TARGET_FILE:ralign-server>)
+# Issue 25's 3-D targets, through the ralign binary (no server); h = 0.2, 0.1, 0.05 take about
+# 25 s (60 s with a cold JIT cache), h = 0.025 would add four minutes. Skipped (77) while the
+# binary cannot align tetrahedral meshes.
+ralign_python_test(examples.fenics_interface_convergence_3d ${fenics}/interface_convergence_3d.py
+  --levels 0.2 0.1 0.05 --check --ralign $<TARGET_FILE:ralign>)
