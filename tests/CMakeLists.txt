@@ -40,6 +40,10 @@ ralign_test_binary(ralign_core_tests core ralign::cases ralign::core_internal)
 ralign_test_binary(ralign_io_tests io ralign::io ralign::core)
 ralign_test_binary(ralign_e2e_tests e2e ralign::cases ralign::io ralign::core_internal
   nlohmann_json::nlohmann_json)
+# Pieces of the ralign command tested alone (the cut-plane picture), compiled from core/cli.
+ralign_test_binary(ralign_cli_tests cli ralign::core)
+target_sources(ralign_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/cli/svg_cut_picture.cpp)
+target_include_directories(ralign_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/cli)
 # Debian's python3 carries grpcio, protobuf, numpy and dolfin; another python3
 # first on PATH may not.
 find_program(RALIGN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)

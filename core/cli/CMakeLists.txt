@@ -7,6 +7,7 @@ add_executable(ralign
   quality_command.cpp
   demo_command.cpp
   svg_picture.cpp
+  svg_cut_picture.cpp
   output_fields.cpp
   text_summary.cpp
   alignment_outputs.cpp
