@@ -26,6 +26,7 @@ thread, Mesh.RandomSeed 1, coordinates written in the shortest form that reads b
 
   make_tet_cases.py [--h 0.1] [--cases sphere torus ...] [--out-dir DIR]
                     [--levels coarse fine] [--format obj|stl] [--body-fitted] [--no-cube]
+                    [--optimize-threshold T]
   make_tet_cases.py --bench [--out-dir build/tets_bench]
 
 --bench: the inputs of the issue's speed target, the sphere case on cubes of about 100 k and
@@ -90,9 +91,11 @@ def gmsh_model(name, algorithm=6):
         gmsh.finalize()
 
 
-def set_size(gmsh, size):
+def set_size(gmsh, size, optimize_threshold=None):
     gmsh.option.setNumber("Mesh.MeshSizeMin", size)
     gmsh.option.setNumber("Mesh.MeshSizeMax", size)
+    if optimize_threshold is not None:  # tetrahedra below it (Gmsh's gamma) are optimised
+        gmsh.option.setNumber("Mesh.OptimizeThreshold", optimize_threshold)
 
 
 # --- The cube --------------------------------------------------------------------------------
@@ -118,12 +121,13 @@ def _mesh_counts(gmsh):
     return {"nodes": len(gmsh.model.mesh.getNodes()[0]), "tets": int(tets)}
 
 
-def cube(path, h):
-    """The unit cube meshed with tetrahedra of size h, conforming to nothing inside."""
+def cube(path, h, optimize_threshold=None):
+    """The unit cube meshed with tetrahedra of size h, conforming to nothing inside.
+    optimize_threshold: Gmsh's Mesh.OptimizeThreshold (None: Gmsh's own, 0.3)."""
     with gmsh_model("cube") as gmsh:
         box = gmsh.model.occ.addBox(0, 0, 0, 1, 1, 1)
         gmsh.model.occ.synchronize()
-        set_size(gmsh, h)
+        set_size(gmsh, h, optimize_threshold)
         gmsh.model.mesh.generate(3)
         _cube_groups(gmsh, [box])
         gmsh.write(path)
@@ -359,7 +363,7 @@ def write_document(path, document):
 
 # --- Body-fitted meshes ----------------------------------------------------------------------
 
-def body_fitted(path, name, h):
+def body_fitted(path, name, h, optimize_threshold=None):
     """The unit cube meshed with size h conforming to the case's surfaces (OpenCASCADE: the
     surfaces' parts inside the cube, then the cube's fragments by them)."""
     with gmsh_model(f"{name}_fitted") as gmsh:
@@ -377,7 +381,7 @@ def body_fitted(path, name, h):
         inside, _ = occ.intersect(tools, [(3, occ.addBox(0, 0, 0, 1, 1, 1))])
         occ.fragment([(3, box)], inside)
         occ.synchronize()
-        set_size(gmsh, h)
+        set_size(gmsh, h, optimize_threshold)
         gmsh.model.mesh.generate(3)
         _cube_groups(gmsh, [tag for _, tag in gmsh.model.getEntities(3)])
         gmsh.write(path)
@@ -389,17 +393,19 @@ def body_fitted(path, name, h):
 def make(args):
     os.makedirs(args.out_dir, exist_ok=True)
     summary = {"h": args.h, "levels": args.levels, "format": args.format,
+               "optimize_threshold": args.optimize_threshold,
                "gmsh": import_gmsh().__version__, "cases": {}}
     if args.cube:
         start = time.perf_counter()
-        summary["cube"] = cube(os.path.join(args.out_dir, "cube.msh"), args.h)
+        summary["cube"] = cube(os.path.join(args.out_dir, "cube.msh"), args.h, args.optimize_threshold)
         print(f"cube.msh: {summary['cube']['nodes']} nodes, {summary['cube']['tets']} tetrahedra "
               f"({time.perf_counter() - start:.1f} s)")
     for name in args.cases:
         start = time.perf_counter()
         entry = {"surfaces": write_surfaces(name, args.h, args.out_dir, args.levels, args.format)}
         if args.body_fitted:
-            entry["fitted"] = body_fitted(os.path.join(args.out_dir, f"{name}_fitted.msh"), name, args.h)
+            entry["fitted"] = body_fitted(os.path.join(args.out_dir, f"{name}_fitted.msh"), name, args.h,
+                                          args.optimize_threshold)
         summary["cases"][name] = entry
         sizes = ", ".join(f"{level} " + " + ".join(f"{f['triangles']}" for f in ids.values())
                           for level, ids in entry["surfaces"].items())
@@ -415,7 +421,7 @@ def make_bench(args):
     summary = {"gmsh": import_gmsh().__version__, "meshes": {}}
     for label, h in BENCH.items():
         start = time.perf_counter()
-        counts = cube(os.path.join(args.out_dir, f"cube_{label}.msh"), h)
+        counts = cube(os.path.join(args.out_dir, f"cube_{label}.msh"), h, args.optimize_threshold)
         write_surfaces("sphere", h, args.out_dir, list(LEVELS), args.format, prefix=f"sphere_{label}")
         summary["meshes"][label] = {"h": h, **counts}
         print(f"cube_{label}.msh: h = {h}, {counts['nodes']} nodes, {counts['tets']} tetrahedra "
@@ -435,6 +441,9 @@ def main():
     ap.add_argument("--body-fitted", action="store_true", help="also <case>_fitted.msh")
     ap.add_argument("--no-cube", dest="cube", action="store_false", help="surfaces only")
     ap.add_argument("--bench", action="store_true", help="the 100 k and 1 M tetrahedra inputs")
+    ap.add_argument("--optimize-threshold", type=float,
+                    help="Gmsh's Mesh.OptimizeThreshold for the tetrahedra (default Gmsh's, 0.3; 0.5 "
+                         "lifts the cube's least mean ratio from 0.39 to 0.46-0.53)")
     args = ap.parse_args()
     here = os.path.dirname(os.path.abspath(__file__))
     if args.out_dir is None:

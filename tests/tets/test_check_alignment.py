@@ -273,8 +273,11 @@ class Generator(unittest.TestCase):
         if summary["gmsh"] != gmsh.__version__:
             self.skipTest(f"made with Gmsh {summary['gmsh']}, this is {gmsh.__version__}")
         with tempfile.TemporaryDirectory() as d:
+            threshold = summary.get("optimize_threshold")
+            options = ["--optimize-threshold", str(threshold)] if threshold is not None else []
             subprocess.run([sys.executable, os.path.join(MESHES, "make_tet_cases.py"), "--h", str(summary["h"]),
-                            "--levels", *summary["levels"], "--out-dir", d], check=True, capture_output=True)
+                            "--levels", *summary["levels"], *options, "--out-dir", d],
+                           check=True, capture_output=True)
             for name in sorted(os.listdir(d)):
                 with open(os.path.join(d, name), "rb") as fa, open(os.path.join(shipped, name), "rb") as fb:
                     self.assertEqual(fa.read(), fb.read(), name)
