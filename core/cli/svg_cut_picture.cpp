@@ -41,7 +41,9 @@ std::string hex(int r, int g, int b) {
 std::string fmt(double v, const char* format = "%.2f") {
   char buf[32];
   std::snprintf(buf, sizeof buf, format, v);
-  return buf;
+  std::string s = buf;
+  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);  // no -0.00
+  return s;
 }
 
 std::string escape(const std::string& text) {
