@@ -11,7 +11,7 @@
                            every vertex on the exact surface (tet_cases.py) to rounding, an
                            open surface's border exactly on the cube's faces
   <case>_coarse.json, ...  the surface document of each case and level (docs/formats.md of the
-                           io layer): the files by id, feature_angle 40, and an "analytic" entry
+                           io layer): the files by id, feature_angle 70, and an "analytic" entry
                            (ralign ignores it) that tests/tets/check_alignment.py reads
   <case>_fitted.msh        with --body-fitted: a Gmsh mesh of size h that conforms to the
                            case's surfaces (the reference a solver would have remeshed to)
@@ -30,8 +30,8 @@ thread, Mesh.RandomSeed 1, coordinates written in the shortest form that reads b
   make_tet_cases.py --bench [--out-dir build/tets_bench]
 
 --bench: the inputs of the issue's speed target, the sphere case on cubes of about 100 k and
-1 M tetrahedra (cube_100k.msh, cube_1m.msh, sphere_{100k,1m}_{coarse,fine}.json); made on
-demand, never committed (1 M takes about a minute).
+1 M tetrahedra (100k/ and 1m/, each with cube.msh and sphere_{coarse,fine}.{json,obj}); made on
+demand, never committed (the 1 M cube: 1,014,275 tetrahedra, 46 MB, a minute or more of Gmsh).
 """
 
 import argparse
@@ -331,7 +331,7 @@ def write_stl(path, vertices, triangles, comment):
             f.write(struct.pack("<12fH", *n[k], *p[k].ravel(), 0))
 
 
-def write_surfaces(name, h, out_dir, levels, fmt, prefix=None):
+def write_surfaces(name, h, out_dir, levels, fmt):
     """Each surface's triangulations and the case's documents: {level: {id: figures}}."""
     surfaces = tet_cases.case(name, h)
     made = {}
@@ -348,7 +348,7 @@ def write_surfaces(name, h, out_dir, levels, fmt, prefix=None):
             entries.append({"id": sid, "file": file, "feature_angle": FEATURE_ANGLE,
                             "analytic": surface.to_dict()})
             made[level][sid] = figures
-        write_document(os.path.join(out_dir, f"{prefix or name}_{level}.json"),
+        write_document(os.path.join(out_dir, f"{name}_{level}.json"),
                        {"surfaces": entries, "case": name, "h": h, "level": level})
     return made
 
@@ -417,14 +417,15 @@ def make(args):
 
 
 def make_bench(args):
-    os.makedirs(args.out_dir, exist_ok=True)
     summary = {"gmsh": import_gmsh().__version__, "meshes": {}}
     for label, h in BENCH.items():
         start = time.perf_counter()
-        counts = cube(os.path.join(args.out_dir, f"cube_{label}.msh"), h, args.optimize_threshold)
-        write_surfaces("sphere", h, args.out_dir, list(LEVELS), args.format, prefix=f"sphere_{label}")
+        folder = os.path.join(args.out_dir, label)
+        os.makedirs(folder, exist_ok=True)
+        counts = cube(os.path.join(folder, "cube.msh"), h, args.optimize_threshold)
+        write_surfaces("sphere", h, folder, list(LEVELS), args.format)
         summary["meshes"][label] = {"h": h, **counts}
-        print(f"cube_{label}.msh: h = {h}, {counts['nodes']} nodes, {counts['tets']} tetrahedra "
+        print(f"{label}/cube.msh: h = {h}, {counts['nodes']} nodes, {counts['tets']} tetrahedra "
               f"({time.perf_counter() - start:.1f} s)")
     with open(os.path.join(args.out_dir, "bench.json"), "w") as f:
         json.dump(summary, f, indent=1)
