@@ -40,6 +40,10 @@ ralign_test_binary(ralign_core_tests core ralign::cases ralign::core_internal)
 ralign_test_binary(ralign_io_tests io ralign::io ralign::core)
 ralign_test_binary(ralign_e2e_tests e2e ralign::cases ralign::io ralign::core_internal
   nlohmann_json::nlohmann_json)
+# Pieces of the ralign command tested alone (the cut-plane picture), compiled from core/cli.
+ralign_test_binary(ralign_cli_tests cli ralign::core)
+target_sources(ralign_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/cli/svg_cut_picture.cpp)
+target_include_directories(ralign_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/cli)
 # Debian's python3 carries grpcio, protobuf, numpy and dolfin; another python3
 # first on PATH may not.
 find_program(RALIGN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -52,6 +56,19 @@ if(RALIGN_PYTHON3)
   add_test(NAME core.layers
     COMMAND ${RALIGN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py
       ${PROJECT_SOURCE_DIR}/core)
+endif()
+# The 3-D cases (examples/meshes/make_tet_cases.py) and their independent checker
+# (tests/tets/check_alignment.py), on body-fitted Gmsh meshes and hand-spoilt ones; exit 77
+# without Gmsh's Python API.
+if(RALIGN_PYTHON3)
+  add_test(NAME tets.check_alignment
+    COMMAND ${RALIGN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tets/test_check_alignment.py)
+  set_tests_properties(tets.check_alignment PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # Every case of examples/meshes/tets through the ralign binary, by the checker and issue 25's
+  # targets; skipped (77) while the binary cannot align tetrahedral meshes.
+  add_test(NAME tets.align_cases
+    COMMAND ${RALIGN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tets/align_cases.py --ralign $<TARGET_FILE:ralign>)
+  set_tests_properties(tets.align_cases PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
 if(RALIGN_BUILD_SERVICE)
   # The server's parts alone: the state encoding, the session database.
