@@ -3,7 +3,7 @@
 # below; a file includes its own folder and the folders below it only
 # (tests/core_layers checks it). include/ralign/ is the installed face.
 set(ralign_core_layers
-  support mesh metric curves surfaces state geometry sweep global chains step)
+  support mesh metric curves surfaces state geometry sweep global chains volume step)
 set(ralign_core_sources)
 foreach(layer IN LISTS ralign_core_layers)
   file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/*.cpp)

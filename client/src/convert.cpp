@@ -118,8 +118,8 @@ AlignReport to_report(const v1::StepReport& r, v1::StepResult::Status status,
       g.to_node = pg.to_node();
       g.arc_from = pg.arc_from();
       g.arc_to = pg.arc_to();
-      g.from_point = Vec2(pg.from_x(), pg.from_y());
-      g.to_point = Vec2(pg.to_x(), pg.to_y());
+      g.from_point = Vec3(pg.from_x(), pg.from_y(), 0);
+      g.to_point = Vec3(pg.to_x(), pg.to_y(), 0);
       c.gaps.push_back(g);
     }
     c.nodes = to_vector(pc.nodes());
@@ -132,11 +132,11 @@ AlignReport to_report(const v1::StepReport& r, v1::StepResult::Status status,
   a.forced_projections = r.forced_projections();
   a.extractions = r.extractions();
   for (const v1::CurveSnap& s : r.snaps())
-    a.snaps.push_back({s.curve(), s.point(), Vec2(s.from_x(), s.from_y()), Vec2(s.to_x(), s.to_y()),
-                       s.distance(), s.onto()});
+    a.snaps.push_back({s.curve(), s.point(), Vec3(s.from_x(), s.from_y(), 0),
+                       Vec3(s.to_x(), s.to_y(), 0), s.distance(), s.onto()});
   a.meetings = r.meetings();
   for (const v1::QualityWarning& w : r.warnings())
-    a.warnings.push_back({w.triangle(), w.quality(), Vec2(w.x(), w.y()), w.why()});
+    a.warnings.push_back({w.triangle(), w.quality(), Vec3(w.x(), w.y(), 0), w.why()});
   a.warm_start = r.warm_start();
   a.fell_back_to_cold = r.fell_back_to_cold();
   a.relaxed_epsilon = r.relaxed_epsilon();

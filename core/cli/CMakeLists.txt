@@ -3,6 +3,7 @@
 add_executable(ralign
   main.cpp
   align_command.cpp
+  align_tets.cpp
   track_command.cpp
   quality_command.cpp
   demo_command.cpp

@@ -1,13 +1,16 @@
-// ralign align: read a mesh and a curve document, align, write the results.
+// ralign align: read a mesh and a curve document, align, write the results
+// (a tetrahedral mesh and its surfaces: align_tets.cpp).
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <cmath>
 #include <iostream>
 
+#include "align_tets.hpp"
 #include "alignment_outputs.hpp"
 #include "commands.hpp"
 #include "ralign/aligner.hpp"
+#include "ralign/errors.hpp"
 #include "ralign/io/curve_json.hpp"
 #include "ralign/io/mesh_io.hpp"
 #include "report_json.hpp"
@@ -16,8 +19,7 @@
 namespace ralign::cli {
 namespace {
 
-io::ReadResult read_input_mesh(const std::string& path) {
-  io::ReadResult in = io::read_mesh(path);
+io::ReadResult read_input_mesh(io::ReadResult in, const std::string& path) {
   for (const std::string& w : in.warnings) spdlog::warn("{}", w);
   spdlog::info("read {}: {} nodes, {} triangles", path, in.mesh.num_nodes(),
                in.mesh.num_triangles());
@@ -44,8 +46,20 @@ nlohmann::json inputs_json(const AlignArgs& args, const Mesh& mesh) {
 int run_align(const AlignArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
   validate(args.options);
+  if (args.curves.empty() && args.surfaces.empty())
+    throw InputError(
+        "give --curves (a triangle mesh's curve document) or --surfaces (a "
+        "tetrahedral mesh's surfaces)");
   io::format_from_path(args.out);  // an unknown output format is bad input: fail before aligning
-  const io::ReadResult in = read_input_mesh(args.mesh);
+  io::AnyReadResult any = io::read_any_mesh(args.mesh);
+  if (auto* volume = std::get_if<io::VolumeReadResult>(&any)) {
+    for (const std::string& w : volume->warnings) spdlog::warn("{}", w);
+    return run_align_tets(args, *volume);
+  }
+  if (args.curves.empty())
+    throw InputError(args.mesh + " is a triangle mesh: it is aligned to curves (--curves)" +
+                     (args.surfaces.empty() ? "" : ", not surfaces"));
+  const io::ReadResult in = read_input_mesh(std::move(std::get<io::ReadResult>(any)), args.mesh);
   const CurveDocument doc = io::read_curve_document(args.curves);
   spdlog::info("read {}: {} curves", args.curves, doc.curves.size());
 

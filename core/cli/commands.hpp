@@ -16,9 +16,12 @@
 namespace ralign::cli {
 
 struct AlignArgs {
-  std::string mesh, curves, out;
+  std::string mesh, out;
+  std::string curves;           // a triangle mesh's curve document ...
+  std::string surfaces;         // ... or a tetrahedral mesh's surface document (or surface file)
   std::string report, picture;  // empty: not written
   std::vector<double> zoom;     // empty, or x0 y0 x1 y1 of a zoomed panel in the picture
+  std::vector<double> cut;      // empty, or x y z nx ny nz: the cut plane of a 3-D picture
   AlignOptions options;
 };
 

@@ -20,15 +20,27 @@ constexpr int kBadInput = 2, kFailure = 3;
 using ralign::cli::add_alignment_options;
 
 void add_align(CLI::App& app, ralign::cli::AlignArgs& a) {
-  CLI::App* cmd = app.add_subcommand("align", "Align a mesh with the curves of a curve document");
-  cmd->add_option("--mesh", a.mesh, "Input mesh (.msh, .vtk, .vtu, .obj, .off)")->required();
-  cmd->add_option("--curves", a.curves, "Curve document (JSON)")->required();
+  CLI::App* cmd = app.add_subcommand(
+      "align",
+      "Align a triangle mesh with the curves of a curve document, or a tetrahedral mesh with "
+      "the surfaces of a surface document");
+  cmd->add_option("--mesh", a.mesh, "Input mesh (.msh, .vtk, .vtu; triangles also .obj, .off)")
+      ->required();
+  CLI::Option* curves = cmd->add_option("--curves", a.curves, "Curve document (JSON)");
+  CLI::Option* surfaces = cmd->add_option(
+      "--surfaces", a.surfaces,
+      "Surface document (JSON), or one surface file (.stl, .obj, .off, .msh, .vtk, .vtu)");
+  curves->excludes(surfaces);
   cmd->add_option("--out", a.out,
                   "Aligned mesh, format by extension (.vtu, .vtk, .msh, .obj, .off)")
       ->required();
   cmd->add_option("--report", a.report, "JSON report of the alignment");
   cmd->add_option("--picture", a.picture, "SVG picture of the aligned mesh");
   cmd->add_option("--zoom", a.zoom, "Zoom box of the picture: X0 Y0 X1 Y1")->expected(4);
+  cmd->add_option("--cut", a.cut,
+                  "The cut plane of a tetrahedral mesh's picture: X Y Z NX NY NZ (default: "
+                  "z through the mesh's centre)")
+      ->expected(6);
   add_alignment_options(cmd, a.options);
 }
 

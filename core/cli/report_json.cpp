@@ -8,7 +8,7 @@
 namespace ralign::cli {
 namespace {
 
-nlohmann::json point_json(const Vec2& p) { return nlohmann::json::array({p.x(), p.y()}); }
+nlohmann::json point_json(const Vec3& p) { return nlohmann::json::array({p.x(), p.y(), p.z()}); }
 
 nlohmann::json gap_json(const CurveGap& g) {
   return {{"arc_from", g.arc_from},           {"arc_to", g.arc_to},
@@ -41,8 +41,8 @@ nlohmann::json snaps_json(const std::vector<CurveSnap>& snaps) {
   for (const CurveSnap& s : snaps)
     out.push_back({{"curve", s.curve},
                    {"point", s.point},
-                   {"from", {s.from.x(), s.from.y()}},
-                   {"to", {s.to.x(), s.to.y()}},
+                   {"from", point_json(s.from)},
+                   {"to", point_json(s.to)},
                    {"distance", s.distance},
                    {"onto", s.onto}});
   return out;
@@ -53,7 +53,7 @@ nlohmann::json warnings_json(const std::vector<QualityWarning>& warnings) {
   for (const QualityWarning& w : warnings)
     out.push_back({{"triangle", w.triangle},
                    {"quality", w.quality},
-                   {"where", {w.where.x(), w.where.y()}},
+                   {"where", point_json(w.where)},
                    {"why", w.why}});
   return out;
 }
@@ -65,30 +65,56 @@ nlohmann::json global_json(const GlobalPhase& g) {
           {"energy_after", g.energy_after}};
 }
 
+nlohmann::json surface_json(const SurfaceReport& s) {
+  nlohmann::json crossings = nlohmann::json::array();
+  for (const Vec3& x : s.crossing_at) crossings.push_back(point_json(x));
+  return {{"id", s.id},
+          {"closed", s.closed},
+          {"area", s.area},
+          {"coverage", s.coverage},
+          {"nodes_on_surface", s.nodes_on_surface},
+          {"faces", s.faces},
+          {"euler", s.euler},
+          {"expected_euler", s.expected_euler},
+          {"watertight", s.watertight},
+          {"crossing_tets", s.crossing_tets},
+          {"crossing_at", crossings},
+          {"crossing_edges", s.crossing_edges},
+          {"flat_tets", s.flat_tets},
+          {"pinned_met", s.pinned_met},
+          {"pinned_total", s.pinned_total}};
+}
+
 nlohmann::json report_json(const AlignReport& r) {
   nlohmann::json curves = nlohmann::json::array();
   for (const CurveReport& c : r.curves) curves.push_back(curve_json(c));
-  return {{"status", to_string(r.status)},
-          {"message", r.message},
-          {"curves", curves},
-          {"quality_before", quality_json(r.quality_before)},
-          {"quality_after", quality_json(r.quality_after)},
-          {"iterations", r.iterations},
-          {"iterations_to_cover", r.iterations_to_cover},
-          {"forced_projections", r.forced_projections},
-          {"extractions", r.extractions},
-          {"global_phase", global_json(r.global)},
-          {"snaps", snaps_json(r.snaps)},
-          {"meetings", r.meetings},
-          {"warnings", warnings_json(r.warnings)},
-          {"nodes_moved", r.nodes_moved},
-          {"warm_start", r.warm_start},
-          {"fell_back_to_cold", r.fell_back_to_cold},
-          {"relaxed_epsilon", r.relaxed_epsilon},
-          {"seconds", r.seconds},
-          {"largest_node_move", r.largest_node_move},
-          {"largest_curve_move", r.largest_curve_move},
-          {"motion_ratio", r.motion_ratio}};
+  nlohmann::json out = {{"status", to_string(r.status)},
+                        {"message", r.message},
+                        {"curves", curves},
+                        {"quality_before", quality_json(r.quality_before)},
+                        {"quality_after", quality_json(r.quality_after)},
+                        {"iterations", r.iterations},
+                        {"iterations_to_cover", r.iterations_to_cover},
+                        {"forced_projections", r.forced_projections},
+                        {"extractions", r.extractions},
+                        {"global_phase", global_json(r.global)},
+                        {"snaps", snaps_json(r.snaps)},
+                        {"meetings", r.meetings},
+                        {"warnings", warnings_json(r.warnings)},
+                        {"nodes_moved", r.nodes_moved},
+                        {"warm_start", r.warm_start},
+                        {"fell_back_to_cold", r.fell_back_to_cold},
+                        {"relaxed_epsilon", r.relaxed_epsilon},
+                        {"seconds", r.seconds},
+                        {"largest_node_move", r.largest_node_move},
+                        {"largest_curve_move", r.largest_curve_move},
+                        {"motion_ratio", r.motion_ratio}};
+  if (!r.surfaces.empty()) {
+    nlohmann::json surfaces = nlohmann::json::array();
+    for (const SurfaceReport& s : r.surfaces) surfaces.push_back(surface_json(s));
+    out["surfaces"] = surfaces;
+  }
+  return out;
 }
 
 // Every field by name (option_fields()): one added to AlignOptions stops

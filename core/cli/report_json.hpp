@@ -23,6 +23,7 @@ namespace ralign::cli {
 
 nlohmann::json quality_json(const QualitySummary& q);
 nlohmann::json curve_json(const CurveReport& c);
+nlohmann::json surface_json(const SurfaceReport& s);
 nlohmann::json global_json(const GlobalPhase& g);
 nlohmann::json report_json(const AlignReport& r);
 nlohmann::json options_json(const AlignOptions& o);

@@ -18,7 +18,7 @@ FACE = {
     "quality": "metric",
     "curve_spec": "curves", "spline": "curves", "surface_spec": "curves",
     "options": "state", "tuning": "state", "report": "state", "alignment_state": "state",
-    "aligner": "step",
+    "aligner": "step", "tet_aligner": "step",
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 

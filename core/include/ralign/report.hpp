@@ -11,9 +11,9 @@ namespace ralign {
 // A section of a curve between two consecutive on-curve nodes that are not
 // joined by a mesh edge (or an uncovered end of an open curve).
 struct CurveGap {
-  int from_node = -1, to_node = -1;  // -1 at an uncovered open end
-  double arc_from = 0, arc_to = 0;   // arc-length coordinates along the curve
-  Vec2 from_point{0, 0}, to_point{0, 0};
+  int from_node = -1, to_node = -1;             // -1 at an uncovered open end
+  double arc_from = 0, arc_to = 0;              // arc-length coordinates along the curve
+  Vec3 from_point{0, 0, 0}, to_point{0, 0, 0};  // in the curves' plane (z = 0)
 };
 
 struct CurveReport {
@@ -27,23 +27,48 @@ struct CurveReport {
   std::vector<int> nodes;  // on-curve nodes in curve order
 };
 
+// How a tetrahedral mesh follows one interior surface. The mesh faces on
+// it are the faces between a tetrahedron on one side and one on the other
+// (a tetrahedron with every node on the surface takes its centroid's side):
+// aligned, they form a watertight triangulation of the surface with its
+// topology, and no tetrahedron has nodes strictly on both sides.
+struct SurfaceReport {
+  std::string id;
+  bool closed = false;  // the surface (its input triangulation has no border)
+  double area = 0;      // of the mesh faces on it, plus its cut through crossing tetrahedra
+  double coverage = 0;  // fraction of that area interpolated by mesh faces
+  int nodes_on_surface = 0;
+  int faces = 0;  // mesh faces on the surface
+  // Euler characteristic of those faces and of the input triangulation.
+  int euler = 0, expected_euler = 0;
+  // Every edge of the faces in two of them (closed) or, on the border, on
+  // the domain boundary, and the faces' Euler characteristic the input's.
+  bool watertight = false;
+  int crossing_tets = 0;                 // tetrahedra with nodes strictly on both sides
+  std::vector<Vec3> crossing_at;         // the first few of them: their centroids
+  int crossing_edges = 0;                // edges joining nodes on both sides (gaps)
+  int flat_tets = 0;                     // tetrahedra with every node on the surface
+  int pinned_total = 0, pinned_met = 0;  // corners and prescribed points that must be nodes
+};
+
 // A pinned point of a curve moved to where it touches something: the
 // domain boundary (a curve end on a wall) or another curve (a T, a shared
 // point), within a small distance relative to the element size there.
 struct CurveSnap {
-  std::string curve;  // the curve's id
-  int point = -1;     // the index of the point moved
-  Vec2 from{0, 0}, to{0, 0};
+  std::string curve;                // the curve's id
+  int point = -1;                   // the index of the point moved
+  Vec3 from{0, 0, 0}, to{0, 0, 0};  // in the curves' plane (z = 0)
   double distance = 0;
   std::string onto;  // "boundary", or the id of the curve it meets
 };
 
-// A triangle left far below the mesh's own quality (a sliver), with where
-// it is and, when known, why (what it sits next to).
+// An element (a triangle, or a tetrahedron of a tetrahedral mesh) left far
+// below the mesh's own quality (a sliver), with where it is and, when
+// known, why (what it sits next to).
 struct QualityWarning {
-  int triangle = -1;
+  int triangle = -1;  // the element
   double quality = 0;
-  Vec2 where{0, 0};  // its centroid
+  Vec3 where{0, 0, 0};  // its centroid
   std::string why;
 };
 
@@ -83,8 +108,9 @@ struct AlignReport {
   AlignStatus status = AlignStatus::Rejected;
   std::string message;  // why, when not Aligned
   std::vector<CurveReport> curves;
-  std::vector<CurveSnap> snaps;  // curve points moved onto the boundary or another curve
-  int meetings = 0;              // places where curves meet each other or the boundary
+  std::vector<SurfaceReport> surfaces;  // tetrahedral meshes: one a surface
+  std::vector<CurveSnap> snaps;         // curve points moved onto the boundary or another curve
+  int meetings = 0;                     // places where curves meet each other or the boundary
   // The worst triangles below Tuning::sliver_fraction of the reference
   // mesh's minimum quality (or below AlignOptions::min_quality), worst first.
   std::vector<QualityWarning> warnings;

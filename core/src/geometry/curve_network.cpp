@@ -125,7 +125,8 @@ class Connector {
   void move_point(int i, int q, const Vec2& to, const std::string& onto) {
     Vec2& x = specs_[i].points[q];
     if (x == to) return;
-    net_.snaps.push_back({specs_[i].id, q, x, to, (to - x).norm(), onto});
+    net_.snaps.push_back(
+        {specs_[i].id, q, Vec3(x.x(), x.y(), 0), Vec3(to.x(), to.y(), 0), (to - x).norm(), onto});
     x = to;
   }
 

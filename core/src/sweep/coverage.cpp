@@ -22,8 +22,9 @@ CurveGap make_gap(const Curve& c, int from, int to, double k0, double k1) {
   g.to_node = to;
   g.arc_from = key_arc(c, k0);
   g.arc_to = key_arc(c, k1);
-  g.from_point = key_point(c, k0);
-  g.to_point = key_point(c, k1);
+  const Vec2 a = key_point(c, k0), b = key_point(c, k1);
+  g.from_point = {a.x(), a.y(), 0};
+  g.to_point = {b.x(), b.y(), 0};
   return g;
 }
 

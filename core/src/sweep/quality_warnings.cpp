@@ -63,7 +63,9 @@ std::vector<QualityWarning> quality_warnings(const Problem& p, const MeshState& 
   std::vector<QualityWarning> out;
   for (int f : below) {
     const Triangle& t = p.ref.mesh.triangles[f];
-    const Vec2 c = (s.pos[t[0]] + s.pos[t[1]] + s.pos[t[2]]) / 3.0;
+    const Vec3 c = (p.geometry.position(s, t[0]) + p.geometry.position(s, t[1]) +
+                    p.geometry.position(s, t[2])) /
+                   3.0;
     out.push_back({f, q[f], c, reason(p, s, t)});
   }
   return out;

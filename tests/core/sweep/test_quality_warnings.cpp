@@ -29,7 +29,7 @@ TEST(QualityWarnings, ASliverIsNamedWithWhereAndWhy) {
   const QualityWarning& w = r.warnings.front();
   EXPECT_EQ(w.quality, r.quality_after.min);  // the worst first
   EXPECT_LT(w.quality, 0.25 * 0.866);
-  EXPECT_LT((w.where - Vec2(0.501, 0.52)).norm(), 0.05);
+  EXPECT_LT((w.where - Vec3(0.501, 0.52, 0)).norm(), 0.05);
   EXPECT_NE(w.why.find("curve 'pair''s prescribed point"), std::string::npos) << w.why;
   EXPECT_NE(r.message.find("sliver"), std::string::npos) << r.message;
   for (size_t k = 1; k < r.warnings.size(); ++k)
