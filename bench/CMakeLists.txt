@@ -22,6 +22,12 @@ if(RALIGN_BUILD_SERVICE)
       RALIGN_SERVER="$<TARGET_FILE:ralign-server>")
     add_dependencies(ralign_bench_${name} ralign-server)
   endforeach()
+  # Many Track streams through the stubs (issue 28's throughput figures).
+  add_executable(ralign_bench_track_load track_load.cpp)
+  target_link_libraries(ralign_bench_track_load PRIVATE ralign::proto ralign::cases ralign::core)
+  target_compile_definitions(ralign_bench_track_load PRIVATE
+    RALIGN_SERVER="$<TARGET_FILE:ralign-server>")
+  add_dependencies(ralign_bench_track_load ralign-server)
   # The estimate the memory benchmark checks.
   target_link_libraries(ralign_bench_memory PRIVATE ralign_server_parts)
 endif()

@@ -429,9 +429,24 @@ void send_mesh_parts(const MeshSnapshot& s, std::size_t max_bytes,
   }
 }
 
+std::string chosen_session_id(const std::string& id) {
+  const bool hex = std::all_of(id.begin(), id.end(), [](char c) {
+    return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
+  });
+  if (!id.empty() && (id.size() != 32 || !hex)) {
+    throw InputError("session_id '" + id.substr(0, 64) +
+                     "' is not 32 lower-case hex digits (or empty: the server picks one)");
+  }
+  return id;
+}
+
 void MeshUpload::add(const v1::CreateSessionRequest& part) {
   const std::string where = "CreateSessionStream message " + std::to_string(parts_);
+  if (parts_ > 0 && !part.session_id().empty()) {
+    throw InputError(where + ": session_id goes in the first message only");
+  }
   if (parts_++ == 0) {
+    session_id_ = chosen_session_id(part.session_id());
     kind_ = part.source_case();
     if (kind_ == v1::CreateSessionRequest::SOURCE_NOT_SET) {
       throw InputError(where + ": the first message needs a mesh or a mesh file");

@@ -59,6 +59,10 @@ void send_mesh_parts(const MeshSnapshot& snapshot, std::size_t max_bytes,
                      const std::function<bool(const v1::GetMeshResponse&)>& send);
 
 // The messages of a CreateSessionStream, put together.
+// A CreateSessionRequest.session_id: "" or 32 lower-case hex digits;
+// InputError otherwise.
+std::string chosen_session_id(const std::string& id);
+
 class MeshUpload {
  public:
   // The next message. The first says mesh or file and carries the options;
@@ -70,6 +74,8 @@ class MeshUpload {
   // Bytes of a file upload received so far (0 for arrays).
   long file_bytes() const { return static_cast<long>(file_.content().size()); }
   const AlignOptions& options() const { return options_; }
+  // The first message's session_id ("" when the server picks one).
+  const std::string& session_id() const { return session_id_; }
   // The mesh; InputError when no message came, MeshError for a bad mesh.
   io::ReadResult finish();
 
@@ -77,6 +83,7 @@ class MeshUpload {
   int parts_ = 0;
   v1::CreateSessionRequest::SourceCase kind_ = v1::CreateSessionRequest::SOURCE_NOT_SET;
   AlignOptions options_;
+  std::string session_id_;
   std::vector<double> xyz_;
   std::vector<int> triangles_;
   v1::MeshFile file_;

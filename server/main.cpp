@@ -15,6 +15,11 @@
 // $RALIGN_TOKEN) requires "authorization: Bearer <token>" on every
 // AlignmentService call; --health-listen adds a plaintext port for probes,
 // on which TLS servers answer health checks only.
+//
+// Scaled out (pg_store.hpp): --state-url postgresql://... keeps the sessions
+// in PostgreSQL, shared by every replica; a replica serves the sessions it
+// is called for, taking over those another held. --metrics-listen serves
+// Prometheus metrics and an HTTP health check (metrics_http.hpp).
 #include <grpcpp/ext/proto_server_reflection_plugin.h>
 #include <grpcpp/grpcpp.h>
 #include <grpcpp/health_check_service_interface.h>
@@ -25,6 +30,8 @@
 #include <malloc.h>
 #endif
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <csignal>
@@ -33,11 +40,16 @@
 #include <memory>
 #include <string>
 
+#include "memory_estimate.hpp"
+#include "metrics.hpp"
+#include "metrics_http.hpp"
+#include "pg_store.hpp"
 #include "ralign/allocator.hpp"
 #include "security.hpp"
 #include "service.hpp"
 #include "session_db.hpp"
 #include "session_store.hpp"
+#include "timed_store.hpp"
 
 namespace {
 
@@ -45,6 +57,7 @@ struct Config {
   std::string listen = "127.0.0.1:50051";
   std::string log_level = "info";
   std::string state_dir;
+  std::string state_url;
   std::string state_sync = "normal";
   int max_sessions = 64;
   long max_nodes = 5'000'000;
@@ -58,6 +71,7 @@ struct Config {
   ralign::server::TlsFiles tls;
   std::string token_file;
   std::string health_listen;
+  std::string metrics_listen;
 };
 
 // The default --state-dir: $RALIGN_STATE_DIR, else $XDG_STATE_HOME/ralign,
@@ -94,6 +108,22 @@ std::string bound_address(const std::string& listen, int port) {
   return host + ":" + std::to_string(port);
 }
 
+// This replica's name in the rows it holds: host and process, unique
+// among replicas on one host.
+std::string replica_name() {
+  char host[256] = {0};
+  gethostname(host, sizeof host - 1);
+  return std::string(host) + "/" + std::to_string(getpid());
+}
+
+// --state-url's PostgreSQL database, else --state-dir's SQLite file, else none.
+std::unique_ptr<ralign::server::StateStore> open_store(const Config& c) {
+  using namespace ralign::server;
+  if (!c.state_url.empty()) return std::make_unique<PgStore>(c.state_url, replica_name());
+  if (!c.state_dir.empty()) return std::make_unique<SessionDb>(c.state_dir, c.state_sync == "full");
+  return nullptr;
+}
+
 int serve(const Config& config, const sigset_t& signals) {
   using namespace ralign::server;
   Limits limits;
@@ -103,15 +133,18 @@ int serve(const Config& config, const sigset_t& signals) {
   limits.message_headroom_bytes = static_cast<long>(config.max_message_mb) << 20;
   limits.idle_timeout = whole_seconds(config.idle_timeout);
   limits.stream_timeout = whole_seconds(config.stream_timeout);
-  std::unique_ptr<SessionDb> db;
-  if (!config.state_dir.empty()) {
-    db = std::make_unique<SessionDb>(config.state_dir, config.state_sync == "full");
-  }
+  Metrics metrics;
+  std::unique_ptr<StateStore> opened = open_store(config);
+  std::unique_ptr<StateStore> db;
+  if (opened) db = std::make_unique<TimedStore>(*opened, metrics);
   SessionStore store(limits, db.get());
-  if (db) {
+  if (db && db->shared()) {
+    spdlog::info("state in {}, shared: sessions are loaded when called", db->where());
+  } else if (db) {
     const auto t0 = std::chrono::steady_clock::now();
     const int restored = store.restore();
-    spdlog::info("state in {}: {} sessions restored in {:.3f} s", db->path(), restored,
+    metrics.restored(restored);
+    spdlog::info("state in {}: {} sessions restored in {:.3f} s", db->where(), restored,
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   } else {
     spdlog::warn("no --state-dir: sessions are lost when the server stops");
@@ -120,7 +153,23 @@ int serve(const Config& config, const sigset_t& signals) {
   Authenticator auth = Authenticator::from_config(config.token_file, config.tls.enabled());
   const bool tokens = auth.tokens_on();
   const std::size_t token_count = auth.token_count();
-  Service service(store, std::move(auth));
+  Service service(store, std::move(auth), &metrics);
+  std::unique_ptr<MetricsHttp> metrics_http;
+  if (!config.metrics_listen.empty()) {
+    metrics_http = std::make_unique<MetricsHttp>(
+        config.metrics_listen,
+        [&] {
+          Gauges g;
+          g.sessions = static_cast<long>(store.size());
+          g.memory_bytes =
+              server_base_bytes() + limits.message_headroom_bytes + store.memory_in_use();
+          g.memory_limit_bytes = limits.max_memory_bytes;
+          g.serving = !service.draining();
+          g.takeovers = store.takeovers();
+          return metrics.render(g);
+        },
+        [&] { return !service.draining(); });
+  }
 
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
@@ -143,10 +192,13 @@ int serve(const Config& config, const sigset_t& signals) {
     return 1;
   }
   const std::string address = bound_address(config.listen, port);
+  // Before "listening on", which tests wait for.
+  if (metrics_http) std::cout << "metrics on " << metrics_http->address() << std::endl;
   std::cout << "listening on " << address << std::endl;  // tests read this line
   if (health_port != 0) {
     std::cout << "health on " << bound_address(config.health_listen, health_port) << std::endl;
   }
+
   spdlog::info("{}{}; bearer tokens {}", config.tls.enabled() ? "TLS" : "plaintext",
                config.tls.client_ca.empty() ? "" : ", client certificates required",
                tokens ? "required (" + std::to_string(token_count) + " accepted)" : "off");
@@ -207,6 +259,11 @@ int main(int argc, char** argv) {
                  "default $RALIGN_STATE_DIR, else $XDG_STATE_HOME/ralign or "
                  "~/.local/state/ralign)")
       ->capture_default_str();
+  app.add_option("--state-url", config.state_url,
+                 "postgresql://... : keep sessions in this PostgreSQL database, shared by every "
+                 "replica (a replica serves the sessions it is called for and takes over those "
+                 "another held); instead of --state-dir")
+      ->envname("RALIGN_STATE_URL");
   app.add_option("--state-sync", config.state_sync,
                  "normal: a commit survives the process being killed; full: also a power loss "
                  "(an fsync a commit)")
@@ -259,6 +316,9 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--health-listen", config.health_listen,
                  "extra plaintext address for health probes (with TLS: health checks only)");
+  app.add_option("--metrics-listen", config.metrics_listen,
+                 "address to serve Prometheus metrics on (GET /metrics) and an HTTP health "
+                 "check (GET /healthz: 200 serving, 503 draining); port 0 picks one");
   CLI11_PARSE(app, argc, argv);
 
   // Block the signals in every thread (gRPC's included) before any starts;

@@ -31,6 +31,14 @@ grpc::Status guarded(const char* rpc, const grpc::ServerContext& context, Body&&
     return grpc::Status(grpc::StatusCode::UNAUTHENTICATED, e.what());
   } catch (const SessionNotFound& e) {
     return grpc::Status(grpc::StatusCode::NOT_FOUND, e.what());
+  } catch (const SessionExists& e) {
+    return grpc::Status(grpc::StatusCode::ALREADY_EXISTS, e.what());
+  } catch (const StoreUnavailable& e) {
+    spdlog::warn("{}: {}", rpc, e.what());
+    return grpc::Status(grpc::StatusCode::UNAVAILABLE, e.what());
+  } catch (const LeaseLost& e) {
+    spdlog::info("{}: {}", rpc, e.what());
+    return grpc::Status(grpc::StatusCode::UNAVAILABLE, e.what());
   } catch (const LimitError& e) {
     spdlog::warn("{}: {}", rpc, e.what());
     return grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED, e.what());
@@ -120,7 +128,7 @@ void log_step(const Session& s, const StepOutcome& o, long window, int iteration
 }  // namespace
 
 std::shared_ptr<Session> Service::session_of(const Caller& caller, const std::string& id) {
-  auto session = store_.get(id);
+  auto session = store_.acquire(id);
   // Another token's session looks exactly like one that does not exist.
   if (auth_.tokens_on() && session->owner() != caller.owner) {
     throw SessionNotFound("no session '" + id + "'");
@@ -129,11 +137,11 @@ std::shared_ptr<Session> Service::session_of(const Caller& caller, const std::st
 }
 
 void Service::open_session(io::ReadResult read, const AlignOptions& options, const Caller& caller,
-                           v1::CreateSessionResponse* response) {
+                           const std::string& id, v1::CreateSessionResponse* response) {
   store_.check_room(read.mesh.num_nodes(), read.mesh.num_triangles());
   // The Aligner orients the mesh; the triangles as given tell how many it flipped.
   const std::vector<Triangle> given = read.mesh.triangles;
-  auto session = store_.create(std::move(read.mesh), options, caller.owner);
+  auto session = store_.create(std::move(read.mesh), options, caller.owner, id);
   fill_summary(session->reference(),
                read.flipped + count_flipped(given, session->reference().triangles), read.warnings,
                response->mutable_summary());
@@ -152,6 +160,7 @@ grpc::Status Service::CreateSession(grpc::ServerContext* context,
     const Caller caller = auth_.caller(*context);
     StepInFlight in_flight(*this);
     const AlignOptions options = to_options(request->options());
+    const std::string id = chosen_session_id(request->session_id());
     io::ReadResult read;
     switch (request->source_case()) {
       case v1::CreateSessionRequest::kMesh:
@@ -166,7 +175,7 @@ grpc::Status Service::CreateSession(grpc::ServerContext* context,
       default:
         throw InputError("CreateSession needs a mesh or a mesh file");
     }
-    open_session(std::move(read), options, caller, response);
+    open_session(std::move(read), options, caller, id, response);
     return grpc::Status::OK;
   });
 }
@@ -186,7 +195,7 @@ grpc::Status Service::CreateSessionStream(grpc::ServerContext* context,
       if (upload.file_bytes() > 0) store_.check_file_room(upload.file_bytes());
     }
     if (context->IsCancelled()) throw Cancelled("upload cancelled");
-    open_session(upload.finish(), upload.options(), caller, response);
+    open_session(upload.finish(), upload.options(), caller, upload.session_id(), response);
     return grpc::Status::OK;
   });
 }
@@ -197,7 +206,7 @@ grpc::Status Service::Align(grpc::ServerContext* context, const v1::AlignRequest
     const Caller caller = auth_.caller(*context);
     StepInFlight in_flight(*this);
     auto session = session_of(caller, request->session_id());
-    const StepOutcome outcome = session->step(to_step(*request), stop_check(*context));
+    const StepOutcome outcome = counted_step(*session, to_step(*request), stop_check(*context));
     log_step(*session, outcome, request->window(), request->iteration());
     response->set_window(request->window());
     response->set_iteration(request->iteration());
@@ -229,6 +238,13 @@ grpc::Status Service::Track(grpc::ServerContext* context,
       if (session->closed()) {
         return grpc::Status(grpc::StatusCode::NOT_FOUND,
                             "session " + session->id() + " was closed");
+      }
+      // Shared store: a stream whose session another replica took over ends;
+      // the client's next stream reaches the replica that serves it.
+      if (!store_.still_held(*session)) {
+        return grpc::Status(grpc::StatusCode::UNAVAILABLE,
+                            "session " + session->id() +
+                                " was taken over by another replica: open the stream again");
       }
       std::optional<StepInFlight> in_flight;  // this frame's step
       try {
@@ -268,7 +284,7 @@ v1::StepResult Service::track_step(Session& session, const v1::Frame& frame,
     return result;
   }
   try {
-    const StepOutcome outcome = session.step(to_step(frame), stop);
+    const StepOutcome outcome = counted_step(session, to_step(frame), stop);
     log_step(session, outcome, frame.window(), frame.iteration());
     fill_step_result(
         outcome, session.reference_positions(),
@@ -285,6 +301,37 @@ v1::StepResult Service::track_step(Session& session, const v1::Frame& frame,
     reject(std::string("internal error: ") + e.what());
   }
   return result;
+}
+
+StepOutcome Service::counted_step(Session& session, const StepRequest& request,
+                                  const StopCheck& stop) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto ended = [&](StepEnd end) {
+    if (metrics_) {
+      metrics_->step_ended(
+          end, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+  };
+  try {
+    StepOutcome outcome = session.step(request, stop);
+    if (metrics_) {
+      metrics_->step(outcome.report,
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    return outcome;
+  } catch (const InputError&) {
+    ended(StepEnd::Refused);
+    throw;
+  } catch (const BaseMismatch&) {
+    ended(StepEnd::Refused);
+    throw;
+  } catch (const Cancelled&) {
+    ended(StepEnd::Cancelled);
+    throw;
+  } catch (...) {
+    ended(StepEnd::Failed);
+    throw;
+  }
 }
 
 bool Service::drain(std::chrono::milliseconds grace) {

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 
+#include "metrics.hpp"
 #include "ralign/io/mesh_io.hpp"
 #include "ralign/v1/ralign.grpc.pb.h"
 #include "security.hpp"
@@ -19,8 +20,9 @@ namespace ralign::server {
 class Service final : public v1::AlignmentService::Service {
  public:
   // `auth` checks every call (security.hpp); the default lets every call in.
-  explicit Service(SessionStore& store, Authenticator auth = {})
-      : store_(store), auth_(std::move(auth)) {}
+  // `metrics`, when given, counts and times the steps.
+  explicit Service(SessionStore& store, Authenticator auth = {}, Metrics* metrics = nullptr)
+      : store_(store), auth_(std::move(auth)), metrics_(metrics) {}
 
   grpc::Status CreateSession(grpc::ServerContext* context, const v1::CreateSessionRequest* request,
                              v1::CreateSessionResponse* response) override;
@@ -45,20 +47,24 @@ class Service final : public v1::AlignmentService::Service {
   // running, or false after `grace`. The caller then shuts the gRPC server
   // down, which cancels streams idle between frames.
   bool drain(std::chrono::milliseconds grace);
+  bool draining() const { return draining_.load(); }
 
  private:
   friend class StepInFlight;
   // One frame of a Track stream: a bad frame is a REJECTED result; throws
   // Cancelled only, when the stream is cancelled during the step.
   v1::StepResult track_step(Session& session, const v1::Frame& frame, const StopCheck& stop);
+  // Session::step, counted and timed in metrics_.
+  StepOutcome counted_step(Session& session, const StepRequest& request, const StopCheck& stop);
   // The session `id` if `caller` may use it; SessionNotFound otherwise.
   std::shared_ptr<Session> session_of(const Caller& caller, const std::string& id);
   // Opens a session on a mesh read from a request, fills the response.
   void open_session(io::ReadResult read, const AlignOptions& options, const Caller& caller,
-                    v1::CreateSessionResponse* response);
+                    const std::string& id, v1::CreateSessionResponse* response);
 
   SessionStore& store_;
   const Authenticator auth_;
+  Metrics* const metrics_;
   std::atomic<bool> draining_{false};
   std::atomic<int> steps_in_flight_{0};
 };

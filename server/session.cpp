@@ -4,12 +4,12 @@
 #include <utility>
 
 #include "ralign/errors.hpp"
-#include "session_db.hpp"
+#include "state_store.hpp"
 
 namespace ralign::server {
 
 Session::Session(std::string id, std::string owner, Mesh reference, AlignOptions options,
-                 SessionDb* db, long memory_estimate)
+                 StateStore* db, long memory_estimate)
     : id_(std::move(id)),
       owner_(std::move(owner)),
       num_nodes_(reference.num_nodes()),
@@ -21,7 +21,7 @@ Session::Session(std::string id, std::string owner, Mesh reference, AlignOptions
 }
 
 Session::Session(std::string id, std::string owner, Mesh reference, AlignOptions options,
-                 SessionDb* db, long memory_estimate, RestoredState restored)
+                 StateStore* db, long memory_estimate, RestoredState restored)
     : Session(std::move(id), std::move(owner), std::move(reference), options, db, memory_estimate) {
   if (restored.committed) {
     const AlignmentState& c = *restored.committed;

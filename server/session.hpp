@@ -26,7 +26,7 @@
 
 namespace ralign::server {
 
-class SessionDb;
+class StateStore;
 
 // One step of a session: a window, an iteration in it, the curves.
 struct StepRequest {
@@ -79,10 +79,10 @@ struct RestoredState {
 class Session {
  public:
   // `db` may be null (no persistence); the caller has stored the new session.
-  Session(std::string id, std::string owner, Mesh reference, AlignOptions options, SessionDb* db,
+  Session(std::string id, std::string owner, Mesh reference, AlignOptions options, StateStore* db,
           long memory_estimate);
   // A restored session.
-  Session(std::string id, std::string owner, Mesh reference, AlignOptions options, SessionDb* db,
+  Session(std::string id, std::string owner, Mesh reference, AlignOptions options, StateStore* db,
           long memory_estimate, RestoredState restored);
 
   const std::string& id() const { return id_; }
@@ -135,7 +135,7 @@ class Session {
   const std::string owner_;
   const int num_nodes_, num_triangles_;
   const long memory_estimate_;
-  SessionDb* const db_;
+  StateStore* const db_;
   mutable std::mutex mutex_;  // guards everything below
   Aligner aligner_;
   WindowState marks_;

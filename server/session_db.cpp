@@ -21,9 +21,6 @@ namespace {
 // version 1 database is upgraded in place when opened: kUpgradeFrom1).
 constexpr int kSchemaVersion = 2;
 
-// The changes stored over a state add up to at most this share of its size.
-constexpr std::size_t kChangeShare = 2;  // one half
-
 // The large values live in tables of their own: SQLite rewrites a whole
 // row on every update, and the window marks change every step (with the
 // mesh and the state in the sessions row, a marks update of a
@@ -245,37 +242,25 @@ void SessionDb::insert(const std::string& id, const std::string& owner, const Me
   m.blob(2, mesh);
   m.run();
   tx.commit();
-  stored_[id] = Stored{};
+  stored_[id] = StoredRecord{};
 }
 
 void SessionDb::save_commit(const std::string& id, const WindowState& marks,
                             const AlignmentState* committed, const AlignmentState* stored,
                             long stored_commit) {
-  Stored now;
+  StoredRecord now;
   {
     std::lock_guard lock(mutex_);
     now = stored_[id];
   }
   // Encoded outside the lock: other sessions' commits go on meanwhile (one
   // session's commits come one at a time, behind its own lock).
-  if (committed && stored && now.has_state && now.commit == stored_commit &&
-      can_encode_change(*stored, *committed)) {
-    const std::string change = encode_state_change(*stored, *committed);
-    if (now.change_bytes + change.size() <= now.state_bytes / kChangeShare) {
-      std::lock_guard lock(mutex_);
-      if (save_change(id, marks, change)) {
-        Stored& s = stored_[id];
-        s.commit = marks.commit;
-        ++s.next_change;
-        s.change_bytes += change.size();
-      }
-      return;
-    }
-  }
-  const std::string state = committed ? encode_state(*committed) : std::string();
+  const CommitWrite write = encode_commit(now, committed, stored, stored_commit);
   std::lock_guard lock(mutex_);
-  if (save_whole(id, marks, committed ? &state : nullptr))
-    stored_[id] = Stored{committed != nullptr, marks.commit, 0, state.size(), 0};
+  const bool saved = write.as_change
+                         ? save_change(id, marks, write.bytes)
+                         : save_whole(id, marks, write.has_state ? &write.bytes : nullptr);
+  if (saved) record_commit(stored_[id], write, marks.commit);
 }
 
 bool SessionDb::update_marks(const std::string& id, const WindowState& marks) {
@@ -362,10 +347,10 @@ void SessionDb::for_each(
       stored.marks.closed = s.column_int(5) != 0;
       stored.marks.committed_window = s.column_int(6);
       stored.marks.commit = s.column_int(7);
-      Stored row;
+      StoredRecord row;
       if (!s.column_null(8)) {
         stored.committed = decode_state(s.column_blob(8));
-        row = Stored{true, stored.marks.commit, 0, s.column_blob(8).size(), 0};
+        row = StoredRecord{true, stored.marks.commit, 0, s.column_blob(8).size(), 0};
       }
       Statement changes(db_, "SELECT seq, change FROM state_changes WHERE id = ?1 ORDER BY seq",
                         path_);

@@ -35,37 +35,18 @@
 
 #include <functional>
 #include <mutex>
-#include <optional>
-#include <stdexcept>
 #include <string>
 #include <unordered_map>
 
-#include "ralign/alignment_state.hpp"
-#include "ralign/mesh.hpp"
-#include "ralign/options.hpp"
-#include "window_state.hpp"
+#include "commit_record.hpp"
+#include "state_store.hpp"
 
 struct sqlite3;
 
 namespace ralign::server {
 
-// The database cannot be opened, read or written; the message names the
-// file and SQLite's reason.
-struct StorageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-// A session as read back.
-struct StoredSession {
-  std::string id;
-  std::string owner;
-  Mesh reference;
-  AlignOptions options;
-  WindowState marks;
-  std::optional<AlignmentState> committed;  // none: the reference state
-};
-
-class SessionDb {
+// Errors are StorageError, naming the file and SQLite's reason.
+class SessionDb final : public StateStore {
  public:
   // Creates DIR (mode 0700) and the database when missing. Throws
   // StorageError.
@@ -75,36 +56,23 @@ class SessionDb {
   SessionDb& operator=(const SessionDb&) = delete;
 
   const std::string& path() const { return path_; }
+  const std::string& where() const override { return path_; }
+  bool shared() const override { return false; }
 
   void insert(const std::string& id, const std::string& owner, const Mesh& reference,
-              const AlignOptions& options, const WindowState& marks);
-  // C changed: `committed` (nullptr: the reference state) and the marks.
-  // `stored`, when given, is the C the database holds now (the last one
-  // saved or restored), with its commit number: C is then stored as the
-  // change from it, unless the database's last commit has another number
-  // (a caller that lost track gets C stored whole).
+              const AlignOptions& options, const WindowState& marks) override;
+  // C is stored as the change from `stored` unless the database's last
+  // commit has another number (a caller that lost track gets C stored whole).
   void save_commit(const std::string& id, const WindowState& marks, const AlignmentState* committed,
-                   const AlignmentState* stored = nullptr, long stored_commit = -1);
-  // The marks alone.
-  void save_window(const std::string& id, const WindowState& marks);
-  void remove(const std::string& id);
-
-  // Every stored session, oldest first, one at a time. A row that cannot
-  // be decoded is passed to `skipped` with the reason and left in place.
-  void for_each(const std::function<void(StoredSession&&)>& restore,
-                const std::function<void(const std::string& id, const std::string& why)>& skipped);
+                   const AlignmentState* stored = nullptr, long stored_commit = -1) override;
+  void save_window(const std::string& id, const WindowState& marks) override;
+  void remove(const std::string& id) override;
+  void for_each(
+      const std::function<void(StoredSession&&)>& restore,
+      const std::function<void(const std::string& id, const std::string& why)>& skipped) override;
   long count();
 
  private:
-  // What a session's row holds: a state or the reference (none), and the
-  // changes stored over it.
-  struct Stored {
-    bool has_state = false;
-    long commit = -1;              // the last commit saved, whole or as a change
-    long next_change = 0;          // the next change's seq
-    std::size_t state_bytes = 0;   // of the stored state
-    std::size_t change_bytes = 0;  // of its changes, summed
-  };
   class Transaction;
 
   void exec(const char* sql);
@@ -117,7 +85,7 @@ class SessionDb {
   int lock_fd_ = -1;
   sqlite3* db_ = nullptr;
   std::mutex mutex_;
-  std::unordered_map<std::string, Stored> stored_;  // by session id, under mutex_
+  std::unordered_map<std::string, StoredRecord> stored_;  // by session id, under mutex_
 };
 
 }  // namespace ralign::server

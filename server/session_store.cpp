@@ -9,6 +9,7 @@
 
 #include "memory_estimate.hpp"
 #include "ralign/allocator.hpp"
+#include "state_codec.hpp"
 
 namespace ralign::server {
 
@@ -36,7 +37,7 @@ std::string random_session_id() {
   return id;
 }
 
-SessionStore::SessionStore(Limits limits, SessionDb* db) : limits_(limits), db_(db) {}
+SessionStore::SessionStore(Limits limits, StateStore* db) : limits_(limits), db_(db) {}
 
 SessionStore::~SessionStore() { stop_reaper(); }
 
@@ -85,12 +86,13 @@ std::shared_ptr<Session> SessionStore::own(std::unique_ptr<Session> session) con
 }
 
 std::shared_ptr<Session> SessionStore::create(Mesh reference, AlignOptions options,
-                                              std::string owner) {
+                                              std::string owner, std::string id) {
   const long nodes = reference.num_nodes();
   const long bytes =
       estimate_session_bytes(nodes, reference.num_triangles(), options.relax_reference);
   {  // Room is reserved while the Aligner is built outside the lock.
     std::lock_guard<std::mutex> lock(mutex_);
+    if (!id.empty() && sessions_.count(id)) throw SessionExists("session '" + id + "' exists");
     check_room_locked(nodes, bytes);
     bytes_reserved_ += bytes;
     ++sessions_reserved_;
@@ -102,8 +104,9 @@ std::shared_ptr<Session> SessionStore::create(Mesh reference, AlignOptions optio
   };
   std::shared_ptr<Session> session;
   try {
-    session = own(std::make_unique<Session>(random_session_id(), std::move(owner),
-                                            std::move(reference), options, db_, bytes));
+    if (id.empty()) id = random_session_id();
+    session = own(std::make_unique<Session>(std::move(id), std::move(owner), std::move(reference),
+                                            options, db_, bytes));
     if (db_) db_->insert(session->id(), session->owner(), session->reference(), options, {});
   } catch (...) {
     unreserve();
@@ -117,8 +120,122 @@ std::shared_ptr<Session> SessionStore::create(Mesh reference, AlignOptions optio
   return session;
 }
 
+std::shared_ptr<Session> SessionStore::take_over(const std::string& id) {
+  std::lock_guard<std::mutex> one_at_a_time(load_mutex_);
+  {  // Another call may have loaded it meanwhile.
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = sessions_.find(id);
+    if (it != sessions_.end()) return it->second;
+  }
+  std::optional<StoredSession> s;
+  try {
+    s = db_->take_over(id);
+  } catch (const CodecError& e) {
+    spdlog::error("session {} in {} cannot be read: {}", id, db_->where(), e.what());
+    throw StorageError("session " + id + " cannot be read from the store: " + e.what());
+  }
+  if (!s) return nullptr;
+  const long bytes = estimate_session_bytes(s->reference.num_nodes(), s->reference.num_triangles(),
+                                            s->options.relax_reference);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    check_room_locked(s->reference.num_nodes(), bytes);
+    bytes_reserved_ += bytes;
+    ++sessions_reserved_;
+  }
+  std::shared_ptr<Session> session;
+  try {
+    session = own(std::make_unique<Session>(std::move(s->id), std::move(s->owner),
+                                            std::move(s->reference), s->options, db_, bytes,
+                                            RestoredState{s->marks, std::move(s->committed)}));
+  } catch (...) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    bytes_reserved_ -= bytes;
+    --sessions_reserved_;
+    db_->forget(id);
+    throw;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  bytes_reserved_ -= bytes;
+  --sessions_reserved_;
+  bytes_in_use_ += bytes;
+  sessions_.emplace(id, session);
+  ++takeovers_;
+  return session;
+}
+
+std::shared_ptr<Session> SessionStore::drop_locked(const std::string& id) {
+  auto it = sessions_.find(id);
+  if (it == sessions_.end()) return nullptr;
+  std::shared_ptr<Session> gone = std::move(it->second);
+  gone->mark_closed();
+  bytes_in_use_ -= gone->memory_estimate();
+  sessions_.erase(it);
+  return gone;
+}
+
+std::shared_ptr<Session> SessionStore::acquire(const std::string& id) {
+  if (!db_ || !db_->shared()) return get(id);
+  std::shared_ptr<Session> held;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = sessions_.find(id);
+    if (it != sessions_.end()) held = it->second;
+  }
+  if (held && db_->confirm(id)) {
+    held->touch();
+    return held;
+  }
+  if (held) {  // another replica took it: this copy is stale
+    spdlog::info("session {}: taken over by another replica; loading it again", id);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (sessions_.count(id) && sessions_[id] == held) drop_locked(id);
+    db_->forget(id);
+  }
+  held.reset();  // destroyed outside the lock
+  auto session = take_over(id);
+  if (!session) throw SessionNotFound("no session '" + id + "'");
+  session->touch();
+  return session;
+}
+
+bool SessionStore::still_held(const Session& session) {
+  if (!db_ || !db_->shared()) return true;
+  return db_->confirm(session.id());
+}
+
+int SessionStore::sweep_leases() {
+  if (!db_ || !db_->shared()) return 0;
+  const auto now = std::chrono::steady_clock::now();
+  std::vector<std::string> held, used;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& [id, s] : sessions_) {
+      held.push_back(id);
+      if (s->last_used() >= last_sweep_) used.push_back(id);
+    }
+  }
+  last_sweep_ = now;
+  std::vector<std::shared_ptr<Session>> gone;
+  {
+    const std::vector<std::string> lost = db_->lost(held);
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& id : lost) {
+      if (auto s = drop_locked(id)) gone.push_back(std::move(s));
+      db_->forget(id);
+    }
+  }
+  for (const auto& s : gone) spdlog::info("session {}: let go, another replica holds it", s->id());
+  const double orphan_after = static_cast<double>(limits_.idle_timeout.count());
+  for (const auto& id : db_->renew(used, orphan_after)) {
+    spdlog::info("session {} deleted from {}: no replica used it for {} s", id, db_->where(),
+                 limits_.idle_timeout.count());
+  }
+  return static_cast<int>(gone.size());
+}
+
 int SessionStore::restore() {
-  if (!db_) return 0;
+  if (!db_ || db_->shared()) return 0;
   int restored = 0;
   db_->for_each(
       [&](StoredSession&& s) {
@@ -134,12 +251,12 @@ int SessionStore::restore() {
           sessions_.emplace(id, std::move(session));
           ++restored;
         } catch (const std::exception& e) {
-          spdlog::error("session {} in {} cannot be restored, left stored: {}", id, db_->path(),
+          spdlog::error("session {} in {} cannot be restored, left stored: {}", id, db_->where(),
                         e.what());
         }
       },
       [&](const std::string& id, const std::string& why) {
-        spdlog::error("session {} in {} cannot be read, left stored: {}", id, db_->path(), why);
+        spdlog::error("session {} in {} cannot be read, left stored: {}", id, db_->where(), why);
       });
   const long used = server_base_bytes() + limits_.message_headroom_bytes + bytes_in_use_;
   if (limits_.max_memory_bytes > 0 && used > limits_.max_memory_bytes) {
@@ -163,12 +280,9 @@ void SessionStore::close(const std::string& id) {
   if (db_) db_->remove(id);       // first: a session that cannot be deleted stays open
   std::shared_ptr<Session> gone;  // destroyed (and its memory released) outside the lock
   std::lock_guard<std::mutex> lock(mutex_);
-  auto it = sessions_.find(id);
-  if (it == sessions_.end()) throw SessionNotFound("no session '" + id + "'");
-  gone = std::move(it->second);
-  gone->mark_closed();
-  bytes_in_use_ -= gone->memory_estimate();
-  sessions_.erase(it);
+  gone = drop_locked(id);
+  if (!gone) throw SessionNotFound("no session '" + id + "'");
+  if (db_) db_->forget(id);
 }
 
 void SessionStore::forget(const std::string& id) {
@@ -240,17 +354,25 @@ void SessionStore::start_reaper() {
       t = limits_.stream_timeout;
     return t;
   }();
-  if (shortest.count() <= 0 || reaper_.joinable()) return;
+  const bool shared = db_ && db_->shared();  // the lease sweep runs whatever the timeouts
+  if ((shortest.count() <= 0 && !shared) || reaper_.joinable()) return;
   // Look a few times a timeout, at least once a second.
-  const auto period = std::clamp<std::chrono::milliseconds>(
-      std::chrono::duration_cast<std::chrono::milliseconds>(shortest) / 4,
-      std::chrono::milliseconds(50), std::chrono::milliseconds(1000));
+  const auto period = shortest.count() <= 0
+                          ? std::chrono::milliseconds(1000)
+                          : std::clamp<std::chrono::milliseconds>(
+                                std::chrono::duration_cast<std::chrono::milliseconds>(shortest) / 4,
+                                std::chrono::milliseconds(50), std::chrono::milliseconds(1000));
   reaper_ = std::thread([this, period] {
     std::unique_lock<std::mutex> lock(reaper_mutex_);
     while (!reaper_wake_.wait_for(lock, period, [this] { return reaper_stop_; })) {
       lock.unlock();
       end_silent_streams();
       reap_idle();
+      try {
+        sweep_leases();
+      } catch (const std::exception& e) {
+        spdlog::warn("lease sweep: {}", e.what());
+      }
       lock.lock();
     }
   });

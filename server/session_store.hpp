@@ -1,8 +1,14 @@
 // The server's sessions by id, their limits (count, nodes, memory), the
-// session database behind them, and the reaper that closes sessions left
-// idle and ends Track streams left silent.
+// store behind them (state_store.hpp), and the reaper that closes sessions
+// left idle and ends Track streams left silent.
+//
+// With a shared store the sessions held here are those whose lease this
+// replica holds: acquire() takes over a session another replica held (or
+// one that no replica holds, after a restart), and the reaper lets go of
+// sessions whose lease another replica took.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <memory>
@@ -13,7 +19,7 @@
 #include <unordered_map>
 
 #include "session.hpp"
-#include "session_db.hpp"
+#include "state_store.hpp"
 
 namespace ralign::server {
 
@@ -42,7 +48,7 @@ std::string random_session_id();
 class SessionStore {
  public:
   // `db` may be null: sessions live in memory only.
-  SessionStore(Limits limits, SessionDb* db = nullptr);
+  SessionStore(Limits limits, StateStore* db = nullptr);
   ~SessionStore();  // stops the reaper
   SessionStore(const SessionStore&) = delete;
   SessionStore& operator=(const SessionStore&) = delete;
@@ -58,12 +64,24 @@ class SessionStore {
   void check_file_room(long bytes) const;
   // Builds the session's Aligner (MeshError for a mesh the core refuses),
   // stores it in the database, then makes it visible.
-  std::shared_ptr<Session> create(Mesh reference, AlignOptions options, std::string owner = {});
+  // `id` empty: a new random one; else the caller's (SessionExists when a
+  // session has it).
+  std::shared_ptr<Session> create(Mesh reference, AlignOptions options, std::string owner = {},
+                                  std::string id = {});
   // Every session of the database, before the server listens. Returns how
   // many were restored; those that cannot be are logged and left stored.
   int restore();
   // Throws SessionNotFound.
   std::shared_ptr<Session> get(const std::string& id) const;
+  // The session for a call: get(), and with a shared store the lease
+  // confirmed, or taken over when another replica holds it or none does
+  // (loaded from the store; LimitError when it does not fit). Throws
+  // SessionNotFound, StoreUnavailable.
+  std::shared_ptr<Session> acquire(const std::string& id);
+  // With a shared store: false once another replica took the session.
+  bool still_held(const Session& session);
+  // Sessions taken over from the store since the start.
+  long takeovers() const { return takeovers_.load(); }
   // Throws SessionNotFound.
   void close(const std::string& id);
   std::size_t size() const;
@@ -76,6 +94,10 @@ class SessionStore {
   void stop_reaper();
   int reap_idle();
   int end_silent_streams();
+  // Shared store: lets go of the sessions another replica took, renews the
+  // use of those used here, and deletes orphans (sessions no replica has
+  // used for the idle timeout). Returns how many were let go.
+  int sweep_leases();
 
  private:
   // The session's shared pointer: its memory goes back to the system when a
@@ -84,14 +106,21 @@ class SessionStore {
   // Under mutex_: LimitError when one more session of `bytes` does not fit.
   void check_room_locked(long num_nodes, long bytes) const;
   void forget(const std::string& id);  // from the database, quietly
+  // Loads `id` from a shared store with its lease; none when not stored.
+  std::shared_ptr<Session> take_over(const std::string& id);
+  // Out of the map (closed for whoever still holds it): under mutex_.
+  std::shared_ptr<Session> drop_locked(const std::string& id);
 
   const Limits limits_;
-  SessionDb* const db_;
+  StateStore* const db_;
   mutable std::mutex mutex_;
   std::unordered_map<std::string, std::shared_ptr<Session>> sessions_;
   long bytes_in_use_ = 0;    // estimates of sessions_
   long bytes_reserved_ = 0;  // sessions being built
   int sessions_reserved_ = 0;
+  std::mutex load_mutex_;  // one take-over at a time: two calls never load one session twice
+  std::atomic<long> takeovers_{0};
+  std::chrono::steady_clock::time_point last_sweep_ = std::chrono::steady_clock::now();
 
   std::mutex reaper_mutex_;
   std::condition_variable reaper_wake_;

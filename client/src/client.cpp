@@ -40,6 +40,20 @@ std::shared_ptr<grpc::Channel> make_channel(const std::string& server, int max_m
   return grpc::CreateCustomChannel(server, client::channel_credentials(tls), args);
 }
 
+// The call may not have reached a server, and a retry may reach one:
+// UNAVAILABLE, or the stream cut off under it, which a proxy between the
+// client and a replica that went away reports as UNKNOWN "Stream removed"
+// or INTERNAL "RST_STREAM" rather than UNAVAILABLE.
+bool cut_off_status(const grpc::Status& s) {
+  if (s.error_code() == grpc::StatusCode::UNAVAILABLE) return true;
+  const std::string& m = s.error_message();
+  return (s.error_code() == grpc::StatusCode::UNKNOWN ||
+          s.error_code() == grpc::StatusCode::INTERNAL) &&
+         (m.find("Stream removed") != std::string::npos ||
+          m.find("RST_STREAM") != std::string::npos ||
+          m.find("Socket closed") != std::string::npos);
+}
+
 [[noreturn]] void fail(const grpc::Status& s, const std::string& what) {
   throw ClientError(s.error_code(), what + ": " + s.error_message());
 }
@@ -152,11 +166,13 @@ struct Client::Impl {
   std::unique_ptr<v1::AlignmentService::Stub> stub;
 
   std::string session_id;
+  std::string creating;  // the id of the session CreateSession is opening
+  bool cut_off = false;  // the last call() had an attempt end UNAVAILABLE
   std::vector<double> reference;
   std::vector<int> triangles;
   WindowState mine;    // what the solver has been told
   ServerState server;  // a mirror of the server's session
-  int reconnects = 0, resends = 0, recreations = 0;
+  int reconnects = 0, resends = 0, recreations = 0, recovered = 0;
 
   explicit Impl(ClientOptions o) : options(std::move(o)) { connect(); }
 
@@ -166,19 +182,22 @@ struct Client::Impl {
     stub = v1::AlignmentService::NewStub(channel);
   }
 
-  // One RPC; after UNAVAILABLE a fresh channel and a retry. The deadline
+  // One RPC; after UNAVAILABLE (or a stream cut off) a fresh channel and a retry. The deadline
   // bounds the whole call, retries included.
   template <class Rpc>
   grpc::Status call(Rpc&& rpc) {
     const auto give_up = Clock::now() + options.deadline;
     auto backoff = options.retry_backoff;
+    cut_off = false;
     for (int attempt = 0;; ++attempt) {
       grpc::ClientContext ctx;
       ctx.set_deadline(give_up);
       client::add_token(ctx, options.token);
+      client::add_session(ctx, creating.empty() ? session_id : creating);
       const grpc::Status s = rpc(ctx);
-      if (s.error_code() != grpc::StatusCode::UNAVAILABLE || attempt >= options.retries ||
-          Clock::now() + backoff >= give_up) {
+      const bool retry = cut_off_status(s);
+      cut_off = cut_off || retry;
+      if (!retry || attempt >= options.retries || Clock::now() + backoff >= give_up) {
         return s;
       }
       std::this_thread::sleep_for(backoff);
@@ -190,11 +209,16 @@ struct Client::Impl {
   }
 
   // CreateSessionStream: the options and the mesh in parts of 1 MiB.
+  // The id is the client's (CreateSessionRequest.session_id), so that a
+  // proxy routing by the session header creates the session on the replica
+  // that will serve it; a server that picks its own is followed.
   SessionInfo create_session() {
     v1::CreateSessionResponse response;
+    creating = client::new_session_id();
     const grpc::Status s = call([&](grpc::ClientContext& ctx) {
       auto writer = stub->CreateSessionStream(&ctx, &response);
       v1::CreateSessionRequest part;
+      part.set_session_id(creating);
       client::to_proto(options.align, part.mutable_options());
       const std::size_t doubles = kPartBytes / sizeof(double), ints = kPartBytes / sizeof(int);
       std::size_t x = 0, t = 0;
@@ -212,7 +236,16 @@ struct Client::Impl {
       writer->WritesDone();
       return writer->Finish();
     });
-    if (!s.ok()) fail(s, "CreateSession on " + options.server);
+    // A creation whose answer was cut off may have been made: the id is ours.
+    if (cut_off && s.error_code() == grpc::StatusCode::ALREADY_EXISTS) {
+      response.set_session_id(creating);
+      response.mutable_summary()->set_nodes(static_cast<int>(reference.size() / 3));
+      response.mutable_summary()->set_triangles(static_cast<int>(triangles.size() / 3));
+    } else if (!s.ok()) {
+      creating.clear();
+      fail(s, "CreateSession on " + options.server);
+    }
+    creating.clear();
     session_id = response.session_id();
     server = ServerState{};
     server.committed = reference;
@@ -291,6 +324,50 @@ struct Client::Impl {
     ++recreations;
   }
 
+  // A converged step whose attempt was cut off (UNAVAILABLE: a replica
+  // killed, a connection lost) may have been committed before its answer
+  // was lost; its retry is then refused, the window being closed. When the
+  // server's committed state is that step's commit, it is the step's
+  // result bit for bit, and the answer is made from it (the report is lost).
+  bool recover_commit(const v1::AlignRequest& request, v1::StepResult* result) {
+    if (!request.converged()) return false;  // not committed: a retry solves it again
+    const long expected = request.expect_base_commit();
+    v1::GetMeshResponse m;
+    if (!fetch_mesh(&m, true, {v1::COMMITTED}).ok()) return false;
+    if (!m.has_window() || m.window() != request.window() || !m.window_closed() ||
+        m.committed_window() != request.window() || m.commit() != expected + 1) {
+      return false;
+    }
+    const bool opens = !server.window || request.window() > *server.window;
+    const std::vector<double>& base = opens && server.pending ? *server.pending : server.committed;
+    if (m.committed_xyz_size() != static_cast<int>(base.size())) return false;
+    result->Clear();
+    result->set_window(request.window());
+    result->set_iteration(request.iteration());
+    result->set_time(request.time());
+    result->set_status(v1::StepResult::ALIGNED);
+    result->set_message(
+        "the answer was lost with its connection; the step had been committed, "
+        "and this is the committed state");
+    result->set_base(v1::StepResult::COMMITTED);
+    result->set_session_window(m.window());
+    result->set_base_commit(expected);
+    result->set_committed(true);
+    result->set_commit(m.commit());
+    for (std::size_t i = 0; 3 * i + 2 < base.size(); ++i) {
+      const double* b = &base[3 * i];
+      const double* c = &m.committed_xyz()[static_cast<int>(3 * i)];
+      if (b[0] == c[0] && b[1] == c[1] && b[2] == c[2]) continue;
+      result->add_moved_nodes(static_cast<int>(i));
+      for (int k = 0; k < 3; ++k) {
+        result->add_displacement(c[k] - b[k]);
+        result->add_moved_positions(c[k]);
+      }
+    }
+    ++recovered;
+    return true;
+  }
+
   // Align against the base the mirror expects: resyncs once on ABORTED,
   // recreates a lost session once.
   grpc::Status align(v1::AlignRequest& request, v1::StepResult* result) {
@@ -300,6 +377,10 @@ struct Client::Impl {
       request.set_expect_base_commit(server.base_for(request.window()));
       const grpc::Status s =
           call([&](grpc::ClientContext& ctx) { return stub->Align(&ctx, request, result); });
+      if (cut_off && s.error_code() == grpc::StatusCode::INVALID_ARGUMENT &&
+          recover_commit(request, result)) {
+        return grpc::Status::OK;
+      }
       if (s.error_code() == grpc::StatusCode::ABORTED && !resynced) {
         resynced = true;
         resync();
@@ -345,6 +426,7 @@ Client::~Client() {
   grpc::ClientContext ctx;  // best effort, no retry
   ctx.set_deadline(Clock::now() + std::chrono::seconds(2));
   client::add_token(ctx, impl_->options.token);
+  client::add_session(ctx, impl_->session_id);
   v1::CloseSessionRequest request;
   request.set_session_id(impl_->session_id);
   v1::CloseSessionResponse response;
@@ -515,5 +597,6 @@ void Client::set_deadline(std::chrono::milliseconds deadline) {
 int Client::reconnects() const { return impl_->reconnects; }
 int Client::resends() const { return impl_->resends; }
 int Client::recreations() const { return impl_->recreations; }
+int Client::recovered() const { return impl_->recovered; }
 
 }  // namespace ralign

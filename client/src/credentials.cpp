@@ -1,7 +1,9 @@
 #include "credentials.hpp"
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 namespace ralign {
@@ -65,6 +67,21 @@ std::shared_ptr<grpc::ChannelCredentials> channel_credentials(const TlsOptions& 
 
 void add_token(grpc::ClientContext& context, const std::string& token) {
   if (!token.empty()) context.AddMetadata("authorization", "Bearer " + token);
+}
+
+void add_session(grpc::ClientContext& context, const std::string& session_id) {
+  if (!session_id.empty()) context.AddMetadata(kSessionHeader, session_id);
+}
+
+std::string new_session_id() {
+  std::random_device rd;
+  std::string id;
+  for (int i = 0; i < 4; ++i) {
+    char hex[9];
+    std::snprintf(hex, sizeof hex, "%08x", static_cast<unsigned>(rd()));
+    id += hex;
+  }
+  return id;
 }
 
 }  // namespace client

@@ -98,6 +98,12 @@ ServerProcess::ServerProcess(std::vector<std::string> args, const std::string& l
   }
   address_ = out.substr(at + marker.size(), eol - at - marker.size());
   port_ = std::stoi(address_.substr(address_.rfind(':') + 1));
+  // "metrics on HOST:PORT" comes before "listening on".
+  const auto metrics = out.find("metrics on ");
+  if (metrics != std::string::npos && metrics < at) {
+    const std::string m = out.substr(metrics, out.find('\n', metrics) - metrics);
+    metrics_port_ = std::stoi(m.substr(m.rfind(':') + 1));
+  }
 }
 
 ServerProcess::~ServerProcess() {

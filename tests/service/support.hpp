@@ -47,6 +47,8 @@ class ServerProcess {
 
   const std::string& address() const { return address_; }
   int port() const { return port_; }
+  // The --metrics-listen port, when the server was given one (0 otherwise).
+  int metrics_port() const { return metrics_port_; }
   pid_t pid() const { return pid_; }
   bool running() const { return pid_ > 0; }
   // SIGTERM, then wait (SIGKILL after the timeout). Returns the exit code,
@@ -63,6 +65,7 @@ class ServerProcess {
   int stdout_fd_ = -1;
   std::string address_;
   int port_ = 0;
+  int metrics_port_ = 0;
 };
 
 // A TCP relay from a port of 127.0.0.1 to a port of 127.0.0.1 that can be

@@ -32,6 +32,15 @@
 // from the reference mesh, and the displacements stay consistent with the
 // solver's own mesh.
 //
+// Scaled out (several replicas behind a proxy, docker/README.md): the
+// client chooses its session's id, and sends it in the "x-ralign-session"
+// header of every call of the session, CreateSession included, so that the
+// proxy sends them all to one replica; options.server is the proxy's
+// address. When that replica dies, the next replica takes the session over
+// from the shared store and the steps go on; a converged step that was
+// committed just before its answer was lost is answered from the
+// committed state (recovered()).
+//
 // Not thread-safe: one Client a thread (Clients are cheap; sessions are
 // independent).
 #pragma once
@@ -218,6 +227,10 @@ class Client {
   int reconnects() const;
   int resends() const;
   int recreations() const;
+  // A converged step whose answer was lost with its connection (a replica
+  // killed after it committed) was answered from the server's committed
+  // state, its report empty.
+  int recovered() const;
 
  private:
   struct Impl;

@@ -19,6 +19,7 @@ Not thread-safe: one Client a thread.
 """
 
 import os
+import secrets
 import time as _time
 from dataclasses import dataclass
 from typing import Optional
@@ -33,6 +34,10 @@ from .results import AlignOptions, Status, Step, StepReport
 from .v1 import ralign_pb2 as pb
 from .v1 import ralign_pb2_grpc as pb_grpc
 
+
+# The header naming the session a call is for, on every call of a session: a proxy in front
+# of several replicas routes by it (docker/README.md, "Scaled out").
+SESSION_HEADER = "x-ralign-session"
 
 _MOVED_NODES = pb.StepResult.MOVED_NODES_FIELD_NUMBER
 _DISPLACEMENT = pb.StepResult.DISPLACEMENT_FIELD_NUMBER
@@ -221,12 +226,13 @@ class Client:
         """Closes the session (CloseSession). The channel stays for another open()."""
         if not self._session_id:
             return
-        session, self._session_id = self._session_id, ""
         try:
-            self._call("CloseSession", pb.CloseSessionRequest(session_id=session))
+            self._call("CloseSession", pb.CloseSessionRequest(session_id=self._session_id))
         except grpc.RpcError as e:
             if e.code() != grpc.StatusCode.NOT_FOUND:
                 raise self._error(e, "CloseSession") from None
+        finally:
+            self._session_id = ""
 
     @property
     def session_id(self):
@@ -271,6 +277,7 @@ class Client:
 
     def _forget_session(self):
         self._session_id = ""
+        self._creating = ""           # the id CreateSession is opening, for its header
         self._reference = self._triangles = None
         self._mine = self._server = None
         self._history = []            # (window, CurveSet) of every committed window, for replay
@@ -280,10 +287,12 @@ class Client:
         """One RPC; after UNAVAILABLE a new channel and a retry, all within the deadline."""
         give_up = _time.monotonic() + self.deadline
         backoff = self.retry_backoff
+        session = self._creating or self._session_id
+        metadata = self._metadata + (((SESSION_HEADER, session),) if session else ())
         for attempt in range(self.retries + 1):
             try:
                 return self._methods[name](request, timeout=max(give_up - _time.monotonic(), 1e-3),
-                                           metadata=self._metadata)
+                                           metadata=metadata)
             except grpc.RpcError as e:
                 if e.code() != grpc.StatusCode.UNAVAILABLE or attempt >= self.retries \
                         or _time.monotonic() + backoff >= give_up:
@@ -337,10 +346,15 @@ class Client:
         if request is None:
             request = pb.CreateSessionRequest(mesh=_mesh_message(self._reference, self._triangles))
         request.options.CopyFrom(self.options.to_proto())
+        # The client's own id, so that a proxy routing by the session header creates the
+        # session on the replica that will serve it; a server that picks its own is followed.
+        request.session_id = self._creating = secrets.token_hex(16)
         try:
             response = self._call("CreateSession", request)
         except grpc.RpcError as e:
             raise self._error(e, "CreateSession") from None
+        finally:
+            self._creating = ""
         self._session_id = response.session_id
         self._server = _Window(self._reference)
         return results.session_info(response)
