@@ -11,7 +11,7 @@
 FROM debian:bookworm-slim AS build
 ENV DEBIAN_FRONTEND=noninteractive
 COPY scripts/install-deps /src/scripts/install-deps
-RUN /src/scripts/install-deps --no-solvers --no-fuzz && rm -rf /var/lib/apt/lists/*
+RUN /src/scripts/install-deps --no-solvers --no-fuzz --no-services && rm -rf /var/lib/apt/lists/*
 COPY . /src
 # Only what the image ships and the unit tests (core., io.): the service and
 # end-to-end suites run in CI on the host, and would double the build time.
