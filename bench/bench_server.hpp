@@ -12,6 +12,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -57,6 +59,22 @@ class Server {
     kill(pid_, SIGTERM);
     waitpid(pid_, nullptr, 0);
     pid_ = -1;
+  }
+  // CPU seconds the server has used, user and system (/proc/PID/stat).
+  double cpu_seconds() const {
+    std::ifstream in("/proc/" + std::to_string(pid_) + "/stat");
+    std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::istringstream fields(stat.substr(stat.rfind(')') + 2));
+    std::string f;
+    long utime = 0, stime = 0;
+    for (int k = 3; fields >> f; ++k) {
+      if (k == 14) utime = std::stol(f);
+      if (k == 15) {
+        stime = std::stol(f);
+        break;
+      }
+    }
+    return static_cast<double>(utime + stime) / sysconf(_SC_CLK_TCK);
   }
   // A field of /proc/PID/status in MiB ("VmRSS", "VmHWM").
   double status_mib(const std::string& field) const {

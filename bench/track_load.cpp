@@ -20,6 +20,7 @@
 // after the writers stopped, the step latency (closed loop), and the
 // server's memory.
 #include <grpcpp/grpcpp.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <atomic>
@@ -163,6 +164,15 @@ void run_stream(v1::AlignmentService::Stub& stub, const v1::CreateSessionRequest
   stub.CloseSession(&close_ctx, close, &closed);
 }
 
+double load_average() {
+  double l = 0;
+  if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &l) != 1) l = 0;
+    std::fclose(f);
+  }
+  return l;
+}
+
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -204,12 +214,21 @@ int main(int argc, char** argv) {
   std::string address = a.server;
   if (address.empty()) {
     state = std::make_unique<bench::TempDir>();
-    std::vector<std::string> flags = {"--state-dir", state->path(), "--max-sessions", "0"};
+    // The default store, SQLite in a state directory; --state-dir '' or
+    // --state-url after "--" take its place.
+    std::vector<std::string> flags = {"--max-sessions", "0"};
+    const bool store = std::find_if(a.server_flags.begin(), a.server_flags.end(), [](auto& f) {
+                         return f == "--state-dir" || f == "--state-url";
+                       }) != a.server_flags.end();
+    if (!store) flags.insert(flags.end(), {"--state-dir", state->path()});
     flags.insert(flags.end(), a.server_flags.begin(), a.server_flags.end());
     server = std::make_unique<bench::Server>(flags);
     address = server->address();
   }
   const double rss0 = server ? server->status_mib("VmRSS") : -1;
+  const double cpu0 = server ? server->cpu_seconds() : 0;
+  rusage self0{};
+  getrusage(RUSAGE_SELF, &self0);
   grpc::ChannelArguments args;
   args.SetMaxReceiveMessageSize(64 << 20);
   // Streams spread over a few connections, as separate solvers would be.
@@ -238,6 +257,12 @@ int main(int argc, char** argv) {
   const double rss_at_stop = server ? server->status_mib("VmRSS") : -1;
   for (auto& t : threads) t.join();
   const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  const double server_cpu = server ? server->cpu_seconds() - cpu0 : 0;
+  rusage self1{};
+  getrusage(RUSAGE_SELF, &self1);
+  const auto secs = [](const timeval& t) { return t.tv_sec + 1e-6 * t.tv_usec; };
+  const double client_cpu =
+      secs(self1.ru_utime) + secs(self1.ru_stime) - secs(self0.ru_utime) - secs(self0.ru_stime);
 
   long steps = 0, errors = 0, disorder = 0, failed = 0;
   double drain = 0;
@@ -265,6 +290,11 @@ int main(int argc, char** argv) {
   } else {
     std::printf("  last answer %.1f s after the writers stopped (%.0f s in all)\n", drain, elapsed);
   }
+  // CPU time a step, which the machine's other load does not change much:
+  // what steps a second two idle cores would allow.
+  std::printf("  CPU a step: server %.2f ms, this client %.2f ms (load average %.1f)\n",
+              steps ? 1e3 * server_cpu / steps : 0, steps ? 1e3 * client_cpu / steps : 0,
+              load_average());
   if (server) {
     std::printf(
         "  server VmRSS %.0f MiB before, %.0f MiB at the end of the load (peak seen %.0f), "

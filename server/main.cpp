@@ -101,6 +101,20 @@ void set_keepalive(grpc::ServerBuilder& builder, const Config& c) {
   builder.AddChannelArgument(GRPC_ARG_HTTP2_MIN_RECV_PING_INTERVAL_WITHOUT_DATA_MS, 10000);
 }
 
+// Backpressure: each stream reads ahead at most kStreamReadAhead bytes of
+// frames (about 20 NACA0012 frames of 3 KiB; the handler reads the next one
+// when its step is answered), the rest waits in the client under HTTP/2 flow
+// control. gRPC's default grows every stream's window with its bandwidth
+// estimate (BDP probing) to megabytes: 64 Track streams whose producer is
+// faster than the server buffered 390 MB of frames in the server, and
+// every stream ran past its deadline behind its backlog.
+constexpr int kStreamReadAhead = 64 * 1024;
+
+void set_flow_control(grpc::ServerBuilder& builder) {
+  builder.AddChannelArgument(GRPC_ARG_HTTP2_BDP_PROBE, 0);
+  builder.AddChannelArgument(GRPC_ARG_HTTP2_STREAM_LOOKAHEAD_BYTES, kStreamReadAhead);
+}
+
 // "host:port" with the port gRPC actually bound.
 std::string bound_address(const std::string& listen, int port) {
   const auto colon = listen.rfind(':');
@@ -182,6 +196,7 @@ int serve(const Config& config, const sigset_t& signals) {
   }
   builder.RegisterService(&service);
   set_keepalive(builder, config);
+  set_flow_control(builder);
   const int max_bytes = config.max_message_mb * 1024 * 1024;
   builder.SetMaxReceiveMessageSize(max_bytes);
   builder.SetMaxSendMessageSize(max_bytes);

@@ -161,6 +161,11 @@ SessionDb::SessionDb(const std::string& dir, bool sync_every_commit)
     throw StorageError("cannot open " + path_ + ": " + why);
   }
   try {
+    // Large pages for a new database (an existing one keeps its own): SQLite
+    // writes a WAL frame a page, one pwrite each, and a NACA0012 commit is
+    // some 20 pages of 4 KiB: 64 KiB pages cut the system calls of a commit
+    // several times.
+    exec("PRAGMA page_size = 65536");
     exec("PRAGMA journal_mode = WAL");
     exec(sync_every_commit ? "PRAGMA synchronous = FULL" : "PRAGMA synchronous = NORMAL");
     // The WAL file shrinks back after a checkpoint of a large state.
