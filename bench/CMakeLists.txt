@@ -28,6 +28,18 @@ if(RALIGN_BUILD_SERVICE)
   target_compile_definitions(ralign_bench_track_load PRIVATE
     RALIGN_SERVER="$<TARGET_FILE:ralign-server>")
   add_dependencies(ralign_bench_track_load ralign-server)
+  # Issue 28's figures against PostgreSQL and HAProxy on loopback, started by
+  # the service tests' fixtures (tests/service/postgres.hpp).
+  find_package(GTest REQUIRED)
+  add_executable(ralign_bench_scale_out scale_out.cpp
+    ${PROJECT_SOURCE_DIR}/tests/service/postgres.cpp ${PROJECT_SOURCE_DIR}/tests/service/support.cpp)
+  target_include_directories(ralign_bench_scale_out PRIVATE ${PROJECT_SOURCE_DIR}/tests/service
+    ${PROJECT_SOURCE_DIR}/client/src)
+  target_link_libraries(ralign_bench_scale_out PRIVATE ralign::client ralign::proto ralign::cases
+    ralign::core GTest::gtest)
+  target_compile_definitions(ralign_bench_scale_out PRIVATE
+    RALIGN_SERVER_BINARY="$<TARGET_FILE:ralign-server>" RALIGN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(ralign_bench_scale_out ralign-server)
   # The estimate the memory benchmark checks.
   target_link_libraries(ralign_bench_memory PRIVATE ralign_server_parts)
 endif()

@@ -133,7 +133,9 @@ std::string replica_name() {
 // --state-url's PostgreSQL database, else --state-dir's SQLite file, else none.
 std::unique_ptr<ralign::server::StateStore> open_store(const Config& c) {
   using namespace ralign::server;
-  if (!c.state_url.empty()) return std::make_unique<PgStore>(c.state_url, replica_name());
+  if (!c.state_url.empty()) {
+    return std::make_unique<PgStore>(c.state_url, replica_name(), c.state_sync == "full");
+  }
   if (!c.state_dir.empty()) return std::make_unique<SessionDb>(c.state_dir, c.state_sync == "full");
   return nullptr;
 }
@@ -280,8 +282,9 @@ int main(int argc, char** argv) {
                  "another held); instead of --state-dir")
       ->envname("RALIGN_STATE_URL");
   app.add_option("--state-sync", config.state_sync,
-                 "normal: a commit survives the process being killed; full: also a power loss "
-                 "(an fsync a commit)")
+                 "normal: a commit survives the process being killed (and, with --state-url, "
+                 "PostgreSQL being restarted); full: also a power loss, or PostgreSQL's host "
+                 "crashing (an fsync a commit)")
       ->check(CLI::IsMember({"normal", "full"}))
       ->capture_default_str();
   app.add_option("--max-sessions", config.max_sessions, "sessions held at once (0 = unlimited)")

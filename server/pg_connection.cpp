@@ -86,12 +86,14 @@ bool Result::boolean(int row, int col) const {
   return PQgetlength(r_, row, col) == 1 && PQgetvalue(r_, row, col)[0] != 0;
 }
 
-Connection::Connection(const std::string& url, const std::string& where) : where_(where) {
+Connection::Connection(const std::string& url, const std::string& where, const std::string& setting)
+    : where_(where) {
   // Defaults first: the URL's own settings, expanded in place of dbname, win.
   // NOTICEs (a table that exists already) would go to stderr.
   const char* keys[] = {"connect_timeout", "application_name", "options", "dbname", nullptr};
-  const char* values[] = {"3", "ralign-server", "-c client_min_messages=warning", url.c_str(),
-                          nullptr};
+  const std::string options =
+      "-c client_min_messages=warning" + (setting.empty() ? "" : " -c " + setting);
+  const char* values[] = {"3", "ralign-server", options.c_str(), url.c_str(), nullptr};
   c_ = PQconnectdbParams(keys, values, 1);
   if (PQstatus(c_) != CONNECTION_OK) {
     const std::string why = trimmed(PQerrorMessage(c_));
@@ -148,8 +150,8 @@ void Connection::run(const char* sql) {
   PQclear(r);
 }
 
-Pool::Pool(std::string url, std::string where, int size)
-    : url_(std::move(url)), where_(std::move(where)), size_(size) {}
+Pool::Pool(std::string url, std::string where, int size, std::string setting)
+    : url_(std::move(url)), where_(std::move(where)), size_(size), setting_(std::move(setting)) {}
 
 Pool::~Pool() = default;
 
@@ -166,7 +168,7 @@ Pool::Lease Pool::get() {
   }
   lock.unlock();
   try {
-    return Lease(*this, std::make_unique<Connection>(url_, where_));
+    return Lease(*this, std::make_unique<Connection>(url_, where_, setting_));
   } catch (...) {
     lock.lock();
     --out_;

@@ -65,8 +65,9 @@ class Result {
 
 class Connection {
  public:
-  // Connects now; StoreUnavailable when the database cannot be reached.
-  Connection(const std::string& url, const std::string& where);
+  // Connects now, with `setting` (name=value) for the connection's session;
+  // StoreUnavailable when the database cannot be reached.
+  Connection(const std::string& url, const std::string& where, const std::string& setting = {});
   ~Connection();
   Connection(const Connection&) = delete;
   Connection& operator=(const Connection&) = delete;
@@ -91,7 +92,8 @@ class Connection {
 // Up to `size` connections, made when first needed and again after they break.
 class Pool {
  public:
-  Pool(std::string url, std::string where, int size);
+  // `setting`: a name=value every connection sets (Connection).
+  Pool(std::string url, std::string where, int size, std::string setting = {});
   ~Pool();
 
   // A connection for one unit of work; back to the pool when destroyed.
@@ -115,6 +117,7 @@ class Pool {
   void give_back(std::unique_ptr<Connection> c);
   const std::string url_, where_;
   const int size_;
+  const std::string setting_;
   std::mutex mutex_;
   std::condition_variable freed_;
   std::vector<std::unique_ptr<Connection>> idle_;

@@ -54,8 +54,15 @@ double unix_now() {
 
 }  // namespace
 
-PgStore::PgStore(const std::string& url, std::string replica, int connections)
-    : where_(pg::redacted(url)), replica_(std::move(replica)), pool_(url, where_, connections) {
+PgStore::PgStore(const std::string& url, std::string replica, bool sync_every_commit,
+                 int connections)
+    : where_(pg::redacted(url)),
+      replica_(std::move(replica)),
+      pool_(url, where_, connections,
+            // normal: a commit is in PostgreSQL's WAL when the call returns,
+            // which survives this server being killed and PostgreSQL being
+            // restarted; full: also flushed to its disk (an fsync a commit).
+            sync_every_commit ? "synchronous_commit=on" : "synchronous_commit=off") {
   auto c = pool_.get();
   pg::Transaction tx(*c);
   // One replica at a time; the tables made once only: their ALTERs take
@@ -111,17 +118,31 @@ void PgStore::insert(const std::string& id, const std::string& owner, const Mesh
   held_[id] = Held{1, StoredRecord{}};
 }
 
-bool PgStore::update_marks(pg::Connection& c, const std::string& id, long epoch,
-                           const WindowState& marks) {
+namespace {
+
+// The lease's UPDATE, $1 .. $7: a session's marks, written only while its
+// epoch is the one this replica took. Every write below starts with it, in
+// one statement with the rest, so that a write is one round trip and
+// touches nothing once another replica took the session.
+constexpr const char* kLease =
+    "WITH lease AS (UPDATE ralign_sessions SET window_number = $3, window_closed = $4, "
+    "committed_window = $5, commit_number = $6, used_unix = $7 WHERE id = $1 AND epoch = $2 "
+    "RETURNING id)";
+
+pg::Params lease_params(const std::string& id, long epoch, const WindowState& marks) {
   pg::Params p;
   p.text(id).integer(epoch);
   marks.window ? p.integer(*marks.window) : p.null_integer();
   p.boolean(marks.closed).integer(marks.committed_window).integer(marks.commit).real(unix_now());
-  const pg::Result r = c.exec(
-      "UPDATE ralign_sessions SET window_number = $3, window_closed = $4, committed_window = $5, "
-      "commit_number = $6, used_unix = $7 WHERE id = $1 AND epoch = $2",
-      p);
-  if (r.affected() > 0) return true;
+  return p;
+}
+
+}  // namespace
+
+bool PgStore::fenced(pg::Connection& c, const std::string& id, long epoch, const std::string& sql,
+                     const pg::Params& params) {
+  const pg::Result r = c.exec(sql.c_str(), params);
+  if (r.rows() > 0 && r.integer(0, 0) > 0) return true;
   const pg::Result who =
       c.exec("SELECT holder, epoch FROM ralign_sessions WHERE id = $1", pg::Params().text(id));
   if (who.rows() == 0) return false;  // closed meanwhile
@@ -135,24 +156,27 @@ void PgStore::save_commit(const std::string& id, const WindowState& marks,
                           long stored_commit) {
   const Held now = held(id);
   const CommitWrite write = encode_commit(now.record, committed, stored, stored_commit);
-  auto c = pool_.get();
-  pg::Transaction tx(*c);
-  if (!update_marks(*c, id, now.epoch, marks)) return;
+  pg::Params p = lease_params(id, now.epoch, marks);
+  std::string sql = kLease;
   if (write.as_change) {
-    c->exec("INSERT INTO ralign_state_changes (id, seq, change) VALUES ($1, $2, $3)",
-            pg::Params().text(id).integer(now.record.next_change).bytes(write.bytes));
+    sql +=
+        ", put AS (INSERT INTO ralign_state_changes (id, seq, change) "
+        "SELECT id, $8, $9 FROM lease)";
+    p.integer(now.record.next_change).bytes(write.bytes);
   } else {
-    c->exec("DELETE FROM ralign_state_changes WHERE id = $1", pg::Params().text(id));
+    sql += ", dropped AS (DELETE FROM ralign_state_changes c USING lease WHERE c.id = lease.id)";
     if (write.has_state) {
-      c->exec(
-          "INSERT INTO ralign_states (id, state) VALUES ($1, $2) "
-          "ON CONFLICT (id) DO UPDATE SET state = EXCLUDED.state",
-          pg::Params().text(id).bytes(write.bytes));
+      sql +=
+          ", put AS (INSERT INTO ralign_states (id, state) SELECT id, $8 FROM lease "
+          "ON CONFLICT (id) DO UPDATE SET state = EXCLUDED.state)";
+      p.bytes(write.bytes);
     } else {
-      c->exec("DELETE FROM ralign_states WHERE id = $1", pg::Params().text(id));
+      sql += ", gone AS (DELETE FROM ralign_states s USING lease WHERE s.id = lease.id)";
     }
   }
-  tx.commit();
+  sql += " SELECT count(*)::int8 FROM lease";
+  auto c = pool_.get();
+  if (!fenced(*c, id, now.epoch, sql, p)) return;
   std::lock_guard lock(mutex_);
   auto it = held_.find(id);
   if (it != held_.end() && it->second.epoch == now.epoch) {
@@ -163,7 +187,8 @@ void PgStore::save_commit(const std::string& id, const WindowState& marks,
 void PgStore::save_window(const std::string& id, const WindowState& marks) {
   const long epoch = held(id).epoch;
   auto c = pool_.get();
-  update_marks(*c, id, epoch, marks);  // one statement: its own transaction
+  fenced(*c, id, epoch, std::string(kLease) + " SELECT count(*)::int8 FROM lease",
+         lease_params(id, epoch, marks));
 }
 
 void PgStore::remove(const std::string& id) {

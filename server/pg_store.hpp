@@ -1,19 +1,19 @@
 // The sessions of every replica in one PostgreSQL database
 // (ralign-server --state-url postgresql://...): the tables of
 // session_db.hpp, with the same records (state_codec.hpp), written at the
-// same moments, in transactions committed before the call returns (so a
-// commit is as durable as the database makes it: with PostgreSQL's default
-// synchronous_commit = on, an fsync of its WAL), and the same change
-// encoding (commit_record.hpp).
+// same moments, each one statement committed before the call returns
+// (durability: the constructor), and the same change encoding
+// (commit_record.hpp).
 //
 // Ownership (state_store.hpp): each session's row holds `holder`, the
 // replica that serves it, and `epoch`, its fencing token. A replica that
 // inserts or takes over a session sets holder to itself and raises the
 // epoch in one statement, under the row's lock, then reads the mesh and the
-// state in the same transaction. Every later write of that replica is an
-// UPDATE ... WHERE epoch = the epoch it took: once another replica took
-// the session, it touches no row, and the write fails (LeaseLost) with
-// nothing changed. There is no time in the lease: a replica serves a
+// state in the same transaction. Every later write of that replica is one
+// statement led by an UPDATE ... WHERE epoch = the epoch it took, whose
+// other parts (a state change, a state) act only on the row it updated:
+// once another replica took the session, it touches no row, and the write
+// fails (LeaseLost) with nothing changed. There is no time in the lease: a replica serves a
 // session until another takes it; the proxy's consistent hash decides who
 // that is. `used_unix` is renewed by the replica that serves the session
 // (once a sweep for the sessions used since), so that sessions no replica
@@ -36,8 +36,14 @@ class PgStore final : public StateStore {
  public:
   // Connects, and creates the tables when missing (one replica at a time,
   // under an advisory lock). `replica` names this replica in the rows it
-  // holds. Throws StoreUnavailable or StorageError.
-  PgStore(const std::string& url, std::string replica, int connections = 4);
+  // holds. `sync_every_commit` (--state-sync full): PostgreSQL's
+  // synchronous_commit on, a commit flushed to its disk before the call
+  // returns; off, a commit is in its WAL, which a kill of this server or a
+  // restart of PostgreSQL keeps, and a crash of PostgreSQL's host may lose
+  // (its last 0.6 s at most), as SQLite's normal is to a power loss.
+  // Throws StoreUnavailable or StorageError.
+  PgStore(const std::string& url, std::string replica, bool sync_every_commit = false,
+          int connections = 4);
 
   const std::string& where() const override { return where_; }
   bool shared() const override { return true; }
@@ -68,10 +74,12 @@ class PgStore final : public StateStore {
     long epoch = 0;
     StoredRecord record;
   };
-  // Under a transaction: the marks written if the lease is still ours.
-  // False when the session is gone (closed); LeaseLost when another
-  // replica took it.
-  bool update_marks(pg::Connection& c, const std::string& id, long epoch, const WindowState& marks);
+  // One statement that writes the marks only while the lease is ours (and
+  // more, in its CTEs) and selects how many sessions it updated: true when
+  // it did, false when the session is gone (closed), LeaseLost when
+  // another replica took it.
+  bool fenced(pg::Connection& c, const std::string& id, long epoch, const std::string& sql,
+              const pg::Params& params);
   Held held(const std::string& id);
 
   const std::string where_;
