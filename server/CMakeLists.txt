@@ -19,6 +19,7 @@ add_library(ralign_server_parts STATIC
   session_store.cpp
   session_db.cpp
   commit_record.cpp
+  group_commit.cpp
   pg_connection.cpp
   pg_store.cpp
   metrics.cpp

@@ -144,7 +144,9 @@ double unix_now() {
 }  // namespace
 
 SessionDb::SessionDb(const std::string& dir, bool sync_every_commit)
-    : dir_(dir), path_(dir + "/sessions.sqlite3") {
+    : dir_(dir),
+      path_(dir + "/sessions.sqlite3"),
+      group_(mutex_, [this](const char* sql) { exec(sql); }) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw StorageError("cannot create the state directory " + dir + ": " + ec.message());
@@ -261,11 +263,14 @@ void SessionDb::save_commit(const std::string& id, const WindowState& marks,
   // Encoded outside the lock: other sessions' commits go on meanwhile (one
   // session's commits come one at a time, behind its own lock).
   const CommitWrite write = encode_commit(now, committed, stored, stored_commit);
-  std::lock_guard lock(mutex_);
-  const bool saved = write.as_change
-                         ? save_change(id, marks, write.bytes)
-                         : save_whole(id, marks, write.has_state ? &write.bytes : nullptr);
-  if (saved) record_commit(stored_[id], write, marks.commit);
+  const bool saved = group_.run([&] {
+    return write.as_change ? save_change(id, marks, write.bytes)
+                           : save_whole(id, marks, write.has_state ? &write.bytes : nullptr);
+  });
+  if (saved) {
+    std::lock_guard lock(mutex_);
+    record_commit(stored_[id], write, marks.commit);
+  }
 }
 
 bool SessionDb::update_marks(const std::string& id, const WindowState& marks) {
@@ -281,20 +286,17 @@ bool SessionDb::update_marks(const std::string& id, const WindowState& marks) {
 
 bool SessionDb::save_change(const std::string& id, const WindowState& marks,
                             const std::string& change) {
-  Transaction tx(*this);
   if (!update_marks(id, marks)) return false;  // closed meanwhile: no orphan change
   Statement s(db_, "INSERT INTO state_changes (id, seq, change) VALUES (?1, ?2, ?3)", path_);
   s.text(1, id);
   s.integer(2, stored_[id].next_change);
   s.blob(3, change);
   s.run();
-  tx.commit();
   return true;
 }
 
 bool SessionDb::save_whole(const std::string& id, const WindowState& marks,
                            const std::string* state) {
-  Transaction tx(*this);
   if (!update_marks(id, marks)) return false;  // closed meanwhile
   for (const char* sql :
        {"DELETE FROM states WHERE id = ?1", "DELETE FROM state_changes WHERE id = ?1"}) {
@@ -308,13 +310,11 @@ bool SessionDb::save_whole(const std::string& id, const WindowState& marks,
     put.blob(2, *state);
     put.run();
   }
-  tx.commit();
   return true;
 }
 
 void SessionDb::save_window(const std::string& id, const WindowState& marks) {
-  std::lock_guard lock(mutex_);
-  update_marks(id, marks);
+  group_.run([&] { return update_marks(id, marks); });
 }
 
 void SessionDb::remove(const std::string& id) {

@@ -22,7 +22,8 @@
 //   closed     the session's rows are deleted
 //
 // The pending iteration P is never written: a crash loses at most P. Each
-// write is a committed transaction before the call returns; in WAL mode
+// write is a committed transaction before the call returns (commits and
+// marks of several sessions may share one: group_commit.hpp); in WAL mode
 // with synchronous=NORMAL that survives the process being killed (kill -9,
 // the OOM killer), and with synchronous=FULL (`sync_every_commit`) also
 // the machine losing power.
@@ -39,6 +40,7 @@
 #include <unordered_map>
 
 #include "commit_record.hpp"
+#include "group_commit.hpp"
 #include "state_store.hpp"
 
 struct sqlite3;
@@ -76,7 +78,7 @@ class SessionDb final : public StateStore {
   class Transaction;
 
   void exec(const char* sql);
-  // Under mutex_, in a transaction: false when the row is gone (closed).
+  // Under mutex_, in a transaction (group_'s): false when the row is gone (closed).
   bool update_marks(const std::string& id, const WindowState& marks);
   bool save_change(const std::string& id, const WindowState& marks, const std::string& change);
   bool save_whole(const std::string& id, const WindowState& marks, const std::string* state);
@@ -86,6 +88,7 @@ class SessionDb final : public StateStore {
   sqlite3* db_ = nullptr;
   std::mutex mutex_;
   std::unordered_map<std::string, StoredRecord> stored_;  // by session id, under mutex_
+  GroupCommit group_;  // commits and window marks, many sessions a transaction
 };
 
 }  // namespace ralign::server
