@@ -38,8 +38,9 @@ if(RALIGN_BUILD_SERVICE)
   target_link_libraries(ralign_bench_scale_out PRIVATE ralign::client ralign::proto ralign::cases
     ralign::core GTest::gtest)
   target_compile_definitions(ralign_bench_scale_out PRIVATE
-    RALIGN_SERVER_BINARY="$<TARGET_FILE:ralign-server>" RALIGN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(ralign_bench_scale_out ralign-server)
+    RALIGN_SERVER_BINARY="$<TARGET_FILE:ralign-server>" RALIGN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    RALIGN_TRACK_LOAD="$<TARGET_FILE:ralign_bench_track_load>")
+  add_dependencies(ralign_bench_scale_out ralign-server ralign_bench_track_load)
   # The estimate the memory benchmark checks.
   target_link_libraries(ralign_bench_memory PRIVATE ralign_server_parts)
 endif()

@@ -13,13 +13,22 @@
 //                   NACA0012 grid, and the 980,000-triangle grid of
 //                   ralign_bench_large (700 x 700) with a circle moving on it
 //
-//   ralign_bench_scale_out [store_latency] [takeover] [--large]
+//   proxy_load      three replicas on PostgreSQL behind HAProxy, loaded by
+//                   ralign_bench_track_load --server <the proxy> (64
+//                   closed-loop NACA0012 streams, --seconds S, 60 by
+//                   default): its steps a second beside one server's
+//                   without the proxy, and the replicas' CPU time a step
+//
+//   ralign_bench_scale_out [store_latency] [takeover] [--large] [proxy_load [--seconds S]]
 #include <signal.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <string>
 
 #include "postgres.hpp"
@@ -149,6 +158,49 @@ void takeover(const char* name, const Mesh& mesh, std::vector<CurveSpec> (*frame
       s.aligned() ? "aligned" : "NOT aligned", s.commit, client.reconnects());
 }
 
+// CPU seconds of a process (/proc/PID/stat utime + stime).
+double cpu_seconds(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::istringstream fields(stat.substr(stat.rfind(')') + 2));
+  std::string f;
+  double t = 0;
+  for (int k = 3; fields >> f && k <= 15; ++k)
+    if (k >= 14) t += std::stod(f);
+  return t / sysconf(_SC_CLK_TCK);
+}
+
+void proxy_load(const std::string& seconds) {
+  test::PostgresCluster pg;
+  std::vector<std::unique_ptr<test::ServerProcess>> replicas;
+  std::vector<test::Haproxy::Backend> backends;
+  for (int k = 0; k < 3; ++k) {
+    const int metrics = test::free_port();
+    replicas.push_back(std::make_unique<test::ServerProcess>(
+        std::vector<std::string>{"--state-url", pg.url(), "--metrics-listen",
+                                 "127.0.0.1:" + std::to_string(metrics), "--max-sessions", "0"}));
+    backends.push_back({replicas.back()->address(), metrics});
+  }
+  test::Haproxy proxy(backends);
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  double cpu0 = 0;
+  for (auto& r : replicas) cpu0 += cpu_seconds(r->pid());
+  const test::ProcessResult through = test::run_process(
+      {RALIGN_TRACK_LOAD, "--streams", "64", "--seconds", seconds, "--server", proxy.address()});
+  double cpu1 = 0;
+  for (auto& r : replicas) cpu1 += cpu_seconds(r->pid());
+  std::printf("proxy_load: 3 replicas on PostgreSQL behind HAProxy\n%s", through.out.c_str());
+  const auto at = through.out.find(": ");
+  const long steps = at == std::string::npos ? 0 : std::stol(through.out.substr(at + 2));
+  if (steps > 0) {
+    std::printf("  the replicas' CPU a step: %.2f ms (HAProxy's and PostgreSQL's not counted)\n",
+                1e3 * (cpu1 - cpu0) / steps);
+  }
+  const test::ProcessResult direct =
+      test::run_process({RALIGN_TRACK_LOAD, "--streams", "64", "--seconds", seconds});
+  std::printf("one server, its default store, no proxy\n%s", direct.out.c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -156,14 +208,18 @@ int main(int argc, char** argv) {
     std::printf("needs PostgreSQL and HAProxy (scripts/install-deps)\n");
     return 2;
   }
-  bool latency = false, take = false, large = false;
+  bool latency = false, take = false, large = false, load = false;
+  std::string seconds = "60";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     latency |= a == "store_latency";
     take |= a == "takeover";
     large |= a == "--large";
+    load |= a == "proxy_load";
+    if (a == "--seconds" && i + 1 < argc) seconds = argv[++i];
   }
-  if (!latency && !take) latency = take = true;
+  if (!latency && !take && !load) latency = take = true;
+  if (load) proxy_load(seconds);
   if (latency) store_latency();
   if (take) {
     takeover("NACA0012", naca0012_grid(), pitching);
