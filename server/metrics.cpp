@@ -124,6 +124,9 @@ std::string Metrics::render(const Gauges& g) const {
   family(out, "ralign_leases_lost_total", "counter",
          "Writes refused because another replica had taken the session over.");
   sample(out, "ralign_leases_lost_total", "", static_cast<double>(leases_lost_.load()));
+  family(out, "ralign_unrouted_calls_total", "counter",
+         "Calls of a session without the x-ralign-session header, which a proxy cannot route.");
+  sample(out, "ralign_unrouted_calls_total", "", static_cast<double>(unrouted_.load()));
   family(out, "ralign_sessions_restored_total", "counter",
          "Sessions restored from the state directory at start.");
   sample(out, "ralign_sessions_restored_total", "", static_cast<double>(restored_.load()));

@@ -57,6 +57,9 @@ class Metrics {
   // mismatch), cancelled, or failed.
   void step_ended(StepEnd end, double call_seconds);
   void lease_lost() { ++leases_lost_; }
+  // A call of a session without the x-ralign-session header (a proxy cannot
+  // route it).
+  void unrouted() { ++unrouted_; }
   void restored(long sessions) { restored_ += static_cast<std::uint64_t>(sessions); }
   void store(StoreOp op, double seconds, bool failed);
 
@@ -65,7 +68,8 @@ class Metrics {
  private:
   static constexpr std::size_t kEnds = 6, kOps = 7;
   std::array<std::atomic<std::uint64_t>, kEnds> steps_{};
-  std::atomic<std::uint64_t> fallbacks_{0}, relaxed_{0}, leases_lost_{0}, restored_{0};
+  std::atomic<std::uint64_t> fallbacks_{0}, relaxed_{0}, leases_lost_{0}, restored_{0},
+      unrouted_{0};
   Histogram step_seconds_;
   std::array<Histogram, kOps> store_seconds_;
   std::array<std::atomic<std::uint64_t>, kOps> store_errors_{};

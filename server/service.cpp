@@ -127,7 +127,17 @@ void log_step(const Session& s, const StepOutcome& o, long window, int iteration
 
 }  // namespace
 
-std::shared_ptr<Session> Service::session_of(const Caller& caller, const std::string& id) {
+std::shared_ptr<Session> Service::session_of(const grpc::ServerContext& context,
+                                             const Caller& caller, const std::string& id) {
+  const auto& headers = context.client_metadata();
+  const auto routed = headers.find("x-ralign-session");
+  if (routed == headers.end()) {
+    if (metrics_) metrics_->unrouted();
+  } else if (std::string_view(routed->second.data(), routed->second.size()) != id) {
+    throw InputError("the x-ralign-session header names session '" +
+                     std::string(routed->second.data(), routed->second.size()).substr(0, 64) +
+                     "', the request '" + id + "'");
+  }
   auto session = store_.acquire(id);
   // Another token's session looks exactly like one that does not exist.
   if (auth_.tokens_on() && session->owner() != caller.owner) {
@@ -205,7 +215,7 @@ grpc::Status Service::Align(grpc::ServerContext* context, const v1::AlignRequest
   return guarded("Align", *context, [&] {
     const Caller caller = auth_.caller(*context);
     StepInFlight in_flight(*this);
-    auto session = session_of(caller, request->session_id());
+    auto session = session_of(*context, caller, request->session_id());
     const StepOutcome outcome = counted_step(*session, to_step(*request), stop_check(*context));
     log_step(*session, outcome, request->window(), request->iteration());
     response->set_window(request->window());
@@ -226,7 +236,7 @@ grpc::Status Service::Track(grpc::ServerContext* context,
     v1::Frame frame;
     if (!stream->Read(&frame)) return grpc::Status::OK;  // an empty stream
     if (frame.session_id().empty()) throw InputError("the first frame must name a session");
-    auto session = session_of(caller, frame.session_id());
+    auto session = session_of(*context, caller, frame.session_id());
     StreamLease lease(*session, *context);
     if (!lease.held()) {
       return grpc::Status(grpc::StatusCode::FAILED_PRECONDITION,
@@ -348,7 +358,7 @@ grpc::Status Service::GetMesh(grpc::ServerContext* context, const v1::GetMeshReq
                               v1::GetMeshResponse* response) {
   return guarded("GetMesh", *context, [&] {
     const ArraySelection arrays = to_selection(*request);
-    fill_mesh(session_of(auth_.caller(*context), request->session_id())->snapshot(arrays),
+    fill_mesh(session_of(*context, auth_.caller(*context), request->session_id())->snapshot(arrays),
               response);
     return grpc::Status::OK;
   });
@@ -359,7 +369,7 @@ grpc::Status Service::GetMeshStream(grpc::ServerContext* context, const v1::GetM
   return guarded("GetMeshStream", *context, [&] {
     const ArraySelection arrays = to_selection(*request);
     const MeshSnapshot snapshot =
-        session_of(auth_.caller(*context), request->session_id())->snapshot(arrays);
+        session_of(*context, auth_.caller(*context), request->session_id())->snapshot(arrays);
     bool sent = true;
     send_mesh_parts(snapshot, kMeshPartBytes,
                     [&](const v1::GetMeshResponse& part) { return sent = writer->Write(part); });
@@ -372,7 +382,7 @@ grpc::Status Service::ResetSession(grpc::ServerContext* context,
                                    const v1::ResetSessionRequest* request,
                                    v1::ResetSessionResponse*) {
   return guarded("ResetSession", *context, [&] {
-    session_of(auth_.caller(*context), request->session_id())->reset();
+    session_of(*context, auth_.caller(*context), request->session_id())->reset();
     return grpc::Status::OK;
   });
 }
@@ -381,7 +391,7 @@ grpc::Status Service::CloseSession(grpc::ServerContext* context,
                                    const v1::CloseSessionRequest* request,
                                    v1::CloseSessionResponse*) {
   return guarded("CloseSession", *context, [&] {
-    session_of(auth_.caller(*context), request->session_id());
+    session_of(*context, auth_.caller(*context), request->session_id());
     store_.close(request->session_id());
     spdlog::info("session {} closed ({} sessions)", request->session_id(), store_.size());
     return grpc::Status::OK;

@@ -57,7 +57,10 @@ class Service final : public v1::AlignmentService::Service {
   // Session::step, counted and timed in metrics_.
   StepOutcome counted_step(Session& session, const StepRequest& request, const StopCheck& stop);
   // The session `id` if `caller` may use it; SessionNotFound otherwise.
-  std::shared_ptr<Session> session_of(const Caller& caller, const std::string& id);
+  // InputError when the call's x-ralign-session header names another
+  // session (a proxy would have routed it by that one).
+  std::shared_ptr<Session> session_of(const grpc::ServerContext& context, const Caller& caller,
+                                      const std::string& id);
   // Opens a session on a mesh read from a request, fills the response.
   void open_session(io::ReadResult read, const AlignOptions& options, const Caller& caller,
                     const std::string& id, v1::CreateSessionResponse* response);

@@ -324,11 +324,13 @@ struct Client::Impl {
     ++recreations;
   }
 
-  // A converged step whose attempt was cut off (UNAVAILABLE: a replica
-  // killed, a connection lost) may have been committed before its answer
-  // was lost; its retry is then refused, the window being closed. When the
-  // server's committed state is that step's commit, it is the step's
-  // result bit for bit, and the answer is made from it (the report is lost).
+  // A converged step whose attempt was cut off (a replica killed, a
+  // connection lost) may have been committed before its answer was lost;
+  // its retry, the client's or a proxy's, is then refused, the window being
+  // closed. When the server's committed state is this step's commit (its
+  // window, closed, one commit past the base the step expected: this
+  // client is the session's only writer), it is the step's result bit for
+  // bit, and the answer is made from it (the report is lost).
   bool recover_commit(const v1::AlignRequest& request, v1::StepResult* result) {
     if (!request.converged()) return false;  // not committed: a retry solves it again
     const long expected = request.expect_base_commit();
@@ -377,8 +379,8 @@ struct Client::Impl {
       request.set_expect_base_commit(server.base_for(request.window()));
       const grpc::Status s =
           call([&](grpc::ClientContext& ctx) { return stub->Align(&ctx, request, result); });
-      if (cut_off && s.error_code() == grpc::StatusCode::INVALID_ARGUMENT &&
-          recover_commit(request, result)) {
+      // Not only after a retry of its own: a proxy may have retried the call.
+      if (s.error_code() == grpc::StatusCode::INVALID_ARGUMENT && recover_commit(request, result)) {
         return grpc::Status::OK;
       }
       if (s.error_code() == grpc::StatusCode::ABORTED && !resynced) {

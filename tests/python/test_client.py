@@ -4,6 +4,7 @@ import json
 import os
 import tempfile
 import unittest
+import urllib.request
 
 import grpc
 import numpy as np
@@ -267,6 +268,41 @@ class StepTest(ServerTest):
         with self.assertRaises(grpc.RpcError) as raw:
             raw_get_mesh(self.address, session)
         self.assertEqual(raw.exception.code(), grpc.StatusCode.NOT_FOUND)
+
+
+
+
+
+class SessionHeaderTest(ServerTest):
+    """Every call of a session names it in the x-ralign-session header, which a proxy in front
+    of several replicas routes by (docs/scale-out.md): the server counts the calls that came
+    without it."""
+
+    server_args = ("--metrics-listen", "127.0.0.1:0")
+
+    def unrouted(self):
+        with urllib.request.urlopen(f"http://{self.server.metrics_address}/metrics", timeout=10) as r:
+            for line in r.read().decode().splitlines():
+                if line.startswith("ralign_unrouted_calls_total "):
+                    return float(line.split()[1])
+        self.fail("no ralign_unrouted_calls_total in /metrics")
+
+    def test_every_call_of_the_client_carries_the_session(self):
+        before = self.unrouted()
+        with ralign.Client(self.address) as client:
+            info = client.open(mesh=grid(8))
+            self.assertEqual(len(client.session_id), 32)   # the client's own id
+            self.assertEqual(info.nodes, 81)
+            client.advance(circle(radius=0.25))
+            client.get_mesh()
+            client.reset()
+        self.assertEqual(self.unrouted(), before)
+        with grpc.insecure_channel(self.address) as channel:   # a bare stub sends none
+            stub = pb_grpc.AlignmentServiceStub(channel)
+            with self.assertRaises(grpc.RpcError):
+                stub.GetMesh(pb.GetMeshRequest(session_id="f" * 32), timeout=30)
+        self.assertEqual(self.unrouted(), before + 1)
+
 
 
 if __name__ == "__main__":

@@ -163,6 +163,7 @@ TEST_F(ScaleOutTest, SixteenSolversThroughTheProxyOutliveAKillAndAScaleDown) {
     const std::string m = http_get(ports_[k].second, "/metrics");
     EXPECT_NE(m.find("ralign_steps_total{status=\"aligned\"}"), std::string::npos);
     takeovers += std::max(0.0, sample(m, "ralign_lease_takeovers_total"));
+    EXPECT_EQ(sample(m, "ralign_unrouted_calls_total"), 0) << "a call without x-ralign-session";
   }
   EXPECT_GT(takeovers, 0);
   // Every client closed its session at the end, on whichever replica held it.

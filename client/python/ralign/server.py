@@ -38,7 +38,12 @@ class LocalServer:
             [self.binary, "--listen", listen, "--log-level", log_level,
              "--state-dir", self.state_dir, *args],
             stdout=subprocess.PIPE, text=True)
+        # "metrics on HOST:PORT" (--metrics-listen) comes before the address.
+        self.metrics_address = None
         line = self.process.stdout.readline()
+        if line.startswith("metrics on "):
+            self.metrics_address = line.split()[-1]
+            line = self.process.stdout.readline()
         if not line.startswith("listening on "):
             self.process.kill()
             self.process.wait()

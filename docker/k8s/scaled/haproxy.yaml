@@ -26,7 +26,7 @@ data:
       timeout tunnel 1h
       retries 3
       option redispatch 1
-      retry-on conn-failure empty-response
+      retry-on conn-failure
     frontend grpc
       bind :50051 proto h2
       default_backend replicas
