@@ -42,13 +42,14 @@ std::shared_ptr<grpc::Channel> make_channel(const std::string& server, int max_m
 
 // The call may not have reached a server, and a retry may reach one:
 // UNAVAILABLE, or the stream cut off under it, which a proxy between the
-// client and a replica that went away reports as UNKNOWN "Stream removed"
-// or INTERNAL "RST_STREAM" rather than UNAVAILABLE.
+// client and a replica that went away reports as CANCELLED (this client
+// never cancels a call: it has deadlines), UNKNOWN "Stream removed" or
+// INTERNAL "RST_STREAM" rather than UNAVAILABLE.
 bool cut_off_status(const grpc::Status& s) {
-  if (s.error_code() == grpc::StatusCode::UNAVAILABLE) return true;
+  const auto code = s.error_code();
+  if (code == grpc::StatusCode::UNAVAILABLE || code == grpc::StatusCode::CANCELLED) return true;
   const std::string& m = s.error_message();
-  return (s.error_code() == grpc::StatusCode::UNKNOWN ||
-          s.error_code() == grpc::StatusCode::INTERNAL) &&
+  return (code == grpc::StatusCode::UNKNOWN || code == grpc::StatusCode::INTERNAL) &&
          (m.find("Stream removed") != std::string::npos ||
           m.find("RST_STREAM") != std::string::npos ||
           m.find("Socket closed") != std::string::npos);

@@ -25,7 +25,13 @@ namespace {
 using namespace std::chrono_literals;
 
 constexpr int kSolvers = 16;
+// ThreadSanitizer's servers run several times slower: fewer steps there,
+// the same kill and scale-down.
+#if defined(__SANITIZE_THREAD__)
+constexpr long kSteps = 15;
+#else
 constexpr long kSteps = 40;
+#endif
 
 std::vector<CurveSpec> pitching(long k) {
   const long deg = k % 60 <= 30 ? k % 60 : 60 - k % 60;  // 0 -> 30 -> 0 degrees
