@@ -128,7 +128,8 @@ void log_step(const Session& s, const StepOutcome& o, long window, int iteration
 }  // namespace
 
 std::shared_ptr<Session> Service::session_of(const grpc::ServerContext& context,
-                                             const Caller& caller, const std::string& id) {
+                                             const Caller& caller, const std::string& id,
+                                             bool confirm) {
   const auto& headers = context.client_metadata();
   const auto routed = headers.find("x-ralign-session");
   if (routed == headers.end()) {
@@ -138,7 +139,7 @@ std::shared_ptr<Session> Service::session_of(const grpc::ServerContext& context,
                      std::string(routed->second.data(), routed->second.size()).substr(0, 64) +
                      "', the request '" + id + "'");
   }
-  auto session = store_.acquire(id);
+  auto session = store_.acquire(id, confirm);
   // Another token's session looks exactly like one that does not exist.
   if (auth_.tokens_on() && session->owner() != caller.owner) {
     throw SessionNotFound("no session '" + id + "'");
@@ -215,8 +216,27 @@ grpc::Status Service::Align(grpc::ServerContext* context, const v1::AlignRequest
   return guarded("Align", *context, [&] {
     const Caller caller = auth_.caller(*context);
     StepInFlight in_flight(*this);
-    auto session = session_of(*context, caller, request->session_id());
-    const StepOutcome outcome = counted_step(*session, to_step(*request), stop_check(*context));
+    // The lease is confirmed by the step's own fenced write, or after it
+    // (held_after). A copy found stale that way is let go and the session
+    // loaded again from the store, once: this replica was called for it.
+    std::shared_ptr<Session> session;
+    std::optional<StepOutcome> done;
+    for (bool again = false; !done; again = true) {
+      session = session_of(*context, caller, request->session_id(), again);
+      const WindowState before = session->marks();
+      try {
+        done = counted_step(*session, to_step(*request), stop_check(*context));
+        store_.held_after(*session, before);
+      } catch (const LeaseLost&) {
+        if (again) throw;
+        done.reset();
+      } catch (const InputError&) {  // refused: only by a copy that still holds the lease
+        if (again || store_.confirm_or_let_go(*session)) throw;
+      } catch (const BaseMismatch&) {
+        if (again || store_.confirm_or_let_go(*session)) throw;
+      }
+    }
+    const StepOutcome& outcome = *done;
     log_step(*session, outcome, request->window(), request->iteration());
     response->set_window(request->window());
     response->set_iteration(request->iteration());
@@ -236,7 +256,7 @@ grpc::Status Service::Track(grpc::ServerContext* context,
     v1::Frame frame;
     if (!stream->Read(&frame)) return grpc::Status::OK;  // an empty stream
     if (frame.session_id().empty()) throw InputError("the first frame must name a session");
-    auto session = session_of(*context, caller, frame.session_id());
+    auto session = session_of(*context, caller, frame.session_id(), false);
     StreamLease lease(*session, *context);
     if (!lease.held()) {
       return grpc::Status(grpc::StatusCode::FAILED_PRECONDITION,
@@ -249,13 +269,7 @@ grpc::Status Service::Track(grpc::ServerContext* context,
         return grpc::Status(grpc::StatusCode::NOT_FOUND,
                             "session " + session->id() + " was closed");
       }
-      // Shared store: a stream whose session another replica took over ends;
-      // the client's next stream reaches the replica that serves it.
-      if (!store_.still_held(*session)) {
-        return grpc::Status(grpc::StatusCode::UNAVAILABLE,
-                            "session " + session->id() +
-                                " was taken over by another replica: open the stream again");
-      }
+      const WindowState before = session->marks();
       std::optional<StepInFlight> in_flight;  // this frame's step
       try {
         in_flight.emplace(*this);
@@ -264,6 +278,10 @@ grpc::Status Service::Track(grpc::ServerContext* context,
       }
       session->stream_activity(true);
       const v1::StepResult result = track_step(*session, frame, stop);
+      // Shared store: a stream whose session another replica took over ends
+      // (LeaseLost: UNAVAILABLE), the step's answer unsent; the client's next
+      // stream reaches the replica that serves it.
+      store_.held_after(*session, before);
       if (!stream->Write(result)) break;  // the client is gone
       session->stream_activity(false);
     } while (stream->Read(&frame));
@@ -302,6 +320,8 @@ v1::StepResult Service::track_step(Session& session, const v1::Frame& frame,
         &result);
   } catch (const Cancelled&) {
     throw;  // the stream is over
+  } catch (const LeaseLost&) {
+    throw;  // the stream is over too: another replica serves the session
   } catch (const InputError& e) {
     reject(e.what());
   } catch (const BaseMismatch& e) {
@@ -337,6 +357,10 @@ StepOutcome Service::counted_step(Session& session, const StepRequest& request,
     throw;
   } catch (const Cancelled&) {
     ended(StepEnd::Cancelled);
+    throw;
+  } catch (const LeaseLost&) {  // this copy is stale: the next call loads the session again
+    ended(StepEnd::Failed);
+    store_.let_go(session);
     throw;
   } catch (...) {
     ended(StepEnd::Failed);

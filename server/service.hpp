@@ -59,8 +59,10 @@ class Service final : public v1::AlignmentService::Service {
   // The session `id` if `caller` may use it; SessionNotFound otherwise.
   // InputError when the call's x-ralign-session header names another
   // session (a proxy would have routed it by that one).
+  // `confirm` false: for a step, which confirms the lease afterwards
+  // (SessionStore::held_after), one round trip to a shared store fewer.
   std::shared_ptr<Session> session_of(const grpc::ServerContext& context, const Caller& caller,
-                                      const std::string& id);
+                                      const std::string& id, bool confirm = true);
   // Opens a session on a mesh read from a request, fills the response.
   void open_session(io::ReadResult read, const AlignOptions& options, const Caller& caller,
                     const std::string& id, v1::CreateSessionResponse* response);

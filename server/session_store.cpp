@@ -174,7 +174,7 @@ std::shared_ptr<Session> SessionStore::drop_locked(const std::string& id) {
   return gone;
 }
 
-std::shared_ptr<Session> SessionStore::acquire(const std::string& id) {
+std::shared_ptr<Session> SessionStore::acquire(const std::string& id, bool confirm) {
   if (!db_ || !db_->shared()) return get(id);
   std::shared_ptr<Session> held;
   {
@@ -182,7 +182,7 @@ std::shared_ptr<Session> SessionStore::acquire(const std::string& id) {
     auto it = sessions_.find(id);
     if (it != sessions_.end()) held = it->second;
   }
-  if (held && db_->confirm(id)) {
+  if (held && (!confirm || db_->confirm(id))) {
     held->touch();
     return held;
   }
@@ -202,6 +202,37 @@ std::shared_ptr<Session> SessionStore::acquire(const std::string& id) {
 bool SessionStore::still_held(const Session& session) {
   if (!db_ || !db_->shared()) return true;
   return db_->confirm(session.id());
+}
+
+void SessionStore::let_go(const Session& session) {
+  if (!db_ || !db_->shared()) return;
+  std::shared_ptr<Session> gone;  // destroyed outside the lock
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = sessions_.find(session.id());
+    if (it == sessions_.end() || it->second.get() != &session) return;
+    gone = drop_locked(session.id());
+  }
+  db_->forget(session.id());
+  spdlog::info("session {}: let go, another replica holds it", session.id());
+}
+
+bool SessionStore::confirm_or_let_go(const Session& session) {
+  if (still_held(session)) return true;
+  let_go(session);
+  return false;
+}
+
+void SessionStore::held_after(Session& session, const WindowState& before) {
+  if (!db_ || !db_->shared()) return;
+  const WindowState after = session.marks();
+  const bool wrote = after.window != before.window || after.closed != before.closed ||
+                     after.committed_window != before.committed_window ||
+                     after.commit != before.commit;
+  if (wrote || db_->confirm(session.id())) return;
+  let_go(session);
+  throw LeaseLost("session " + session.id() +
+                  " was taken over by another replica during the step; nothing of it was kept");
 }
 
 int SessionStore::sweep_leases() {

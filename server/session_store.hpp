@@ -77,9 +77,23 @@ class SessionStore {
   // confirmed, or taken over when another replica holds it or none does
   // (loaded from the store; LimitError when it does not fit). Throws
   // SessionNotFound, StoreUnavailable.
-  std::shared_ptr<Session> acquire(const std::string& id);
+  // `confirm` false: a session held here is returned unconfirmed, for a
+  // step that confirms afterwards (a step that writes is confirmed by its
+  // fenced write; held_after() checks the others).
+  std::shared_ptr<Session> acquire(const std::string& id, bool confirm = true);
   // With a shared store: false once another replica took the session.
   bool still_held(const Session& session);
+  // After a step that started from marks `before`: the session's lease held
+  // through it. A step that changed the marks wrote them, fenced, so it did;
+  // one that wrote nothing is confirmed now. When another replica took the
+  // session, this copy is let go and LeaseLost thrown (nothing of the step
+  // is kept: only this replica's memory had it).
+  void held_after(Session& session, const WindowState& before);
+  // Drops this copy of a session whose lease another replica took (a write
+  // of it failed with LeaseLost): the next call loads it again.
+  void let_go(const Session& session);
+  // still_held(), and let_go() when not.
+  bool confirm_or_let_go(const Session& session);
   // Sessions taken over from the store since the start.
   long takeovers() const { return takeovers_.load(); }
   // Throws SessionNotFound.
