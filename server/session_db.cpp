@@ -21,9 +21,6 @@ namespace {
 // version 1 database is upgraded in place when opened: kUpgradeFrom1).
 constexpr int kSchemaVersion = 2;
 
-// The changes stored over a state add up to at most this share of its size.
-constexpr std::size_t kChangeShare = 2;  // one half
-
 // The large values live in tables of their own: SQLite rewrites a whole
 // row on every update, and the window marks change every step (with the
 // mesh and the state in the sessions row, a marks update of a
@@ -147,7 +144,9 @@ double unix_now() {
 }  // namespace
 
 SessionDb::SessionDb(const std::string& dir, bool sync_every_commit)
-    : dir_(dir), path_(dir + "/sessions.sqlite3") {
+    : dir_(dir),
+      path_(dir + "/sessions.sqlite3"),
+      group_(mutex_, [this](const char* sql) { exec(sql); }) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw StorageError("cannot create the state directory " + dir + ": " + ec.message());
@@ -164,6 +163,11 @@ SessionDb::SessionDb(const std::string& dir, bool sync_every_commit)
     throw StorageError("cannot open " + path_ + ": " + why);
   }
   try {
+    // Large pages for a new database (an existing one keeps its own): SQLite
+    // writes a WAL frame a page, one pwrite each, and a NACA0012 commit is
+    // some 20 pages of 4 KiB: 64 KiB pages cut the system calls of a commit
+    // several times.
+    exec("PRAGMA page_size = 65536");
     exec("PRAGMA journal_mode = WAL");
     exec(sync_every_commit ? "PRAGMA synchronous = FULL" : "PRAGMA synchronous = NORMAL");
     // The WAL file shrinks back after a checkpoint of a large state.
@@ -245,45 +249,28 @@ void SessionDb::insert(const std::string& id, const std::string& owner, const Me
   m.blob(2, mesh);
   m.run();
   tx.commit();
-  stored_[id] = Stored{};
+  stored_[id] = StoredRecord{};
 }
 
 void SessionDb::save_commit(const std::string& id, const WindowState& marks,
                             const AlignmentState* committed,
                             const std::vector<const StateChange*>& changes, long stored_commit) {
-  Stored now;
+  StoredRecord now;
   {
     std::lock_guard lock(mutex_);
     now = stored_[id];
   }
   // Encoded outside the lock: other sessions' commits go on meanwhile (one
   // session's commits come one at a time, behind its own lock).
-  const std::size_t nv = committed ? committed->positions.size() : 0;
-  const std::size_t nt = committed ? committed->triangle_quality.size() : 0;
-  bool as_changes = committed && !changes.empty() && now.has_state && now.commit == stored_commit;
-  for (const StateChange* c : changes) as_changes = as_changes && can_encode_change(*c, nv, nt);
-  if (as_changes) {
-    std::vector<std::string> encoded;
-    std::size_t bytes = 0;
-    for (const StateChange* c : changes) {
-      encoded.push_back(encode_state_change(*c, nv, nt));
-      bytes += encoded.back().size();
-    }
-    if (now.change_bytes + bytes <= now.state_bytes / kChangeShare) {
-      std::lock_guard lock(mutex_);
-      if (save_changes(id, marks, encoded)) {
-        Stored& s = stored_[id];
-        s.commit = marks.commit;
-        s.next_change += static_cast<long>(encoded.size());
-        s.change_bytes += bytes;
-      }
-      return;
-    }
+  const CommitWrite write = encode_commit(now, committed, changes, stored_commit);
+  const bool saved = group_.run([&] {
+    return write.as_change ? save_change(id, marks, write.bytes)
+                           : save_whole(id, marks, write.has_state ? &write.bytes : nullptr);
+  });
+  if (saved) {
+    std::lock_guard lock(mutex_);
+    record_commit(stored_[id], write, marks.commit);
   }
-  const std::string state = committed ? encode_state(*committed) : std::string();
-  std::lock_guard lock(mutex_);
-  if (save_whole(id, marks, committed ? &state : nullptr))
-    stored_[id] = Stored{committed != nullptr, marks.commit, 0, state.size(), 0};
 }
 
 bool SessionDb::update_marks(const std::string& id, const WindowState& marks) {
@@ -297,25 +284,19 @@ bool SessionDb::update_marks(const std::string& id, const WindowState& marks) {
   return sqlite3_changes(db_) > 0;
 }
 
-bool SessionDb::save_changes(const std::string& id, const WindowState& marks,
-                             const std::vector<std::string>& changes) {
-  Transaction tx(*this);
+bool SessionDb::save_change(const std::string& id, const WindowState& marks,
+                            const std::string& change) {
   if (!update_marks(id, marks)) return false;  // closed meanwhile: no orphan change
-  long seq = stored_[id].next_change;
-  for (const std::string& change : changes) {
-    Statement s(db_, "INSERT INTO state_changes (id, seq, change) VALUES (?1, ?2, ?3)", path_);
-    s.text(1, id);
-    s.integer(2, seq++);
-    s.blob(3, change);
-    s.run();
-  }
-  tx.commit();
+  Statement s(db_, "INSERT INTO state_changes (id, seq, change) VALUES (?1, ?2, ?3)", path_);
+  s.text(1, id);
+  s.integer(2, stored_[id].next_change);
+  s.blob(3, change);
+  s.run();
   return true;
 }
 
 bool SessionDb::save_whole(const std::string& id, const WindowState& marks,
                            const std::string* state) {
-  Transaction tx(*this);
   if (!update_marks(id, marks)) return false;  // closed meanwhile
   for (const char* sql :
        {"DELETE FROM states WHERE id = ?1", "DELETE FROM state_changes WHERE id = ?1"}) {
@@ -329,13 +310,11 @@ bool SessionDb::save_whole(const std::string& id, const WindowState& marks,
     put.blob(2, *state);
     put.run();
   }
-  tx.commit();
   return true;
 }
 
 void SessionDb::save_window(const std::string& id, const WindowState& marks) {
-  std::lock_guard lock(mutex_);
-  update_marks(id, marks);
+  group_.run([&] { return update_marks(id, marks); });
 }
 
 void SessionDb::remove(const std::string& id) {
@@ -373,10 +352,10 @@ void SessionDb::for_each(
       stored.marks.closed = s.column_int(5) != 0;
       stored.marks.committed_window = s.column_int(6);
       stored.marks.commit = s.column_int(7);
-      Stored row;
+      StoredRecord row;
       if (!s.column_null(8)) {
         stored.committed = decode_state(s.column_blob(8));
-        row = Stored{true, stored.marks.commit, 0, s.column_blob(8).size(), 0};
+        row = StoredRecord{true, stored.marks.commit, 0, s.column_blob(8).size(), 0};
       }
       Statement changes(db_, "SELECT seq, change FROM state_changes WHERE id = ?1 ORDER BY seq",
                         path_);

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 namespace ralign {
 namespace {
@@ -39,6 +40,16 @@ void check_fits(const AlignmentState& s, const StateChange& c) {
                                   std::to_string(s.triangle_quality.size()) + " qualities");
 }
 
+// The parts a change carries whole: the later one's replace the earlier.
+template <class From>
+void take_summary(StateChange& c, const From& from) {
+  c.extra_places = from.extra_places;
+  c.curves = from.curves;
+  c.aligned = from.aligned;
+  c.quality = from.quality;
+  c.has_quality = from.has_quality;
+}
+
 }  // namespace
 
 StateChange apply_change(AlignmentState& s, StateChange c) {
@@ -61,6 +72,47 @@ StateChange apply_change(AlignmentState& s, StateChange c) {
   std::swap(s.quality, c.quality);
   std::swap(s.has_quality, c.has_quality);
   return c;  // now holding the values it replaced: the undo
+}
+
+StateChange combine(StateChange first, const StateChange& then) {
+  std::unordered_map<int, int> at;  // node -> its entry in first
+  for (int i = 0; i < first.size(); ++i) at[first.nodes[i]] = i;
+  for (int i = 0; i < then.size(); ++i) {
+    const int v = then.nodes[i];
+    auto [it, fresh] = at.emplace(v, first.size());
+    if (fresh) {
+      first.nodes.push_back(v);
+      first.positions.push_back(then.positions[i]);
+      first.role.push_back(then.role[i]);
+      first.place.push_back(then.place[i]);
+    } else {
+      first.positions[it->second] = then.positions[i];
+      first.role[it->second] = then.role[i];
+      first.place[it->second] = then.place[i];
+    }
+  }
+  if (then.whole_quality) {
+    first.whole_quality = true;
+    first.triangles.clear();
+    first.triangle_quality = then.triangle_quality;
+  } else if (first.whole_quality) {
+    for (std::size_t i = 0; i < then.triangles.size(); ++i)
+      first.triangle_quality[then.triangles[i]] = then.triangle_quality[i];
+  } else {
+    std::unordered_map<int, std::size_t> tri;
+    for (std::size_t i = 0; i < first.triangles.size(); ++i) tri[first.triangles[i]] = i;
+    for (std::size_t i = 0; i < then.triangles.size(); ++i) {
+      auto [it, fresh] = tri.emplace(then.triangles[i], first.triangles.size());
+      if (fresh) {
+        first.triangles.push_back(then.triangles[i]);
+        first.triangle_quality.push_back(then.triangle_quality[i]);
+      } else {
+        first.triangle_quality[it->second] = then.triangle_quality[i];
+      }
+    }
+  }
+  take_summary(first, then);
+  return first;
 }
 
 StateChange change_between(const AlignmentState& from, const AlignmentState& to) {
@@ -87,11 +139,7 @@ StateChange change_between(const AlignmentState& from, const AlignmentState& to)
       c.triangle_quality.push_back(to.triangle_quality[f]);
     }
   }
-  c.extra_places = to.extra_places;
-  c.curves = to.curves;
-  c.aligned = to.aligned;
-  c.quality = to.quality;
-  c.has_quality = to.has_quality;
+  take_summary(c, to);
   return c;
 }
 
