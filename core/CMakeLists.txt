@@ -1,7 +1,7 @@
 # ralign::core — the mathematics of projecting/smoothing; knows nothing of
 # files or gRPC. src/ holds one folder a layer, bottom to top as listed
 # below; a file includes its own folder and the folders below it only
-# (tests/core_layers checks it). include/ralign/ is the installed face.
+# (tests/layers/check_layers.py checks it). include/ralign/ is the face.
 set(ralign_core_layers
   support mesh metric curves surfaces state geometry sweep global chains step)
 set(ralign_core_sources)

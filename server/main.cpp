@@ -177,12 +177,11 @@ int serve(const Config& config, const sigset_t& signals) {
 
 // One malloc arena for every thread. A session's steps run on whichever gRPC
 // thread takes the call, and with glibc's default (8 arenas a core) every
-// thread's arena keeps the peak of the steps it ran: the resident size grew
-// to 1.7-2 times what one step needs (bench/session_memory.cpp), which no
+// thread's arena keeps the peak of the steps it ran: the resident size grows
+// to up to twice what one step needs (bench/session_memory.cpp), which no
 // memory estimate can follow. The price is one lock for every thread's
-// allocations: a loopback step (ralign_bench_service) measured 2.8 ms
-// against 2.6 ms before, within this machine's noise; heavily concurrent
-// small calls may feel it more.
+// allocations: within noise for a loopback step (bench/README.md,
+// ralign_bench_service); heavily concurrent small calls may feel it more.
 void one_malloc_arena() {
 #if defined(__GLIBC__)
   mallopt(M_ARENA_MAX, 1);

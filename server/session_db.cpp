@@ -25,9 +25,9 @@ constexpr int kSchemaVersion = 2;
 constexpr std::size_t kChangeShare = 2;  // one half
 
 // The large values live in tables of their own: SQLite rewrites a whole
-// row on every update, and the window marks change every step (with the
-// mesh and the state in the sessions row, a marks update of a
-// 980,000-triangle session rewrote 50 MB: 300 ms a step).
+// row on every update, and the window marks change every step: with the
+// mesh and the state in the sessions row, every step of a large session
+// would rewrite its whole mesh and state.
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS sessions (
   id               TEXT PRIMARY KEY,

@@ -1,7 +1,7 @@
 // A JSON report written as it grows: the fields known at the start, then an
 // array of entries appended one at a time, then the fields known only at
-// the end. A long `ralign track` keeps none of its steps in memory (it used
-// to keep all of them: about 7 KiB a step).
+// the end. A long `ralign track` keeps none of its steps in memory (a
+// step's report is some kilobytes, and a run may have millions of steps).
 #pragma once
 
 #include <fstream>

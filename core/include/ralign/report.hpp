@@ -1,4 +1,5 @@
-// What an alignment did, told truthfully (issue: "the result tells the truth").
+// What an alignment did, told truthfully: what is covered and what is not,
+// the worst triangles and where they are, every point the input moved.
 #pragma once
 
 #include <string>

@@ -1,9 +1,10 @@
 // Every tuning constant of projecting/smoothing, with what it controls and
 // why it has its value, and the rules that end a run. The user-facing knobs
 // (n, epsilon, sweeps, tolerances) are in AlignOptions; these are set once
-// by measurement on the paper's cases and the made-up ones of tests/e2e,
-// and rarely need changing. AlignOptions::tuning carries them to a run, so
-// a test can provoke a rare path (a forced projection, a restore) directly.
+// by measurement on the paper's cases and the made-up ones of tests/e2e
+// (the figures behind them: bench/README.md, "The tuning constants"), and
+// rarely need changing. AlignOptions::tuning carries them to a run, so a
+// test can provoke a rare path (a forced projection, a restore) directly.
 //
 // When a run ends (the termination rules in one place):
 //  * A sweep visits the active nodes. A node that moves more than
@@ -135,17 +136,12 @@ struct Tuning {
     // the tail converges fast, so the mesh is then within about a tenth of it
     // of the minimum. A path-independent answer (chain reference) differs
     // from its own answer along another path by up to about this much: half
-    // the cycle drift target (0.01 h). Pitching NACA0012, chain reference
-    // (with longest_step 2): 1e-2 6.4 Newton steps a step, cycle drift
-    // 1.0e-3 h, 8.4e-3 h with pin_pull 0; 5e-3 6.8, 0.9e-3 h / 3.4e-3 h;
-    // 3e-3 7.2; before longest_step, 1e-4 took 10.7 (drift 1.2e-5 h). The
-    // motion ratios and TMOP's figures are the same to 1e-3.
+    // the cycle drift target (0.01 h).
     double tolerance = 5e-3;
     // A full Newton step accepted is doubled while the objective keeps
-    // falling, up to this many times the step (1: never). Pitching
-    // NACA0012, chain reference, tolerance 1e-2: 7.7 -> 6.4 Newton steps a
-    // step, the same motion ratios; TMOP's circle (sliding, n = 4): 10 -> 9,
-    // fixed 7 -> 5; 4 takes no fewer than 2.
+    // falling, up to this many times the step (1: never): far from the
+    // minimum the PSD-projected Hessian overstates the curvature, and a full
+    // step goes about half the way. 2 saves the steps; more saves none.
     double longest_step = 2.0;
     // Untangling: delta^2 = e (e - sigma_min) with e this fraction of each
     // triangle's reference det S (the local rule's untangle_delta, mesh-wide).
@@ -154,29 +150,24 @@ struct Tuning {
     // the PSD-projected Hessian, to this relative residual (inexact Newton;
     // every CG iterate is a descent direction), at most cg_max_iterations.
     // 0: sparse Cholesky of the exact Hessian where it is positive
-    // definite, else of the projection. TMOP's circle, sliding, n = 2:
-    // Cholesky 9 steps, 308 ms; CG to 0.1 11 steps, 100 ms (to 0.01:
-    // 107 ms), the same minimum. The 8 k-dof factorisation alone costs
-    // 20-25 ms here.
+    // definite, else of the projection. CG to 0.1 reaches the minimum
+    // Cholesky reaches in one or two more Newton steps, for a fraction of
+    // the time (a factorisation costs more than the whole CG solve).
     double cg_forcing = 0.1;
     int cg_max_iterations = 500;
     // CG's preconditioner: the diagonal, and a coarse level
     // (coarse_space.hpp) from the step after one whose CG needed
     // coarse_after iterations: a grid of at most coarse_cells a side whose
     // cell is about coarse_size moving nodes across (coarse_cells 0: the
-    // diagonal alone). Building it costs some forty matrix products.
-    // TMOP's circle, sliding, chain reference, n = 4: 44 ms against 63
-    // with the diagonal alone (coarse_after 0: 55, 10: 46); the graded
-    // channel, global: about 10 % slower (its CG saves fewer iterations
-    // than the level costs); a band of 3 rings (pitching, chain
-    // reference): no slower.
+    // diagonal alone). Building it costs some forty matrix products, more
+    // than an easy run's CG saves, so it waits for a CG that struggles.
     int coarse_cells = 12;
     double coarse_size = 8;
     int coarse_after = 25;
     // The same for solves from a relaxed reference (relax_reference): the
     // mesh is already at its minimum away from the curves, so a step is the
     // curves' displacement spreading through it, long waves from the first
-    // step. TMOP's circle, sliding, n = 2: 14.8 ms with 25, 11.2 with 0.
+    // step, and the level pays from the start.
     int relaxed_coarse_after = 0;
     bool exact_hessian = true;  // Cholesky only
   } global;
@@ -199,11 +190,9 @@ struct Tuning {
     double watch = 6.0;  // margin below which a node off the chain is reported near
     // Weights of the pulls of nodes near a hand-over (weight * (1 - margin /
     // watch)^2): towards the curve along its normal, and straight to a
-    // pinned point. Pitching NACA0012 (1 degree a step), with medial_cost:
-    // pull / pin_pull 0 / 0 max motion ratio 2.20, 0.5 / 2 2.10 (median
-    // 1.54, worst min q 0.390), 0.5 / 2.5 2.04 (0.369); 0 / 0 and watch 0.5,
-    // pin_radius 1.5, without medial_cost: 2.93 (0.396). TMOP's circle
-    // (sliding, global, n = 2) loses 0.0007 of its mean at pull 0.5, 0.003 at 2.
+    // pinned point. A stronger pull lowers the motion ratio and squeezes the
+    // triangles at a sharp corner: these are the strongest that keep the
+    // worst minimum quality of the pitching stream at its target (0.38).
     double pull = 0.5;
     double pin_pull = 2.0;
     // A node between two sides of a body (closest curve points on opposite
@@ -211,15 +200,15 @@ struct Tuning {
     // (medial_width h))^2 more where the body is over medial_thickness h
     // thick (d1 + d2): at the tie it would hop from one side's chain to the
     // other's, by the body's thickness in one step; priced, it leaves one
-    // chain and later joins the other, hand-overs the pulls prepare. Pitching
-    // NACA0012: max motion ratio 2.49 without it, 2.10 with it (1 to 4 alike).
+    // chain and later joins the other, hand-overs the pulls prepare. Any
+    // cost from 1 to 4 does this alike.
     double medial_cost = 1.0;
     double medial_width = 1.0;
     double medial_thickness = 0.8;
     // The global phase after placing the chains moves the nodes within this
     // many rings of a chain node (< 0: the whole mesh); the others are put
-    // back at the reference. Pitching NACA0012: 3 rings 6.9 ms a step, worst
-    // min q 0.396; the whole mesh 146 ms, 0.399; 2 rings 0.328, 1 ring 0.030.
+    // back at the reference. 3 is the knee: fewer rings lose the quality
+    // of the chain's triangles, the whole mesh costs twenty times as much.
     int reach = 3;
     // The chain nodes' moves are spread over this many rings of free nodes
     // for the global phase's first guess (its answer does not depend on it).
@@ -227,25 +216,22 @@ struct Tuning {
   } chains;
   // A triangle below sliver_fraction of the reference mesh's minimum
   // quality is a sliver the report warns of (at most max_warnings of them,
-  // the worst). A quarter leaves the NACA0012's unavoidable 0.39 at its
-  // trailing edge (the grid is 0.866 everywhere) unwarned, and catches a
-  // 0.027 in a mesh that starts above 0.7.
+  // the worst). A quarter leaves a sharp trailing edge's unavoidable
+  // triangle (0.39 in a grid of 0.866) unwarned, and catches a true sliver.
   double sliver_fraction = 0.25;
   int max_warnings = 5;
 
   // The time-stepping policy: a warm step that aligns but ends below this
   // fraction of the minimum quality it started from is compared with a cold
-  // alignment and the better kept (pitching NACA0012: 2 of 60 steps, worst
-  // 0.301 -> 0.382 for 3 % more work).
+  // alignment and the better kept: it catches the few steps whose warm
+  // chains dip, for a few per cent more work; lower lets the dips through.
   double quality_guard = 0.85;
 
   // The last resort of a step that ends incomplete: one more cold solve with
-  // epsilon times this, kept when it covers more and leaves no sliver. Where the sigma > epsilon
-  // test keeps every candidate node of a short arc out (a curve across a
-  // pinched part of the mesh), a looser test lets one in, at some cost in
-  // the minimum quality of that step only (scripts/soak, 10,000 random
-  // steps: incomplete 235 -> 25, the aligned steps' worst minimum
-  // 0.176 -> 0.130). 1 turns it off.
+  // epsilon times this, kept when it covers more and leaves no sliver. Where
+  // the sigma > epsilon test keeps every candidate node of a short arc out
+  // (a curve across a pinched part of the mesh), a looser test lets one in,
+  // at some cost in the minimum quality of that step only. 1 turns it off.
   double relaxed_epsilon = 2.0 / 3.0;
 };
 

@@ -1,6 +1,6 @@
 // Which nodes a curve takes, decided from the curve and the reference mesh
 // alone, so that the answer does not depend on the path the curves took to
-// get there (issue: time coherence). A curve's chain is the cheapest path
+// get there (time coherence). A curve's chain is the cheapest path
 // of mesh edges through the nodes near it, node v costing
 //   c_v = (d_v / h_v)^2 + lambda,
 // d_v the distance from v's reference position to the curve and h_v its

@@ -129,9 +129,9 @@ Orientation propagate_orientation(const Mesh& mesh, const std::vector<std::array
 
 // A mesh no flips can orient consistently (a Moebius strip, or triangles
 // joined into a twisted loop) has two neighbours that traverse their shared
-// edge the same way whichever way the propagation turned them. Found by
-// fuzzing (issue 13): orienting such a mesh depended on its triangle order,
-// so a mesh written and read back was another mesh.
+// edge the same way whichever way the propagation turned them. Refused,
+// because orienting such a mesh would depend on its triangle order: a mesh
+// written and read back would be another mesh.
 void check_orientable(const Mesh& mesh, std::vector<MeshIssue>& out) {
   const auto nb = triangle_neighbours(mesh);
   const Orientation o = propagate_orientation(mesh, nb);

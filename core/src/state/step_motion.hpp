@@ -1,4 +1,4 @@
-// How far a step moved the mesh and the curves (issue: mesh velocity): an
+// How far a step moved the mesh and the curves (the mesh velocity): an
 // ALE solver feels the mesh through its nodes' speed, which should stay a
 // small multiple of the curves' own. Distances in mesh units.
 #pragma once

@@ -1,6 +1,6 @@
-// f^k for the objective's small integer exponent n: by multiplication, as
-// std::pow was an eighth of the global phase's time and of a local phase
-// with n > 1.
+// f^k for the objective's small integer exponent n: by multiplication,
+// because std::pow in the objective's innermost loop is a sizeable share of
+// a solve with n > 1 (bench/README.md, "The tuning constants").
 #pragma once
 
 namespace ralign {

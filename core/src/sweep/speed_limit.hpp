@@ -1,4 +1,4 @@
-// A speed limit for the free nodes of a warm step (issue: mesh velocity):
+// A speed limit for the free nodes of a warm step (the mesh velocity):
 // an ALE solver feels every jump of a node as mesh velocity, and a node
 // that leaves a curve, or makes room for one that joins it, would jump to
 // where the smoothing wants it in one step. Limited, it goes there over
