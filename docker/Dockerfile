@@ -15,10 +15,17 @@ RUN /src/scripts/install-deps --no-solvers --no-fuzz && rm -rf /var/lib/apt/list
 COPY . /src
 # Only what the image ships and the unit tests (core., io.): the service and
 # end-to-end suites run in CI on the host, and would double the build time.
-RUN cmake -S /src -B /build -DCMAKE_BUILD_TYPE=Release -DRALIGN_BUILD_BENCH=OFF \
-      -DCMAKE_INSTALL_PREFIX=/opt/ralign \
+# The compiler cache is a build cache mount (podman/buildah and BuildKit keep
+# it on the host, not in the image): a rebuild compiles only what changed.
+RUN --mount=type=cache,target=/root/.cache/ccache \
+    export CCACHE_DIR=/root/.cache/ccache CCACHE_STATSLOG=/tmp/ccache.log \
+ && cmake -S /src -B /build -DCMAKE_BUILD_TYPE=Release -DRALIGN_BUILD_BENCH=OFF \
+      -DCMAKE_INSTALL_PREFIX=/opt/ralign -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
  && cmake --build /build -j2 --target ralign ralign-server ralign-client \
       ralign_core_tests ralign_io_tests \
+ && ccache --show-log-stats --print-stats | awk -F'\t' \
+      '/^(direct|preprocessed)_cache_hit/ { h += $2 } /^cache_miss/ { m = $2 } \
+       END { printf "image build: ccache %d hits, %d misses\n", h, m }' \
  && ctest --test-dir /build -R '^(core|io)\.' --output-on-failure -j2 \
  && cmake --install /build --strip
 # The demo's inputs, made by a downstream program over the installed package.
