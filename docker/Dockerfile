@@ -7,6 +7,8 @@
 # the unit tests; stage 2 holds only the runtime libraries, the three
 # binaries and the pitching NACA0012 demo's inputs in /data.
 # --format docker under podman keeps the HEALTHCHECK (OCI images drop it).
+# RUN --mount (the compiler cache) needs podman/buildah or docker's BuildKit
+# (docker's default builder since 23.0).
 
 FROM debian:bookworm-slim AS build
 ENV DEBIAN_FRONTEND=noninteractive

@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+include(${PROJECT_SOURCE_DIR}/cmake/ralign_paths.cmake)
 
 # The shared benchmark folder (NACA0012 files, pitching stream): beside the
 # repository unless -DRALIGN_SHARED_DIR or $RALIGN_SHARED_DIR says where.
@@ -29,10 +30,10 @@ function(ralign_test_binary name dir)
   add_executable(${name} ${sources})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
-    RALIGN_SHARED_DIR="${RALIGN_SHARED_DIR}"
-    RALIGN_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    RALIGN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  ralign_target_paths(${name}
+    RALIGN_SHARED_DIR "${RALIGN_SHARED_DIR}"
+    RALIGN_BINARY_DIR "${PROJECT_BINARY_DIR}"
+    RALIGN_SOURCE_DIR "${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} TEST_PREFIX "${dir}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

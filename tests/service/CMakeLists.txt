@@ -30,11 +30,11 @@ target_include_directories(ralign_service_tests PRIVATE ${PROJECT_SOURCE_DIR}/cl
 target_link_libraries(ralign_service_tests PRIVATE
   ralign::client ralign_server_parts ralign::proto ralign::cases ralign::io ralign::core gRPC::grpc++
   nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
-target_compile_definitions(ralign_service_tests PRIVATE
-  RALIGN_SERVER_BINARY="$<TARGET_FILE:ralign-server>"
-  RALIGN_CLIENT_BINARY="$<TARGET_FILE:ralign-client>"
-  RALIGN_SHARED_DIR="${RALIGN_SHARED_DIR}"
-  RALIGN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+ralign_target_paths(ralign_service_tests
+  RALIGN_SERVER_BINARY "$<TARGET_FILE:ralign-server>"
+  RALIGN_CLIENT_BINARY "$<TARGET_FILE:ralign-client>"
+  RALIGN_SHARED_DIR "${RALIGN_SHARED_DIR}"
+  RALIGN_SOURCE_DIR "${PROJECT_SOURCE_DIR}")
 add_dependencies(ralign_service_tests ralign-server ralign-client)
 gtest_discover_tests(ralign_service_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 300 LABELS service)
