@@ -82,7 +82,9 @@ TEST(TetAlignment, ASphereIsCoveredWithNothingInvertedAndTheReportSaysWhatIsLeft
   EXPECT_EQ(r.euler, 2);
   // Aligned only when watertight; otherwise incomplete, saying so.
   EXPECT_EQ(a.report.status == AlignStatus::Aligned, r.watertight) << a.report.message;
-  if (!r.watertight) EXPECT_NE(a.report.message.find("watertight"), std::string::npos);
+  if (!r.watertight) {
+    EXPECT_NE(a.report.message.find("watertight"), std::string::npos);
+  }
   expect_consistent(al, a, doc);
 }
 

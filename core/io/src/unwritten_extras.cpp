@@ -1,5 +1,5 @@
-// What an output format leaves out of a file's extras, said to the user
-// (issue 27: a solver's file must not lose its groups without a word).
+// What an output format leaves out of a file's extras, said to the user:
+// a solver's file must not lose its groups without a word.
 #include <set>
 
 #include "element_types.hpp"

@@ -85,11 +85,16 @@ class SmoothSurface {
   // Newton on the patch of hint_face walking across borders when given,
   // then every patch whose box is nearer than the best found.
   SurfaceHit closest(const Vec3& x, int hint_face = -1) const;
+  // The nearest point if it is within `radius` of x, else a hit with face
+  // -1: patches farther than that are never searched.
+  SurfaceHit closest_within(const Vec3& x, double radius) const;
   // Distance to the surface, negative on the side the normals point away
   // from (inside a closed surface), the sign from the normal at the nearest
   // point (averaged over the patches there when it is on a border or a
   // vertex, so it is right next to creases too).
   double signed_distance(const Vec3& x, int hint_face = -1) const;
+  // The same from x's nearest point, found by closest().
+  double signed_distance(const Vec3& x, const SurfaceHit& nearest) const;
   // x inside the closed surface; throws std::logic_error for an open one.
   bool inside(const Vec3& x) const;
   // Where the segment (p, q) crosses the surface: a bracketed root of the

@@ -79,6 +79,20 @@ SurfaceHit SmoothSurface::closest(const Vec3& x, int hint_face) const {
   return best;
 }
 
+SurfaceHit SmoothSurface::closest_within(const Vec3& x, double radius) const {
+  SurfaceHit best;
+  double best2 = radius * radius;
+  tree_.nearest(
+      x,
+      [&](int f) {
+        const PatchHit h = nearest_on_patch(patches_[f], x);
+        if (h.d2 <= best2) best = to_hit(f, h);
+        return h.d2;
+      },
+      best2);
+  return best;
+}
+
 Vec3 SmoothSurface::pseudonormal(const SurfaceHit& h) const {
   const Vec3 b = barycentric(h.u, h.v);
   const int zeros = (b.array() <= kOnBorder).count();
@@ -101,9 +115,13 @@ Vec3 SmoothSurface::pseudonormal(const SurfaceHit& h) const {
 }
 
 double SmoothSurface::signed_distance(const Vec3& x, int hint_face) const {
-  const SurfaceHit h = closest(x, hint_face);
-  if (h.distance == 0.0) return 0.0;
-  return (x - h.point).dot(pseudonormal(h)) < 0.0 ? -h.distance : h.distance;
+  return signed_distance(x, closest(x, hint_face));
+}
+
+double SmoothSurface::signed_distance(const Vec3& x, const SurfaceHit& nearest) const {
+  if (nearest.distance == 0.0) return 0.0;
+  return (x - nearest.point).dot(pseudonormal(nearest)) < 0.0 ? -nearest.distance
+                                                              : nearest.distance;
 }
 
 bool SmoothSurface::inside(const Vec3& x) const {
@@ -119,8 +137,7 @@ std::optional<SegmentCrossing> SmoothSurface::intersect_segment(const Vec3& p,
     const Vec3 x = p + t * (q - p);
     const SurfaceHit h = closest(x, hint);
     hint = h.face;
-    if (h.distance == 0.0) return 0.0;
-    return (x - h.point).dot(pseudonormal(h)) < 0.0 ? -h.distance : h.distance;
+    return signed_distance(x, h);
   };
   double a = 0, b = 1, fa = phi(0.0), fb = phi(1.0);
   if (fa != 0.0 && fb != 0.0 && (fa < 0) == (fb < 0)) return std::nullopt;

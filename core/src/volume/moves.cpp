@@ -68,7 +68,7 @@ bool keeps_sides(const VolumeProblem& p, const VolumeState& s, int v, const Vec3
     const signed char keep = s.keep[k][v];
     if (k == except || (keep != -1 && keep != 1)) continue;
     const double margin = 1e-6 * p.size(v);
-    const double d = p.surfaces[k].signed_distance(x);
+    const double d = s.memo.distance(p.surfaces[k], v, k, x, margin);
     if (keep > 0 ? !(d > margin) : !(d < -margin)) return false;
   }
   return true;

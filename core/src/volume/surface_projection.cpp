@@ -12,7 +12,7 @@ namespace {
 std::vector<OnSurface> edge_crossings(const VolumeProblem& p, const VolumeState& s, int v, int k) {
   std::vector<OnSurface> out;
   const SmoothSurface& surface = p.surfaces[k];
-  const bool inside = surface.signed_distance(s.x[v]) < 0;
+  const bool inside = s.memo.distance(surface, v, k, s.x[v]) < 0;
   for (const int* w = p.ref.topo.neighbours_begin(v); w != p.ref.topo.neighbours_end(v); ++w) {
     if (s.keep[k][*w] != (inside ? 1 : -1)) continue;  // a neighbour kept on the other side
     const std::optional<SegmentCrossing> c = surface.intersect_segment(s.x[v], s.x[*w]);
@@ -37,7 +37,7 @@ Projection project_onto_surface(const VolumeProblem& p, const VolumeState& s, in
   Projection out;
   if (flattens && would_flatten(p, s, v, k)) return out;
   const SmoothSurface& surface = p.surfaces[k];
-  const SurfaceHit h = surface.closest(s.x[v]);
+  const SurfaceHit h = surface.closest(s.x[v], s.memo.face(v, k));
   if (!(h.distance <= reach)) return out;
   star_of(p, s, v, star);
   const MoveSettings settings = volume_move_settings(p);

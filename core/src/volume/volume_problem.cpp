@@ -15,9 +15,9 @@ VolumeProblem::VolumeProblem(const TetReference& r, const AlignOptions& o,
       const Vec3& x = r.mesh.nodes[v];
       const double reach = 2.0 * r.reach[v];
       if (s.bbox().squared_distance(x) > reach * reach) continue;
-      const SurfaceHit h = s.closest(x);
-      if (!(h.distance <= reach)) continue;
-      sides[v].push_back({k, s.signed_distance(x, h.face)});
+      const SurfaceHit h = s.closest_within(x, reach);
+      if (h.face < 0) continue;
+      sides[v].push_back({k, s.signed_distance(x, h)});
       in_band[v] = 1;
     }
   }

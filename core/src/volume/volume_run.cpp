@@ -86,8 +86,8 @@ int restore_sides(const VolumeProblem& p, VolumeState& s, Active& active) {
       const signed char keep = s.keep[k][v];
       if (keep != -1 && keep != 1) continue;
       const SmoothSurface& surface = p.surfaces[k];
-      const SurfaceHit h = surface.closest(s.x[v]);
-      if ((surface.signed_distance(s.x[v], h.face) < 0 ? -1 : 1) == keep) continue;
+      if ((s.memo.distance(surface, v, k, s.x[v]) < 0 ? -1 : 1) == keep) continue;
+      const SurfaceHit h = surface.closest(s.x[v], s.memo.face(v, k));
       s.touch(v);
       s.x[v] = h.point + keep * 0.2 * p.size(v) * surface.normal(h.face, h.u, h.v);
       ++restored;
@@ -194,7 +194,7 @@ void untangle(const VolumeProblem& p, VolumeState& s, Active& active, TetLocalMe
 int force_pass(const VolumeProblem& p, VolumeState& s, Active& active) {
   int forced = 0;
   for (const auto& [v, k] : pending(p, s)) {
-    const SurfaceHit h = p.surfaces[k].closest(s.x[v]);
+    const SurfaceHit h = p.surfaces[k].closest(s.x[v], s.memo.face(v, k));
     place_on_surface(s, v, k, {h.face, h.u, h.v, h.point}, NodeRole::Forced);
     ++forced;
     active.add_star(p, v);

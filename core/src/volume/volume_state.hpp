@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ralign/alignment_state.hpp"
+#include "volume/side_memo.hpp"
 
 namespace ralign {
 
@@ -37,6 +38,9 @@ struct VolumeState {
   // Nodes whose position changed in this run, in the order first moved.
   std::vector<char> touched;
   std::vector<int> touched_nodes;
+
+  // Spares the run closest-point searches; never changes a result.
+  mutable SideMemo memo;
 
   int num_nodes() const { return static_cast<int>(x.size()); }
   bool on_surface(int v) const { return is_curve_role(role[v]); }

@@ -1,5 +1,5 @@
 // What a mesh file holds besides the mesh ralign aligns, kept so that a
-// solver's file comes back whole (issue 27): the other elements (boundary
+// solver's file comes back whole: the other elements (boundary
 // lines and points, a tetrahedral mesh's boundary triangles, quads) with
 // their tags, Gmsh's physical groups, names, entities, node and element
 // tags, VTK point and cell data, and the vertex order of every element the
