@@ -65,13 +65,13 @@ if(RALIGN_PYTHON3)
   add_test(NAME tets.check_alignment
     COMMAND ${RALIGN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tets/test_check_alignment.py)
   set_tests_properties(tets.check_alignment PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
-  # The cases of examples/meshes/tets that meet every target today (the sphere and torus are
-  # left with a non-manifold edge or two, the box, the sheet and the caps on a wall are not
-  # aligned yet: issue 25) through the ralign binary, by the checker and issue 25's
+  # The cases of examples/meshes/tets that meet every target today (the torus is left with a
+  # non-manifold edge, the box with flat tetrahedra on its faces, the sheet and the caps on a
+  # wall are not aligned yet) through the ralign binary, by the checker and the 3-D
   # targets; skipped (77) while the binary cannot align tetrahedral meshes.
   add_test(NAME tets.align_cases
     COMMAND ${RALIGN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tets/align_cases.py --ralign $<TARGET_FILE:ralign>
-      --cases two_spheres)
+      --cases two_spheres sphere)
   set_tests_properties(tets.align_cases PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
 if(RALIGN_BUILD_SERVICE)

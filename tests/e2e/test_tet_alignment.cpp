@@ -88,6 +88,21 @@ TEST(TetAlignment, ASphereIsCoveredWithNothingInvertedAndTheReportSaysWhatIsLeft
   expect_consistent(al, a, doc);
 }
 
+// The box's flat faces take tetrahedra with all four nodes on one face:
+// not inverted, but of no volume, and never called a success.
+TEST(TetAlignment, FlatTetrahedraAreNeverCalledAligned) {
+  TetAligner al(cube());
+  const Alignment a = al.solve(surfaces("box").surfaces);
+  EXPECT_EQ(a.report.quality_after.inverted, 0);
+  const double flat = AlignOptions{}.tuning.flat_quality;
+  if (a.report.quality_after.min < flat) {
+    EXPECT_EQ(a.report.status, AlignStatus::Incomplete);
+    EXPECT_NE(a.report.message.find("flat"), std::string::npos) << a.report.message;
+  } else {
+    EXPECT_EQ(a.report.status, AlignStatus::Aligned) << a.report.message;
+  }
+}
+
 TEST(TetAlignment, ASurfaceOutsideTheMeshIsRefusedNamingItsVertex) {
   TetAligner al(cube());
   SurfaceDocument doc = surfaces("sphere");

@@ -30,6 +30,7 @@ Aligned, for every surface s (exit 0 when all hold, 1 when one fails, 2 on bad i
                an open one has its whole border on the cube faces s meets
 and for the mesh:
   inverted     every tetrahedron has a positive signed volume
+  flat         none has a mean ratio below 1e-3 (a degenerate element)
   boundary     every node of a boundary face lies on a face of the unit cube within
                boundary-tol (default 1e-9 h), and no node lies outside the cube by more
   quality      (reported; checked only with --min-quality) the mean ratio
@@ -393,6 +394,10 @@ def check_surface(nodes, tets, faces, sides, marks, index, sid, surface, tol, bo
     return result
 
 
+# Below this mean ratio a tetrahedron is flat: a degenerate element, never a success.
+FLAT_QUALITY = 1e-3
+
+
 def check_mesh(nodes, tets, fields, surfaces, h, tol, boundary_tol, min_quality=None):
     volumes = signed_volumes(nodes, tets)
     quality = mean_ratio(nodes, tets, volumes)
@@ -414,6 +419,10 @@ def check_mesh(nodes, tets, fields, surfaces, h, tol, boundary_tol, min_quality=
     problems = [f"surface {s['id']}: {p}" for s in summary["surfaces"] for p in s["problems"]]
     if summary["inverted"]:
         problems.append(f"{summary['inverted']} inverted tetrahedra")
+    flat = int(np.sum((volumes > 0) & (quality < FLAT_QUALITY)))
+    summary["flat"] = flat
+    if flat:
+        problems.append(f"{flat} flat tetrahedra (mean ratio below {FLAT_QUALITY})")
     if wall.max() > boundary_tol or outside.max() > boundary_tol:
         problems.append(f"boundary nodes off the cube's faces by up to {max(wall.max(), outside.max()):.3g}")
     if min_quality is not None and quality.min() < min_quality:

@@ -220,6 +220,10 @@ struct Tuning {
   // triangle (0.39 in a grid of 0.866) unwarned, and catches a true sliver.
   double sliver_fraction = 0.25;
   int max_warnings = 5;
+  // A tetrahedron below this mean ratio is flat: its volume is lost to
+  // rounding in a solver's element matrices, so an alignment that leaves one
+  // is not a success (a sliver above it is, with a warning).
+  double flat_quality = 1e-3;
 
   // The time-stepping policy: a warm step that aligns but ends below this
   // fraction of the minimum quality it started from is compared with a cold

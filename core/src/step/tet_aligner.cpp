@@ -110,7 +110,14 @@ std::string describe(const std::vector<SurfaceReport>& surfaces) {
   return s.str();
 }
 
-void set_status(AlignReport& r, double min_quality) {
+int count_flat(const std::vector<double>& q, double flat) {
+  int n = 0;
+  for (double x : q) n += x > 0 && x < flat;
+  return n;
+}
+
+void set_status(AlignReport& r, const AlignOptions& o, int flat) {
+  const double min_quality = o.min_quality;
   bool all = true;
   for (const SurfaceReport& s : r.surfaces) all &= surface_aligned(s);
   if (r.quality_after.inverted > 0) {
@@ -120,6 +127,13 @@ void set_status(AlignReport& r, double min_quality) {
   } else if (!all) {
     r.status = AlignStatus::Incomplete;
     r.message = describe(r.surfaces);
+  } else if (flat > 0) {
+    const Vec3& at = r.warnings.front().where;
+    std::ostringstream m;
+    m << flat << " tetrahedra are flat (mean ratio below " << o.tuning.flat_quality
+      << "), the worst near (" << at.x() << ", " << at.y() << ", " << at.z() << ")";
+    r.status = AlignStatus::Incomplete;
+    r.message = m.str();
   } else if (r.quality_after.min < min_quality) {
     r.status = AlignStatus::Incomplete;
     r.message = "minimum quality " + std::to_string(r.quality_after.min) + " is below the floor " +
@@ -172,7 +186,7 @@ Alignment TetAligner::solve(const std::vector<SurfaceSpec>& specs, const StopChe
   std::vector<double> q = qualities_of(m.ref, s);
   r.quality_after = summarize_quality(q);
   r.warnings = warnings_of(m.ref, s, q, m.options);
-  set_status(r, m.options.min_quality);
+  set_status(r, m.options, count_flat(q, m.options.tuning.flat_quality));
   out.state = to_state(std::move(s), std::move(q));
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

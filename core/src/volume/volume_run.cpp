@@ -45,6 +45,16 @@ double reference_distance(const VolumeProblem& p, int v, int k) {
   return INFINITY;
 }
 
+// The surface all four nodes of tetrahedron t are on (not by a forced
+// projection), or -1.
+int flat_on(const VolumeProblem& p, const VolumeState& s, int t) {
+  const Tet& q = p.ref.mesh.tets[t];
+  const int k = s.on_surface(q[0]) ? s.place[q[0]].surface : -1;
+  for (int v : q)
+    if (s.role[v] != NodeRole::OnCurve || s.place[v].surface != k) return -1;
+  return k;
+}
+
 // The nodes chosen for a surface and not on it yet, nearest to it (for
 // their size) first, each with its surface.
 std::vector<std::pair<int, int>> pending(const VolumeProblem& p, const VolumeState& s) {
@@ -157,6 +167,41 @@ int release_inverted(const VolumeProblem& p, VolumeState& s, std::vector<char>& 
     s.role[u] = NodeRole::Free;
     s.place[u] = SurfacePlace{};
     for (int w : take) s.keep[k][w] = 0;
+    active.add_star(p, u);
+    ++n;
+  }
+  return n;
+}
+
+// A tetrahedron with all four nodes on one surface (a flat cap where the
+// surface bends) when one of them has no neighbour kept on the other side:
+// that node need not be on the surface (the others cover its crossing
+// edges), so it goes back to its own side, the farthest from the surface
+// in the reference first. Returns how many went.
+int let_go_flat(const VolumeProblem& p, VolumeState& s, Active& active) {
+  int n = 0;
+  for (int t = 0; t < p.ref.mesh.num_tets(); ++t) {
+    const int k = flat_on(p, s, t);
+    if (k < 0) continue;
+    const Tet& q = p.ref.mesh.tets[t];
+    int u = -1;
+    double far = -1;
+    for (int v : q) {
+      if (s.place[v].curve >= 0) continue;
+      const signed char own = reference_side(p, v, k);
+      bool free = true;
+      for (const int* w = p.ref.topo.neighbours_begin(v); w != p.ref.topo.neighbours_end(v); ++w)
+        free &= s.keep[k][*w] != -own;
+      const double d = reference_distance(p, v, k) / p.size(v);
+      if (free && d > far) far = d, u = v;
+    }
+    if (u < 0) continue;
+    const signed char own = reference_side(p, u, k);
+    const SurfacePlace at = s.place[u];
+    s.keep[k][u] = own;
+    s.role[u] = NodeRole::Free;
+    s.place[u] = SurfacePlace{};
+    s.x[u] += own * 0.2 * p.size(u) * p.surfaces[k].normal(at.face, at.u, at.v);
     active.add_star(p, u);
     ++n;
   }
@@ -301,6 +346,7 @@ VolumeRunStats run_volume(const VolumeProblem& p, VolumeState& s) {
     release_forced(p, s, active);
   }
   untangle(p, s, active, star);
+  if (let_go_flat(p, s, active) > 0) untangle(p, s, active, star);
   // What stays inverted: swaps around it, and again.
   for (int round = 0; round < kRepairRounds && count_inverted_near(p, s) > 0; ++round) {
     if (release_inverted(p, s, swapped, active) == 0) break;
