@@ -45,6 +45,11 @@ if(RALIGN_BUILD_SERVICE)
   target_link_libraries(ralign_bench_memory PRIVATE ralign_server_parts)
 endif()
 
+# 3-D: a sphere in a tetrahedral cube, cold, 100 k and 1 M tetrahedra.
+add_executable(ralign_bench_tets tet_align.cpp)
+target_link_libraries(ralign_bench_tets PRIVATE ralign::cases ralign::io ralign::core
+  benchmark::benchmark)
+
 add_executable(ralign_bench_large large_mesh_steps.cpp)
 target_link_libraries(ralign_bench_large PRIVATE ralign::cases ralign::core benchmark::benchmark)
 

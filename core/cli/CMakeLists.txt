@@ -4,6 +4,7 @@ add_executable(ralign
   main.cpp
   align_command.cpp
   align_tets.cpp
+  tet_demo.cpp
   track_command.cpp
   quality_command.cpp
   demo_command.cpp

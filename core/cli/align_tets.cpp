@@ -21,25 +21,6 @@
 namespace ralign::cli {
 namespace {
 
-io::MeshFields tet_fields(const TetMesh& reference, const AlignmentState& state) {
-  const std::size_t nv = reference.nodes.size();
-  std::vector<double> surface(nv, -1), role(nv), dx(nv), dy(nv), dz(nv);
-  for (std::size_t v = 0; v < nv; ++v) {
-    if (is_curve_role(state.role[v])) surface[v] = state.place[v].curve;
-    role[v] = static_cast<double>(state.role[v]);
-    const Vec3 d = state.positions[v] - reference.nodes[v];
-    dx[v] = d.x(), dy[v] = d.y(), dz[v] = d.z();
-  }
-  io::MeshFields f;
-  f.point_data = {{"on_surface", std::move(surface)},
-                  {"role", std::move(role)},
-                  {"displacement_x", std::move(dx)},
-                  {"displacement_y", std::move(dy)},
-                  {"displacement_z", std::move(dz)}};
-  f.cell_data = {{"quality", state.triangle_quality}};
-  return f;
-}
-
 CutPlane cut_of(const AlignArgs& args, const TetMesh& mesh) {
   CutPlane plane;
   Box3 box;
@@ -71,6 +52,35 @@ std::string summary(const AlignReport& r) {
 }
 
 }  // namespace
+
+io::MeshFields tet_fields(const TetMesh& reference, const AlignmentState& state) {
+  const std::size_t nv = reference.nodes.size();
+  std::vector<double> surface(nv, -1), role(nv), dx(nv), dy(nv), dz(nv);
+  for (std::size_t v = 0; v < nv; ++v) {
+    if (is_curve_role(state.role[v])) surface[v] = state.place[v].curve;
+    role[v] = static_cast<double>(state.role[v]);
+    const Vec3 d = state.positions[v] - reference.nodes[v];
+    dx[v] = d.x(), dy[v] = d.y(), dz[v] = d.z();
+  }
+  io::MeshFields f;
+  f.point_data = {{"on_surface", std::move(surface)},
+                  {"role", std::move(role)},
+                  {"displacement_x", std::move(dx)},
+                  {"displacement_y", std::move(dy)},
+                  {"displacement_z", std::move(dz)}};
+  f.cell_data = {{"quality", state.triangle_quality}};
+  return f;
+}
+
+void write_tet_picture(const std::string& path, const TetMesh& reference, const Alignment& a,
+                       const std::vector<SurfaceSpec>& specs, const CutPlane& plane,
+                       const std::string& title) {
+  TetMesh shown = reference;
+  shown.nodes = a.state.positions;
+  std::vector<CutSurface> surfaces;
+  for (const SurfaceSpec& s : specs) surfaces.push_back({s.id, s.triangulation});
+  write_cut_svg_file(path, {shown, a.state.triangle_quality, surfaces, plane, title});
+}
 
 int run_align_tets(const AlignArgs& args, const io::VolumeReadResult& in) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -106,14 +116,9 @@ int run_align_tets(const AlignArgs& args, const io::VolumeReadResult& in) {
     j["options"] = options_json(args.options);
     write_json_file(args.report, j);
   }
-  if (!args.picture.empty()) {
-    TetMesh shown = aligner.reference();
-    shown.nodes = a.state.positions;
-    std::vector<CutSurface> surfaces;
-    for (const SurfaceSpec& s : doc.surfaces) surfaces.push_back({s.id, s.triangulation});
-    write_cut_svg_file(args.picture, {shown, a.state.triangle_quality, surfaces,
-                                      cut_of(args, shown), "ralign align " + args.mesh});
-  }
+  if (!args.picture.empty())
+    write_tet_picture(args.picture, aligner.reference(), a, doc.surfaces,
+                      cut_of(args, aligner.reference()), "ralign align " + args.mesh);
   std::cout << summary(r);
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << "total time with file input/output: " << std::lround(total * 1e3) << " ms\n";

@@ -40,6 +40,7 @@ struct QualityArgs {
 struct DemoArgs {
   std::string out_dir = "ralign-demo";
   bool surface = false;  // the surface demos (terrain, sphere) instead of NACA0012
+  bool tets = false;     // the tetrahedral demos (surfaces in a cube) instead
   std::string data_dir;  // where turek_hron.msh and square.msh are (else the installed/source ones)
 };
 

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <string>
 
+#include "align_tets.hpp"
 #include "alignment_outputs.hpp"
 #include "commands.hpp"
 #include "ralign/aligner.hpp"
@@ -101,6 +102,7 @@ int run_surface_demo(const DemoArgs& args) {
 int run_demo(const DemoArgs& args) {
   std::filesystem::create_directories(args.out_dir);
   if (args.surface) return run_surface_demo(args);
+  if (args.tets) return run_tet_demo(args);
   const Mesh grid = naca0012_grid();
   std::printf("NACA0012 in the uniform grid: %d nodes, %d triangles, quality 0.866 everywhere\n\n",
               grid.num_nodes(), grid.num_triangles());

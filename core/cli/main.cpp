@@ -66,6 +66,9 @@ void add_demo(CLI::App& app, ralign::cli::DemoArgs& a) {
   cmd->add_option("--out-dir", a.out_dir, "Output folder")->capture_default_str();
   cmd->add_flag("--surface", a.surface,
                 "Curves on surfaces instead: a terrain with contour curves, a sphere cap");
+  CLI::Option* tets = cmd->add_flag(
+      "--tets", a.tets, "Tetrahedral meshes instead: a sphere, two spheres, a torus in a cube");
+  tets->excludes(cmd->get_option("--surface"));
   cmd->add_option("--data-dir", a.data_dir,
                   "Where turek_hron.msh and square.msh are (default: installed, or the sources')");
 }

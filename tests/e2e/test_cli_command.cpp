@@ -166,6 +166,28 @@ TEST_F(RalignCommand, DemoWritesEveryCaseAndAligns) {
   EXPECT_NE(r.out.find("0.357"), std::string::npos) << r.out;  // the paper's column
 }
 
+TEST_F(RalignCommand, TetDemoWritesEveryCaseAndAligns) {
+  const RunResult r = run("demo --tets --out-dir tets-out");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  for (const char* c : {"sphere", "two_spheres", "torus"}) {
+    for (const char* ext : {".vtu", ".json", ".svg"})
+      EXPECT_TRUE(fs::exists(dir_ / "tets-out" / (std::string(c) + ext))) << c << ext;
+    const nlohmann::json rep =
+        nlohmann::json::parse(read_text(dir_ / "tets-out" / (std::string(c) + ".json")));
+    EXPECT_EQ(rep["status"], "aligned") << c;
+    EXPECT_EQ(rep["quality_after"]["inverted"], 0) << c;
+    EXPECT_GT(rep["quality_after"]["min"].get<double>(), 1e-3) << c;
+    for (const nlohmann::json& s : rep["surfaces"]) {
+      EXPECT_EQ(s["coverage"].get<double>(), 1.0) << c;
+      EXPECT_TRUE(s["watertight"].get<bool>()) << c;
+      EXPECT_EQ(s["crossing_tets"], 0) << c;
+    }
+  }
+  // The torus's faces have its topology: Euler characteristic 0.
+  const nlohmann::json torus = nlohmann::json::parse(read_text(dir_ / "tets-out" / "torus.json"));
+  EXPECT_EQ(torus["surfaces"][0]["euler"], 0);
+}
+
 // Bad input: exit 2 and stderr naming the problem.
 void expect_bad_input(const RunResult& r, const std::vector<std::string>& words) {
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;

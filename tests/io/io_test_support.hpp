@@ -2,6 +2,7 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
@@ -124,8 +125,11 @@ inline void expect_same_bits(const TetMesh& expected, const TetMesh& actual) {
 inline std::filesystem::path shared_dir() { return RALIGN_SHARED_DIR; }
 
 // A fresh directory for files a test writes.
+// A fresh folder of this process's own: ctest runs tests side by side, and
+// two runs of the suite may share the machine.
 inline std::filesystem::path scratch_dir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / ("ralign_io_tests_" + name);
+  auto dir = std::filesystem::temp_directory_path() /
+             ("ralign_io_tests_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
