@@ -9,8 +9,6 @@
 
 namespace ralign::server {
 
-namespace {
-
 void fill_quality(const QualitySummary& q, v1::QualitySummary* out) {
   out->set_count(q.count);
   out->set_inverted(q.inverted);
@@ -19,6 +17,8 @@ void fill_quality(const QualitySummary& q, v1::QualitySummary* out) {
   out->set_max(q.max);
   for (int c : q.histogram) out->add_histogram(c);
 }
+
+namespace {
 
 v1::GlobalPhase::End to_proto(GlobalEnd e) {
   switch (e) {
@@ -241,11 +241,14 @@ void fill_report(const AlignReport& r, v1::StepReport* out) {
     pw->set_quality(w.quality);
     pw->set_x(w.where.x());
     pw->set_y(w.where.y());
+    pw->set_z(w.where.z());
     pw->set_why(w.why);
+    pw->set_sliver(w.sliver);
   }
   out->set_warm_start(r.warm_start);
   out->set_fell_back_to_cold(r.fell_back_to_cold);
   out->set_relaxed_epsilon(r.relaxed_epsilon);
+  out->set_relaxed_reason(r.relaxed_reason);
   out->set_compute_seconds(r.seconds);
   out->set_largest_node_move(r.largest_node_move);
   out->set_largest_curve_move(r.largest_curve_move);

@@ -37,6 +37,7 @@ int count_flipped(const std::vector<Triangle>& given, const std::vector<Triangle
 void fill_summary(const Mesh& oriented, int flipped, const std::vector<std::string>& warnings,
                   v1::MeshSummary* out);
 void fill_report(const AlignReport& report, v1::StepReport* out);
+void fill_quality(const QualitySummary& q, v1::QualitySummary* out);
 
 // What to put in a StepResult beyond status, report and displacements.
 struct ResultOptions {

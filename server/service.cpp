@@ -259,6 +259,10 @@ v1::StepResult Service::track_step(Session& session, const v1::Frame& frame,
     const WindowState marks = session.marks();
     result.set_status(v1::StepResult::REJECTED);
     result.set_message(why);
+    // The figures of the mesh the refused frame leaves (issue 27, finding 8).
+    const QualitySummary left = session.current_quality();
+    fill_quality(left, result.mutable_report()->mutable_quality_before());
+    fill_quality(left, result.mutable_report()->mutable_quality_after());
     result.set_session_window(marks.window.value_or(-1));
     result.set_base_window(marks.committed_window);
     result.set_base_commit(marks.commit);

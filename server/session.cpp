@@ -180,6 +180,11 @@ WindowState Session::marks() const {
   return marks_;
 }
 
+QualitySummary Session::current_quality() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return pending_ && pending_->has_quality ? pending_->quality : aligner_.state().quality;
+}
+
 void Session::reset() {
   std::lock_guard<std::mutex> lock(mutex_);
   WindowState next;

@@ -107,6 +107,9 @@ class Session {
   StepOutcome step(const StepRequest& request, const StopCheck& stop = {});
   MeshSnapshot snapshot(ArraySelection arrays = {}) const;
   WindowState marks() const;
+  // The quality of the session's current mesh (its pending iteration if the
+  // window has one, else the committed state): what a refused step leaves.
+  QualitySummary current_quality() const;
   const std::vector<Vec3>& reference_positions() const { return aligner_.reference().nodes; }
   // Back to the reference mesh with no window (commit + 1).
   void reset();

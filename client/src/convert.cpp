@@ -136,10 +136,12 @@ AlignReport to_report(const v1::StepReport& r, v1::StepResult::Status status,
                        s.distance(), s.onto()});
   a.meetings = r.meetings();
   for (const v1::QualityWarning& w : r.warnings())
-    a.warnings.push_back({w.triangle(), w.quality(), Vec2(w.x(), w.y()), w.why()});
+    a.warnings.push_back({w.triangle(), w.quality(), Vec3(w.x(), w.y(), w.z()), w.why(),
+                          w.sliver()});
   a.warm_start = r.warm_start();
   a.fell_back_to_cold = r.fell_back_to_cold();
   a.relaxed_epsilon = r.relaxed_epsilon();
+  a.relaxed_reason = r.relaxed_reason();
   a.seconds = r.compute_seconds();
   a.largest_node_move = r.largest_node_move();
   a.largest_curve_move = r.largest_curve_move();

@@ -31,6 +31,7 @@ struct TrackArgs {
 
 struct QualityArgs {
   std::string mesh;
+  std::string reference;  // empty: the mesh measured on itself (mesh_qualities)
   bool json = false;
 };
 

@@ -45,6 +45,9 @@ void add_track(CLI::App& app, ralign::cli::TrackArgs& a) {
 void add_quality(CLI::App& app, ralign::cli::QualityArgs& a) {
   CLI::App* cmd = app.add_subcommand("quality", "Quality summary of a mesh file");
   cmd->add_option("mesh", a.mesh, "Mesh file")->required();
+  cmd->add_option("--reference", a.reference,
+                  "The mesh it was aligned from: a triangle is inverted when turned against the "
+                  "reference's (on a surface; without it, against the surface around it)");
   cmd->add_flag("--json", a.json, "Print JSON instead of text");
 }
 

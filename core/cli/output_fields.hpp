@@ -4,7 +4,11 @@
 //                          3 OnCurve, 4 Pinned, 5 Forced, 6 OnWall)
 //          displacement_x  position minus reference position
 //          displacement_y
-//   cell   quality         signed mean ratio of each triangle
+//          displacement_z
+//   cell   quality         signed mean ratio of each triangle, as the
+//                          alignment measures it: in the mesh's plane, or on
+//                          a surface in the triangle's own plane, negative
+//                          when turned against the reference surface
 #pragma once
 
 #include "ralign/alignment_state.hpp"

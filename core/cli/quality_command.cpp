@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "ralign/errors.hpp"
 #include "ralign/io/mesh_io.hpp"
 #include "ralign/quality.hpp"
 #include "report_json.hpp"
@@ -14,7 +15,18 @@ namespace ralign::cli {
 int run_quality(const QualityArgs& args) {
   const io::ReadResult in = io::read_mesh(args.mesh);
   for (const std::string& w : in.warnings) spdlog::warn("{}", w);
-  const QualitySummary q = summarize_quality(in.mesh);
+  // Measured on the mesh: in its plane, or on the surface (each triangle in
+  // its own plane, against the reference's normals when one is given).
+  QualitySummary q;
+  if (args.reference.empty()) {
+    q = summarize_quality(in.mesh);
+  } else {
+    const io::ReadResult ref = io::read_mesh(args.reference);
+    if (ref.mesh.triangles != in.mesh.triangles)
+      throw InputError(args.reference + ": not the mesh " + args.mesh +
+                       " was aligned from (other triangles)");
+    q = summarize_quality(mesh_qualities(in.mesh, ref.mesh));
+  }
   if (args.json) {
     nlohmann::json j = {{"mesh", args.mesh},
                         {"nodes", in.mesh.num_nodes()},

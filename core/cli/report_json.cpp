@@ -53,8 +53,9 @@ nlohmann::json warnings_json(const std::vector<QualityWarning>& warnings) {
   for (const QualityWarning& w : warnings)
     out.push_back({{"triangle", w.triangle},
                    {"quality", w.quality},
-                   {"where", {w.where.x(), w.where.y()}},
-                   {"why", w.why}});
+                   {"where", {w.where.x(), w.where.y(), w.where.z()}},
+                   {"why", w.why},
+                   {"sliver", w.sliver}});
   return out;
 }
 
@@ -85,6 +86,7 @@ nlohmann::json report_json(const AlignReport& r) {
           {"warm_start", r.warm_start},
           {"fell_back_to_cold", r.fell_back_to_cold},
           {"relaxed_epsilon", r.relaxed_epsilon},
+          {"relaxed_reason", r.relaxed_reason},
           {"seconds", r.seconds},
           {"largest_node_move", r.largest_node_move},
           {"largest_curve_move", r.largest_curve_move},

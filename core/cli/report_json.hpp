@@ -8,8 +8,9 @@
 //   report   {status, message, curves, quality_before, quality_after, iterations,
 //             iterations_to_cover, forced_projections, extractions, global_phase: global,
 //             snaps: [{curve, point, from, to, distance, onto}], meetings,
-//             warnings: [{triangle, quality, where: [x,y], why}], nodes_moved, warm_start,
-//             fell_back_to_cold, relaxed_epsilon, seconds, largest_node_move,
+//             warnings: [{triangle, quality, where: [x,y,z], why, sliver}], nodes_moved,
+//             warm_start, fell_back_to_cold, relaxed_epsilon, relaxed_reason, seconds,
+//             largest_node_move,
 //             largest_curve_move, motion_ratio}
 #pragma once
 

@@ -48,14 +48,14 @@ std::string align_summary(const AlignReport& r) {
   s << "iterations: " << r.iterations << " (curves covered after " << r.iterations_to_cover
     << "), forced projections " << r.forced_projections << ", nodes moved " << r.nodes_moved
     << '\n';
-  if (r.relaxed_epsilon)
-    s << "epsilon relaxed: the given one left a curve uncovered, a looser one covered more\n";
+  if (r.relaxed_epsilon) s << "epsilon relaxed: " << r.relaxed_reason << '\n';
   for (const CurveSnap& c : r.snaps)
     s << "curve '" << c.curve << "' point " << c.point << " moved onto " << c.onto << " by "
       << c.distance << ", to (" << c.to.x() << ", " << c.to.y() << ")\n";
   for (const QualityWarning& w : r.warnings)
     s << "warning: triangle " << w.triangle << " has quality " << fixed(w.quality, 3) << " at ("
-      << w.where.x() << ", " << w.where.y() << ")" << (w.why.empty() ? "" : ", " + w.why) << '\n';
+      << w.where.x() << ", " << w.where.y() << ", " << w.where.z() << ")"
+      << (w.why.empty() ? "" : ", " + w.why) << '\n';
   s << "time: " << fixed(r.seconds * 1e3, 1) << " ms\n";
   return s.str();
 }

@@ -39,3 +39,26 @@ TEST(RelaxedEpsilon, AStepTheDefaultEpsilonLeavesIncompleteIsCoveredWithALooserO
 }
 
 }  // namespace ralign::e2e
+
+namespace ralign::e2e {
+
+// Issue 27, finding 7: with a quality floor no attempt reaches, the step
+// returns its best mesh (every curve covered, with epsilon relaxed), not the
+// first attempt's mesh with a curve uncovered, and says why it relaxed.
+TEST(RelaxedEpsilon, BelowAFloorNoAttemptReachesTheBestMeshIsReturned) {
+  const Mesh mesh = io::read_mesh(data("soak_grid.obj")).mesh;
+  const std::vector<CurveSpec> curves = io::read_curve_document(data("soak_step1.json")).curves;
+  AlignOptions floor;
+  floor.min_quality = 0.3;
+  Aligner al(mesh, floor);
+  const Step s = al.step(curves, Start::Cold);
+  EXPECT_EQ(s.report.status, AlignStatus::Incomplete);
+  for (const CurveReport& c : s.report.curves) EXPECT_EQ(c.coverage, 1.0) << c.id;
+  EXPECT_TRUE(s.report.relaxed_epsilon);
+  EXPECT_NE(s.report.relaxed_reason.find("uncovered"), std::string::npos)
+      << s.report.relaxed_reason;
+  EXPECT_NE(s.report.message.find("below the floor"), std::string::npos) << s.report.message;
+  for (const QualityWarning& w : s.report.warnings) EXPECT_FALSE(w.sliver) << w.triangle;
+}
+
+}  // namespace ralign::e2e

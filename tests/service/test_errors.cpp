@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "ralign/io/mesh_io.hpp"
+#include "ralign/quality.hpp"
 #include "support.hpp"
 
 namespace ralign::test {
@@ -169,6 +170,38 @@ TEST_F(ErrorTest, BadCurvesInTrackAreRejectedFramesAndTheStreamGoesOn) {
   ASSERT_TRUE(track.step(frame("", window, circle(0.5, 0.5)), &r));
   EXPECT_EQ(r.status(), v1::StepResult::ALIGNED) << r.message();
   EXPECT_TRUE(track.finish().ok());
+}
+
+// A rejected step reports the figures of the mesh it leaves (issue 27,
+// finding 8): a Track frame refused by the solver (its curve leaves the mesh)
+// those of the session's current mesh, not an empty report; a step the
+// solver cannot untangle (a turned-over triangle of three boundary nodes)
+// those of the mesh as it was, not those of the tangled mesh it reached.
+TEST_F(ErrorTest, ARejectedStepReportsTheMeshItLeaves) {
+  const std::string id = create_session(*stub_, grid_mesh(20));
+  v1::StepResult first;
+  ASSERT_TRUE(aligned(*stub_, id, circle(0.5, 0.5), 0, 0, &first));
+  TrackStream track(*stub_);
+  v1::StepResult r;
+  ASSERT_TRUE(track.step(frame(id, 0, circle(1.2, 0.5)), &r));
+  EXPECT_EQ(r.status(), v1::StepResult::REJECTED);
+  const v1::QualitySummary& left = first.report().quality_after();
+  EXPECT_EQ(r.report().quality_after().count(), 800);
+  EXPECT_EQ(r.report().quality_after().min(), left.min());
+  EXPECT_EQ(r.report().quality_after().mean(), left.mean());
+  EXPECT_EQ(r.report().quality_before().min(), left.min());
+  EXPECT_TRUE(track.finish().ok());
+
+  Mesh tangled = grid_mesh(4);
+  tangled.nodes[4] = Vec3(0.8, 0.2, 0);  // the corner (1, 0) across its triangle's diagonal
+  const QualitySummary given = summarize_quality(tangled);
+  const std::string bad = create_session(*stub_, tangled);
+  ASSERT_TRUE(align(*stub_, bad, circle(0.45, 0.5, 0.2, 12), 0, 0, &r).ok());
+  EXPECT_EQ(r.status(), v1::StepResult::REJECTED) << r.message();
+  EXPECT_EQ(r.report().quality_after().count(), 32);
+  EXPECT_EQ(r.report().quality_after().inverted(), 1);
+  EXPECT_EQ(r.report().quality_after().min(), given.min);
+  EXPECT_EQ(r.report().quality_after().mean(), given.mean);
 }
 
 TEST_F(ErrorTest, UnknownSession) {

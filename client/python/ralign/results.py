@@ -143,7 +143,10 @@ class StepReport:
     forced_projections: int = 0
     warm_start: bool = False
     fell_back_to_cold: bool = False
-    relaxed_epsilon: bool = False  # solved with epsilon relaxed: the given one left a curve uncovered
+    # Solved with epsilon relaxed: the given one left a curve uncovered or ended below
+    # min_quality, and a looser one did better; relaxed_reason says which.
+    relaxed_epsilon: bool = False
+    relaxed_reason: str = ""
     compute_seconds: float = 0.0   # the server's compute time of the solve
     # The step's motion (mesh units): the largest node move, the largest move
     # of a curve point, and their ratio (0 when the curves did not move).
@@ -211,7 +214,8 @@ def step_report(r):
                       quality_after=_quality(r.quality_after), iterations=r.iterations,
                       nodes_moved=r.nodes_moved, forced_projections=r.forced_projections,
                       warm_start=r.warm_start, fell_back_to_cold=r.fell_back_to_cold,
-                      relaxed_epsilon=r.relaxed_epsilon, compute_seconds=r.compute_seconds,
+                      relaxed_epsilon=r.relaxed_epsilon, relaxed_reason=r.relaxed_reason,
+                      compute_seconds=r.compute_seconds,
                       largest_node_move=r.largest_node_move,
                       largest_curve_move=r.largest_curve_move, motion_ratio=r.motion_ratio,
                       global_phase=_global_phase(r.global_phase))

@@ -24,6 +24,25 @@ double condition_number_quality(const Vec2& a, const Vec2& b, const Vec2& c);
 // Per-triangle signed mean ratio of a plane mesh (xy coordinates).
 std::vector<double> triangle_qualities(const Mesh& mesh);
 
+// Per-triangle signed mean ratio of a mesh measured on itself: a mesh lying
+// in a plane (any plane, within kPlaneTolerance of an element) in that
+// plane, negative for a triangle turned against the mesh's orientation
+// there; a surface each triangle in its own plane, negative where it is
+// turned against the surface around it (its normal against the sum of the
+// normals of the other triangles at its vertices: a fold). For a mesh in
+// z = 0, triangle_qualities.
+std::vector<double> mesh_qualities(const Mesh& mesh);
+// The same against a reference mesh of the same topology (an aligned mesh
+// and the mesh it was aligned from): each triangle in its own plane,
+// negative where it is turned against the reference triangle's normal, as
+// the aligner measures a surface. Throws std::invalid_argument when the two
+// have different triangles.
+std::vector<double> mesh_qualities(const Mesh& mesh, const Mesh& reference);
+
+// How far from one plane, in element sizes, a mesh's nodes may be for it to
+// be a plane mesh: the rounding of coordinates written to about 7 digits.
+constexpr double kPlaneTolerance = 1e-6;
+
 // Summary of triangle qualities. A value that is not finite (from an
 // overflow) counts as inverted, never in a bin; a NaN makes min, max and
 // mean NaN.
@@ -41,6 +60,7 @@ QualitySummary summarize_quality(const std::vector<double>& q);
 // figures as summarize_quality(q) without binning every triangle again.
 QualitySummary summarize_quality(const std::vector<double>& q, const QualitySummary& before,
                                  const std::vector<std::pair<double, double>>& changes);
+// Of mesh_qualities(mesh).
 QualitySummary summarize_quality(const Mesh& mesh);
 
 }  // namespace ralign

@@ -43,8 +43,11 @@ struct CurveSnap {
 struct QualityWarning {
   int triangle = -1;
   double quality = 0;
-  Vec2 where{0, 0};  // its centroid
+  Vec3 where{0, 0, 0};  // its centroid, in space
   std::string why;
+  // Below Tuning::sliver_fraction of the reference mesh's minimum quality;
+  // false for a triangle that is only below AlignOptions::min_quality.
+  bool sliver = true;
 };
 
 enum class AlignStatus {
@@ -98,8 +101,11 @@ struct AlignReport {
   bool warm_start = false;
   bool fell_back_to_cold = false;
   // Solved with epsilon relaxed (Tuning::relaxed_epsilon): the default one
-  // left a curve uncovered.
+  // left a curve uncovered, or ended below AlignOptions::min_quality, and a
+  // looser one did better; relaxed_reason says which (naming the curves or
+  // the minimum quality).
   bool relaxed_epsilon = false;
+  std::string relaxed_reason;
   double seconds = 0;  // compute time
   // The step's motion (step_motion.hpp), from the state it started from (a
   // warm step: the committed one; a cold alignment: the reference mesh,

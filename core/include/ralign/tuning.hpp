@@ -10,7 +10,9 @@
 //    AlignOptions::tolerance (surface_tolerance on surfaces) times its
 //    element size wakes its neighbours for the next sweep.
 //  * The run is at rest, and stops, when every curve is covered, no
-//    triangle is inverted, no forced node is held and no node is active.
+//    triangle is inverted, no forced node is held and no node is active
+//    (or, on a surface, no node moved more than AlignOptions::tolerance in
+//    the last sweep: the rule of a plane run).
 //  * Otherwise it stops after AlignOptions::max_iterations sweeps; a run
 //    that ends tangled, or loses a coverage it had, restores the first
 //    covered valid state (or the starting one).

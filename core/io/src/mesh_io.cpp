@@ -15,6 +15,7 @@
 #include "element_split.hpp"
 #include "formats.hpp"
 #include "ralign/errors.hpp"
+#include "ralign/quality.hpp"
 #include "read_common.hpp"
 #include "text_scanner.hpp"
 #include "write_common.hpp"
@@ -105,7 +106,9 @@ ReadResult finish_triangles(RawMesh raw, std::vector<std::string> warnings,
   const std::vector<Triangle> given = mesh.triangles;
   r.flipped = orient_consistently(mesh);
   if (r.flipped > 0) record_reoriented(given, mesh.triangles, r.extras);
-  r.inverted = count_inverted(mesh);
+  // Measured on the mesh itself: in its plane, or on the surface (a closed
+  // surface has no inverted triangle for facing away from z).
+  r.inverted = summarize_quality(mesh).inverted;
   if (r.inverted > 0) {
     warnings.push_back(source + ": " + count_of(r.inverted, "inverted triangle") +
                        " in the starting mesh; the untangler will repair them");

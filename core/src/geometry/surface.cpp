@@ -6,19 +6,6 @@
 
 namespace ralign {
 
-PlaneFrame PlaneFrame::at(const Vec3& origin, const Vec3& normal) {
-  PlaneFrame f;
-  f.origin = origin;
-  f.n = normal.normalized();
-  // The axes of z = 0 stay x and y, so plane meshes keep their coordinates.
-  const Vec3 ref = std::abs(f.n.z()) > 0.9 ? Vec3(1, 0, 0) : Vec3(0, 0, 1);
-  f.e1 = (ref - ref.dot(f.n) * f.n).normalized();
-  f.e2 = f.n.cross(f.e1);
-  return f;
-}
-
-PlaneFrame PlaneFrame::from(const CurvePlane& p) { return at(p.origin, p.normal); }
-
 namespace {
 
 Vec3 face_normal(const Mesh& m, const Triangle& t) {

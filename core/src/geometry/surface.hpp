@@ -6,22 +6,13 @@
 
 #include <vector>
 
+#include "mesh/plane_frame.hpp"
 #include "mesh/topology.hpp"
 #include "ralign/curve_spec.hpp"
 #include "ralign/mesh.hpp"
 #include "support/box_grid.hpp"
 
 namespace ralign {
-
-// An orthonormal frame of a plane: origin, in-plane axes e1, e2, normal n.
-struct PlaneFrame {
-  Vec3 origin{0, 0, 0}, e1{1, 0, 0}, e2{0, 1, 0}, n{0, 0, 1};
-
-  static PlaneFrame from(const CurvePlane& p);
-  static PlaneFrame at(const Vec3& origin, const Vec3& normal);
-  Vec2 to_plane(const Vec3& x) const { return {(x - origin).dot(e1), (x - origin).dot(e2)}; }
-  Vec3 to_space(const Vec2& q) const { return origin + q.x() * e1 + q.y() * e2; }
-};
 
 struct SurfacePoint {
   Vec3 x;

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <stdexcept>
+
+#include "mesh/plane_frame.hpp"
 
 namespace ralign {
 namespace {
@@ -42,6 +46,62 @@ std::vector<double> triangle_qualities(const Mesh& mesh) {
   for (int f = 0; f < mesh.num_triangles(); ++f) {
     const Triangle& t = mesh.triangles[f];
     q[f] = mean_ratio(mesh.xy(t[0]), mesh.xy(t[1]), mesh.xy(t[2]));
+  }
+  return q;
+}
+
+namespace {
+
+Vec3 area_normal(const Mesh& m, const Triangle& t) {
+  return (m.nodes[t[1]] - m.nodes[t[0]]).cross(m.nodes[t[2]] - m.nodes[t[0]]);
+}
+
+double unsigned_quality(const Mesh& m, const Triangle& t) {
+  return mean_ratio(m.nodes[t[0]], m.nodes[t[1]], m.nodes[t[2]]);
+}
+
+// Each triangle in its own plane, signed by its normal against the sum of
+// the unit normals of the other triangles at its vertices.
+std::vector<double> surface_qualities(const Mesh& mesh) {
+  std::vector<Vec3> unit(mesh.triangles.size()), at_node(mesh.nodes.size(), Vec3::Zero());
+  for (int f = 0; f < mesh.num_triangles(); ++f) {
+    const Vec3 n = area_normal(mesh, mesh.triangles[f]);
+    unit[f] = n.norm() > 0 ? Vec3(n.normalized()) : Vec3::Zero();
+    for (int v : mesh.triangles[f]) at_node[v] += unit[f];
+  }
+  std::vector<double> q(mesh.triangles.size());
+  for (int f = 0; f < mesh.num_triangles(); ++f) {
+    const Triangle& t = mesh.triangles[f];
+    const Vec3 around = at_node[t[0]] + at_node[t[1]] + at_node[t[2]] - 3.0 * unit[f];
+    const bool turned = around.squaredNorm() > 0 && unit[f].dot(around) < 0;
+    q[f] = turned ? -unsigned_quality(mesh, t) : unsigned_quality(mesh, t);
+  }
+  return q;
+}
+
+}  // namespace
+
+std::vector<double> mesh_qualities(const Mesh& mesh) {
+  if (is_planar(mesh)) return triangle_qualities(mesh);
+  const std::optional<PlaneFrame> plane = plane_of(mesh, kPlaneTolerance);
+  if (!plane) return surface_qualities(mesh);
+  std::vector<double> q(mesh.triangles.size());
+  for (int f = 0; f < mesh.num_triangles(); ++f) {
+    const Triangle& t = mesh.triangles[f];
+    q[f] = mean_ratio(plane->to_plane(mesh.nodes[t[0]]), plane->to_plane(mesh.nodes[t[1]]),
+                      plane->to_plane(mesh.nodes[t[2]]));
+  }
+  return q;
+}
+
+std::vector<double> mesh_qualities(const Mesh& mesh, const Mesh& reference) {
+  if (mesh.triangles != reference.triangles)
+    throw std::invalid_argument("mesh_qualities: the reference mesh has other triangles");
+  std::vector<double> q(mesh.triangles.size());
+  for (int f = 0; f < mesh.num_triangles(); ++f) {
+    const Triangle& t = mesh.triangles[f];
+    const bool turned = area_normal(mesh, t).dot(area_normal(reference, t)) <= 0;
+    q[f] = turned ? -unsigned_quality(mesh, t) : unsigned_quality(mesh, t);
   }
   return q;
 }
@@ -120,7 +180,7 @@ QualitySummary summarize_quality(const std::vector<double>& q, const QualitySumm
 }
 
 QualitySummary summarize_quality(const Mesh& mesh) {
-  return summarize_quality(triangle_qualities(mesh));
+  return summarize_quality(mesh_qualities(mesh));
 }
 
 }  // namespace ralign

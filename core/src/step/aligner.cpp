@@ -24,6 +24,18 @@ CurvePlane common_plane(const std::vector<CurveSpec>& specs) {
   return specs.front().plane;
 }
 
+// The change that leaves `state` as it is (its small parts are a change's
+// whole, so an empty change would clear them).
+StateChange no_change(const AlignmentState& state) {
+  StateChange c;
+  c.extra_places = state.extra_places;
+  c.curves = state.curves;
+  c.aligned = state.aligned;
+  c.quality = state.quality;
+  c.has_quality = state.has_quality;
+  return c;
+}
+
 // The largest move of a node from `from` to where `change` puts it.
 double largest_node_move(const AlignmentState& from, const StateChange& change) {
   double out = 0;
@@ -106,6 +118,12 @@ Step Aligner::Impl::step(const std::vector<CurveSpec>& specs, Start start, const
                largest_curve_move(state.curves, s.change.curves), s.report);
   s.report.snaps = prep.net.snaps;
   s.report.meetings = prep.net.meetings;
+  if (s.report.status == AlignStatus::Rejected) {
+    // Nothing changes, and the report gives the figures of the mesh the step
+    // leaves, not those of the tangled one it reached (issue 27, finding 8).
+    s.change = no_change(state);
+    if (state.has_quality) s.report.quality_after = state.quality;
+  }
   return s;
 }
 

@@ -72,7 +72,7 @@ std::string describe_warnings(const std::vector<QualityWarning>& w) {
   std::ostringstream s;
   for (const QualityWarning& q : w) {
     s << "triangle " << q.triangle << " has quality " << q.quality << " at (" << q.where.x() << ", "
-      << q.where.y() << ")";
+      << q.where.y() << ", " << q.where.z() << ")";
     if (!q.why.empty()) s << ", " << q.why;
     s << "; ";
   }

@@ -6,9 +6,12 @@
 //         Tuning::quality_guard of the minimum quality it started from (a
 //         chain caught in a poor place by the motion) is compared with a
 //         cold alignment, and the better of the two is kept.
-// Either way, a step that ends incomplete gets one more cold solve with
-// epsilon relaxed (Tuning::relaxed_epsilon), kept when it covers more and
-// leaves no sliver.
+// Either way, a step that ends incomplete (a curve uncovered, or below
+// AlignOptions::min_quality) gets one more cold solve with epsilon relaxed
+// (Tuning::relaxed_epsilon), kept when it does better and leaves no sliver.
+// Better: aligned beats covering every curve below the floor, which beats
+// leaving a curve uncovered; between two that leave one uncovered the one
+// covering more, between two below the floor the higher minimum quality.
 #pragma once
 
 #include <functional>

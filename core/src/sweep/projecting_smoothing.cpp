@@ -67,7 +67,12 @@ RunStats run_projecting_smoothing(const Problem& p, MeshState& s, Schedule& sche
     st.iterations = it;
     st.extracted += ss.extracted;
     const bool covered = fully_covered(p, s);
-    const bool quiet = !any_forced(s) && sched.idle();
+    // Nothing left to move: on a plane no node is active; on a surface, where
+    // a node that moves more than surface_tolerance still wakes its
+    // neighbours (the whole mesh is smoothed), no node moved more than the
+    // plane's tolerance, so that a surface run stops as a plane run does.
+    const bool quiet =
+        !any_forced(s) && (sched.idle() || ss.largest_move <= p.options.tolerance);
     // Validity matters once the curves are covered, and only for the first
     // covered state (kept in case later sweeps lose it) and at the end.
     const int inverted = covered && (!best.covered || quiet) ? count_inverted(p, s) : -1;

@@ -51,7 +51,8 @@ std::string reason(const Problem& p, const MeshState& s, const Triangle& t) {
 std::vector<QualityWarning> quality_warnings(const Problem& p, const MeshState& s,
                                              const std::vector<double>& q, double min,
                                              double floor) {
-  const double threshold = std::max(p.tuning().sliver_fraction * p.ref.quality.min, floor);
+  const double sliver = p.tuning().sliver_fraction * p.ref.quality.min;
+  const double threshold = std::max(sliver, floor);
   if (min >= threshold) return {};
   std::vector<int> below;
   for (int f = 0; f < static_cast<int>(q.size()); ++f)
@@ -63,8 +64,10 @@ std::vector<QualityWarning> quality_warnings(const Problem& p, const MeshState& 
   std::vector<QualityWarning> out;
   for (int f : below) {
     const Triangle& t = p.ref.mesh.triangles[f];
-    const Vec2 c = (s.pos[t[0]] + s.pos[t[1]] + s.pos[t[2]]) / 3.0;
-    out.push_back({f, q[f], c, reason(p, s, t)});
+    const Vec3 c = (p.geometry.position(s, t[0]) + p.geometry.position(s, t[1]) +
+                    p.geometry.position(s, t[2])) /
+                   3.0;
+    out.push_back({f, q[f], c, reason(p, s, t), q[f] < sliver});
   }
   return out;
 }

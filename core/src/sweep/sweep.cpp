@@ -64,6 +64,7 @@ class Sweeper {
       p_.geometry.place(s_, v, chart, minimize_free(local_, here, settings_).x);
     }
     const double moved = (p_.geometry.position(s_, v) - old).norm();
+    stats_.largest_move = std::max(stats_.largest_move, moved / p_.size(v));
     if (moved > p_.move_tolerance * p_.size(v)) {
       ++stats_.moved;
       sched_.activate_around(p_.topo(), v);

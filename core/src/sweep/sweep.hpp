@@ -18,6 +18,7 @@ struct SweepStats {
   int moved = 0;
   int projected = 0;
   int extracted = 0;
+  double largest_move = 0;  // of a node, in its element sizes
 };
 
 SweepStats sweep(const Problem& p, MeshState& s, Schedule& sched);

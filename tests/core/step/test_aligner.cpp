@@ -183,3 +183,24 @@ TEST(Aligner, WarmPitchingStaysNearColdQuality) {
   }
   EXPECT_GE(worst, 0.35);
 }
+
+// A triangle whose three nodes are all on the boundary, turned over: no
+// node that may move can untangle it, so every solve is rejected (issue 27,
+// finding 8). The step then changes nothing, and its report gives the
+// figures of the mesh it leaves, not those of the tangled mesh it reached.
+TEST(Aligner, ARejectedStepReportsTheMeshItLeaves) {
+  Mesh grid = triangulated_grid(4, 4, 0, 1, 0, 1);
+  grid.nodes[4] = Vec3(0.8, 0.2, 0);  // the corner (1, 0) across the diagonal of its triangle
+  Aligner al(grid);
+  ASSERT_EQ(al.reference_inverted(), 1);
+  const Step s = al.step({circle("c", Vec2(0.45, 0.5), 0.2, 12)}, Start::Cold);
+  ASSERT_EQ(s.report.status, AlignStatus::Rejected) << s.report.message;
+  const QualitySummary& left = al.state().quality;
+  EXPECT_EQ(s.report.quality_after.count, left.count);
+  EXPECT_EQ(s.report.quality_after.inverted, left.inverted);
+  EXPECT_EQ(s.report.quality_after.min, left.min);
+  EXPECT_EQ(s.report.quality_after.mean, left.mean);
+  EXPECT_EQ(s.change.size(), 0);
+  EXPECT_EQ(al.solve({circle("c", Vec2(0.45, 0.5), 0.2, 12)}, Start::Cold).state.positions,
+            al.state().positions);
+}

@@ -180,3 +180,79 @@ TEST(StepPolicy, AnIncompleteStepTriesARelaxedEpsilon) {
   EXPECT_EQ(no.calls.size(), 1u);
   EXPECT_EQ(a.report.status, AlignStatus::Incomplete);
 }
+
+namespace {
+
+// A result that covers every curve, at min quality `min_after`: aligned, or
+// incomplete because it is below AlignOptions::min_quality (its warnings
+// are of triangles below the floor, not slivers).
+Step covering_all(AlignStatus status, double min_after) {
+  Step a = result(status, 0.8, min_after, 1);
+  CurveReport c;
+  c.id = "c";
+  c.length = 1;
+  c.coverage = 1;
+  a.report.curves = {c};
+  if (status == AlignStatus::Incomplete) {
+    QualityWarning w;
+    w.quality = min_after;
+    w.sliver = false;
+    a.report.warnings = {w};
+  }
+  return a;
+}
+
+Step uncovered(double min_after) {
+  Step a = result(AlignStatus::Incomplete, 0.8, min_after, 1);
+  CurveReport c;
+  c.id = "c";
+  c.length = 1;
+  c.coverage = 0.9;
+  c.gaps.push_back({});
+  a.report.curves = {c};
+  return a;
+}
+
+}  // namespace
+
+// Issue 27, finding 7: a step below the quality floor is not a curve left
+// uncovered. The relaxed solve that reaches the floor says why it ran; when
+// every attempt misses the floor, the best mesh is the step's.
+TEST(StepPolicy, AQualityFloorIsNamedAndTheBestMeshIsKept) {
+  const Tuning t;
+  // Below the floor with the given epsilon, at it with the relaxed one.
+  FakeSolves floor{covering_all(AlignStatus::Incomplete, 0.23),
+                   covering_all(AlignStatus::Incomplete, 0.23),
+                   covering_all(AlignStatus::Aligned, 0.27)};
+  Step a = solve_step(floor.fn(), Start::Cold, t);
+  EXPECT_EQ(a.report.status, AlignStatus::Aligned);
+  EXPECT_TRUE(a.report.relaxed_epsilon);
+  EXPECT_NE(a.report.relaxed_reason.find("quality floor"), std::string::npos)
+      << a.report.relaxed_reason;
+  EXPECT_EQ(a.report.relaxed_reason.find("uncovered"), std::string::npos)
+      << a.report.relaxed_reason;
+
+  // A curve left uncovered, then covered but below the floor: the covering
+  // one is kept (its warnings are of the floor, not slivers), said so.
+  FakeSolves gap{uncovered(0.201), uncovered(0.201),
+                 covering_all(AlignStatus::Incomplete, 0.310)};
+  a = solve_step(gap.fn(), Start::Cold, t);
+  EXPECT_EQ(a.report.quality_after.min, 0.310);
+  EXPECT_TRUE(a.report.relaxed_epsilon);
+  EXPECT_NE(a.report.relaxed_reason.find("'c' uncovered"), std::string::npos)
+      << a.report.relaxed_reason;
+
+  // Both below the floor: the higher minimum is kept, whichever solve it came from.
+  FakeSolves worse{covering_all(AlignStatus::Incomplete, 0.31),
+                   covering_all(AlignStatus::Incomplete, 0.31),
+                   covering_all(AlignStatus::Incomplete, 0.20)};
+  a = solve_step(worse.fn(), Start::Cold, t);
+  EXPECT_EQ(a.report.quality_after.min, 0.31);
+  EXPECT_FALSE(a.report.relaxed_epsilon);
+  FakeSolves warm{covering_all(AlignStatus::Incomplete, 0.28),
+                  covering_all(AlignStatus::Incomplete, 0.31),
+                  covering_all(AlignStatus::Incomplete, 0.20)};
+  a = solve_step(warm.fn(), Start::Warm, t);
+  EXPECT_EQ(a.report.quality_after.min, 0.31);
+  EXPECT_TRUE(a.report.fell_back_to_cold);
+}

@@ -29,7 +29,8 @@ TEST(QualityWarnings, ASliverIsNamedWithWhereAndWhy) {
   const QualityWarning& w = r.warnings.front();
   EXPECT_EQ(w.quality, r.quality_after.min);  // the worst first
   EXPECT_LT(w.quality, 0.25 * 0.866);
-  EXPECT_LT((w.where - Vec2(0.501, 0.52)).norm(), 0.05);
+  EXPECT_LT((w.where - Vec3(0.501, 0.52, 0)).norm(), 0.05);
+  EXPECT_TRUE(w.sliver);
   EXPECT_NE(w.why.find("curve 'pair''s prescribed point"), std::string::npos) << w.why;
   EXPECT_NE(r.message.find("sliver"), std::string::npos) << r.message;
   for (size_t k = 1; k < r.warnings.size(); ++k)
@@ -52,4 +53,23 @@ TEST(QualityWarnings, AGoodAlignmentHasNone) {
   ASSERT_EQ(r.status, AlignStatus::Aligned);
   EXPECT_TRUE(r.warnings.empty());
   EXPECT_TRUE(r.message.empty());
+}
+
+// On a surface a warning says where the triangle is on it, in space, not
+// its shadow in the curves' plane (issue 27, finding 4).
+TEST(QualityWarnings, OnASurfaceTheyAreWhereTheTriangleIs) {
+  AlignOptions o;
+  o.min_quality = 0.9;  // every triangle of the sphere near the cap is below it
+  Aligner al(sphere_mesh(3), o);
+  const Alignment a = al.solve({sphere_cap_curve()}, Start::Cold);
+  const AlignReport& r = a.report;
+  ASSERT_FALSE(r.warnings.empty());
+  Mesh m = al.reference();
+  m.nodes = a.state.positions;
+  for (const QualityWarning& w : r.warnings) {
+    const Triangle& t = m.triangles[w.triangle];
+    const Vec3 centroid = (m.nodes[t[0]] + m.nodes[t[1]] + m.nodes[t[2]]) / 3.0;
+    EXPECT_LT((w.where - centroid).norm(), 1e-12) << w.triangle;
+    EXPECT_FALSE(w.sliver) << w.triangle;  // below the floor, not a sliver
+  }
 }
