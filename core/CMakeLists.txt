@@ -1,9 +1,9 @@
 # ralign::core — the mathematics of projecting/smoothing; knows nothing of
 # files or gRPC. src/ holds one folder a layer, bottom to top as listed
 # below; a file includes its own folder and the folders below it only
-# (tests/core_layers checks it). include/ralign/ is the installed face.
+# (tests/layers/check_layers.py checks it). include/ralign/ is the face.
 set(ralign_core_layers
-  support mesh metric curves surfaces state geometry sweep global chains step)
+  support mesh metric curves surfaces state geometry sweep global chains volume step)
 set(ralign_core_sources)
 foreach(layer IN LISTS ralign_core_layers)
   file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/*.cpp)

@@ -31,6 +31,14 @@ grpc::Status guarded(const char* rpc, const grpc::ServerContext& context, Body&&
     return grpc::Status(grpc::StatusCode::UNAUTHENTICATED, e.what());
   } catch (const SessionNotFound& e) {
     return grpc::Status(grpc::StatusCode::NOT_FOUND, e.what());
+  } catch (const SessionExists& e) {
+    return grpc::Status(grpc::StatusCode::ALREADY_EXISTS, e.what());
+  } catch (const StoreUnavailable& e) {
+    spdlog::warn("{}: {}", rpc, e.what());
+    return grpc::Status(grpc::StatusCode::UNAVAILABLE, e.what());
+  } catch (const LeaseLost& e) {
+    spdlog::info("{}: {}", rpc, e.what());
+    return grpc::Status(grpc::StatusCode::UNAVAILABLE, e.what());
   } catch (const LimitError& e) {
     spdlog::warn("{}: {}", rpc, e.what());
     return grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED, e.what());
@@ -120,8 +128,19 @@ void log_step(const Session& s, const StepOutcome& o, long window, int iteration
 
 }  // namespace
 
-std::shared_ptr<Session> Service::session_of(const Caller& caller, const std::string& id) {
-  auto session = store_.get(id);
+std::shared_ptr<Session> Service::session_of(const grpc::ServerContext& context,
+                                             const Caller& caller, const std::string& id,
+                                             bool confirm) {
+  const auto& headers = context.client_metadata();
+  const auto routed = headers.find("x-ralign-session");
+  if (routed == headers.end()) {
+    if (metrics_) metrics_->unrouted();
+  } else if (std::string_view(routed->second.data(), routed->second.size()) != id) {
+    throw InputError("the x-ralign-session header names session '" +
+                     std::string(routed->second.data(), routed->second.size()).substr(0, 64) +
+                     "', the request '" + id + "'");
+  }
+  auto session = store_.acquire(id, confirm);
   // Another token's session looks exactly like one that does not exist.
   if (auth_.tokens_on() && session->owner() != caller.owner) {
     throw SessionNotFound("no session '" + id + "'");
@@ -130,11 +149,11 @@ std::shared_ptr<Session> Service::session_of(const Caller& caller, const std::st
 }
 
 void Service::open_session(io::ReadResult read, const AlignOptions& options, const Caller& caller,
-                           v1::CreateSessionResponse* response) {
+                           const std::string& id, v1::CreateSessionResponse* response) {
   store_.check_room(read.mesh.num_nodes(), read.mesh.num_triangles());
   // The Aligner orients the mesh; the triangles as given tell how many it flipped.
   const std::vector<Triangle> given = read.mesh.triangles;
-  auto session = store_.create(std::move(read.mesh), options, caller.owner);
+  auto session = store_.create(std::move(read.mesh), options, caller.owner, id);
   fill_summary(session->reference(),
                read.flipped + count_flipped(given, session->reference().triangles), read.warnings,
                response->mutable_summary());
@@ -153,6 +172,7 @@ grpc::Status Service::CreateSession(grpc::ServerContext* context,
     const Caller caller = auth_.caller(*context);
     StepInFlight in_flight(*this);
     const AlignOptions options = to_options(request->options());
+    const std::string id = chosen_session_id(request->session_id());
     io::ReadResult read;
     switch (request->source_case()) {
       case v1::CreateSessionRequest::kMesh:
@@ -167,7 +187,7 @@ grpc::Status Service::CreateSession(grpc::ServerContext* context,
       default:
         throw InputError("CreateSession needs a mesh or a mesh file");
     }
-    open_session(std::move(read), options, caller, response);
+    open_session(std::move(read), options, caller, id, response);
     return grpc::Status::OK;
   });
 }
@@ -187,7 +207,7 @@ grpc::Status Service::CreateSessionStream(grpc::ServerContext* context,
       if (upload.file_bytes() > 0) store_.check_file_room(upload.file_bytes());
     }
     if (context->IsCancelled()) throw Cancelled("upload cancelled");
-    open_session(upload.finish(), upload.options(), caller, response);
+    open_session(upload.finish(), upload.options(), caller, upload.session_id(), response);
     return grpc::Status::OK;
   });
 }
@@ -197,8 +217,27 @@ grpc::Status Service::Align(grpc::ServerContext* context, const v1::AlignRequest
   return guarded("Align", *context, [&] {
     const Caller caller = auth_.caller(*context);
     StepInFlight in_flight(*this);
-    auto session = session_of(caller, request->session_id());
-    const StepOutcome outcome = session->step(to_step(*request), stop_check(*context));
+    // The lease is confirmed by the step's own fenced write, or after it
+    // (held_after). A copy found stale that way is let go and the session
+    // loaded again from the store, once: this replica was called for it.
+    std::shared_ptr<Session> session;
+    std::optional<StepOutcome> done;
+    for (bool again = false; !done; again = true) {
+      session = session_of(*context, caller, request->session_id(), again);
+      const WindowState before = session->marks();
+      try {
+        done = counted_step(*session, to_step(*request), stop_check(*context));
+        store_.held_after(*session, before);
+      } catch (const LeaseLost&) {
+        if (again) throw;
+        done.reset();
+      } catch (const InputError&) {  // refused: only by a copy that still holds the lease
+        if (again || store_.confirm_or_let_go(*session)) throw;
+      } catch (const BaseMismatch&) {
+        if (again || store_.confirm_or_let_go(*session)) throw;
+      }
+    }
+    const StepOutcome& outcome = *done;
     log_step(*session, outcome, request->window(), request->iteration());
     response->set_window(request->window());
     response->set_iteration(request->iteration());
@@ -218,7 +257,7 @@ grpc::Status Service::Track(grpc::ServerContext* context,
     v1::Frame frame;
     if (!stream->Read(&frame)) return grpc::Status::OK;  // an empty stream
     if (frame.session_id().empty()) throw InputError("the first frame must name a session");
-    auto session = session_of(caller, frame.session_id());
+    auto session = session_of(*context, caller, frame.session_id(), false);
     StreamLease lease(*session, *context);
     if (!lease.held()) {
       return grpc::Status(grpc::StatusCode::FAILED_PRECONDITION,
@@ -231,6 +270,7 @@ grpc::Status Service::Track(grpc::ServerContext* context,
         return grpc::Status(grpc::StatusCode::NOT_FOUND,
                             "session " + session->id() + " was closed");
       }
+      const WindowState before = session->marks();
       std::optional<StepInFlight> in_flight;  // this frame's step
       try {
         in_flight.emplace(*this);
@@ -239,6 +279,10 @@ grpc::Status Service::Track(grpc::ServerContext* context,
       }
       session->stream_activity(true);
       const v1::StepResult result = track_step(*session, frame, stop);
+      // Shared store: a stream whose session another replica took over ends
+      // (LeaseLost: UNAVAILABLE), the step's answer unsent; the client's next
+      // stream reaches the replica that serves it.
+      store_.held_after(*session, before);
       if (!stream->Write(result)) break;  // the client is gone
       session->stream_activity(false);
     } while (stream->Read(&frame));
@@ -259,7 +303,7 @@ v1::StepResult Service::track_step(Session& session, const v1::Frame& frame,
     const WindowState marks = session.marks();
     result.set_status(v1::StepResult::REJECTED);
     result.set_message(why);
-    // The figures of the mesh the refused frame leaves (issue 27, finding 8).
+    // The figures of the mesh the refused frame leaves.
     const QualitySummary left = session.current_quality();
     fill_quality(left, result.mutable_report()->mutable_quality_before());
     fill_quality(left, result.mutable_report()->mutable_quality_after());
@@ -273,7 +317,7 @@ v1::StepResult Service::track_step(Session& session, const v1::Frame& frame,
     return result;
   }
   try {
-    const StepOutcome outcome = session.step(to_step(frame), stop);
+    const StepOutcome outcome = counted_step(session, to_step(frame), stop);
     log_step(session, outcome, frame.window(), frame.iteration());
     fill_step_result(
         outcome, session.reference_positions(),
@@ -281,6 +325,8 @@ v1::StepResult Service::track_step(Session& session, const v1::Frame& frame,
         &result);
   } catch (const Cancelled&) {
     throw;  // the stream is over
+  } catch (const LeaseLost&) {
+    throw;  // the stream is over too: another replica serves the session
   } catch (const InputError& e) {
     reject(e.what());
   } catch (const BaseMismatch& e) {
@@ -290,6 +336,41 @@ v1::StepResult Service::track_step(Session& session, const v1::Frame& frame,
     reject(std::string("internal error: ") + e.what());
   }
   return result;
+}
+
+StepOutcome Service::counted_step(Session& session, const StepRequest& request,
+                                  const StopCheck& stop) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto ended = [&](StepEnd end) {
+    if (metrics_) {
+      metrics_->step_ended(
+          end, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+  };
+  try {
+    StepOutcome outcome = session.step(request, stop);
+    if (metrics_) {
+      metrics_->step(outcome.report,
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    return outcome;
+  } catch (const InputError&) {
+    ended(StepEnd::Refused);
+    throw;
+  } catch (const BaseMismatch&) {
+    ended(StepEnd::Refused);
+    throw;
+  } catch (const Cancelled&) {
+    ended(StepEnd::Cancelled);
+    throw;
+  } catch (const LeaseLost&) {  // this copy is stale: the next call loads the session again
+    ended(StepEnd::Failed);
+    store_.let_go(session);
+    throw;
+  } catch (...) {
+    ended(StepEnd::Failed);
+    throw;
+  }
 }
 
 bool Service::drain(std::chrono::milliseconds grace) {
@@ -306,7 +387,7 @@ grpc::Status Service::GetMesh(grpc::ServerContext* context, const v1::GetMeshReq
                               v1::GetMeshResponse* response) {
   return guarded("GetMesh", *context, [&] {
     const ArraySelection arrays = to_selection(*request);
-    fill_mesh(session_of(auth_.caller(*context), request->session_id())->snapshot(arrays),
+    fill_mesh(session_of(*context, auth_.caller(*context), request->session_id())->snapshot(arrays),
               response);
     return grpc::Status::OK;
   });
@@ -317,7 +398,7 @@ grpc::Status Service::GetMeshStream(grpc::ServerContext* context, const v1::GetM
   return guarded("GetMeshStream", *context, [&] {
     const ArraySelection arrays = to_selection(*request);
     const MeshSnapshot snapshot =
-        session_of(auth_.caller(*context), request->session_id())->snapshot(arrays);
+        session_of(*context, auth_.caller(*context), request->session_id())->snapshot(arrays);
     bool sent = true;
     send_mesh_parts(snapshot, kMeshPartBytes,
                     [&](const v1::GetMeshResponse& part) { return sent = writer->Write(part); });
@@ -330,7 +411,7 @@ grpc::Status Service::ResetSession(grpc::ServerContext* context,
                                    const v1::ResetSessionRequest* request,
                                    v1::ResetSessionResponse*) {
   return guarded("ResetSession", *context, [&] {
-    session_of(auth_.caller(*context), request->session_id())->reset();
+    session_of(*context, auth_.caller(*context), request->session_id())->reset();
     return grpc::Status::OK;
   });
 }
@@ -339,7 +420,7 @@ grpc::Status Service::CloseSession(grpc::ServerContext* context,
                                    const v1::CloseSessionRequest* request,
                                    v1::CloseSessionResponse*) {
   return guarded("CloseSession", *context, [&] {
-    session_of(auth_.caller(*context), request->session_id());
+    session_of(*context, auth_.caller(*context), request->session_id());
     store_.close(request->session_id());
     spdlog::info("session {} closed ({} sessions)", request->session_id(), store_.size());
     return grpc::Status::OK;

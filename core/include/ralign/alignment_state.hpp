@@ -80,6 +80,10 @@ struct StateChange {
 // change that undoes it. Costs what the change holds.
 StateChange apply_change(AlignmentState& state, StateChange change);
 
+// The one change that does `first` and then `then` (made over the state
+// `first` leads to).
+StateChange combine(StateChange first, const StateChange& then);
+
 // The change from `from` to `to`, two states of one mesh: every node and
 // triangle compared.
 StateChange change_between(const AlignmentState& from, const AlignmentState& to);

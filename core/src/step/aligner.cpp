@@ -120,7 +120,7 @@ Step Aligner::Impl::step(const std::vector<CurveSpec>& specs, Start start, const
   s.report.meetings = prep.net.meetings;
   if (s.report.status == AlignStatus::Rejected) {
     // Nothing changes, and the report gives the figures of the mesh the step
-    // leaves, not those of the tangled one it reached (issue 27, finding 8).
+    // leaves, not those of the tangled one it reached.
     s.change = no_change(state);
     if (state.has_quality) s.report.quality_after = state.quality;
   }
