@@ -149,7 +149,7 @@ void place_chains(const Problem& p, MeshState& s, const ReferenceChains& chains,
   const std::vector<char> band = moving_nodes(p, s, reach);
   for (int v = 0; v < s.num_nodes(); ++v)
     if (!band[v] && s.movable(v) && s.pos[v] != p.ref.mesh.xy(v))
-      p.geometry.put(s, v, p.ref.mesh.nodes[v]);
+      p.geometry.put(s, v, p.ref.position(v));
 }
 
 // Nodes near a hand-over are drawn towards the curve, the more the nearer:

@@ -12,10 +12,11 @@ std::unique_ptr<Geometry> make_geometry(const ReferenceMesh& ref, const CurvePla
   const Vec3 n = plane.normal.normalized();
   const bool tilted = std::abs(n.x()) > 1e-12 || std::abs(n.y()) > 1e-12;
   std::unique_ptr<Geometry> g;
-  if (ref.planar && !tilted)
+  // A tilted plane mesh gets its curves in its own plane (curves_in_plane).
+  if (ref.planar && (ref.frame || !tilted))
     g = std::make_unique<PlaneGeometry>(ref, tuning);
   else
-    g = std::make_unique<SurfaceGeometry>(ref, PlaneFrame::from(plane), tuning);
+    g = std::make_unique<SurfaceGeometry>(ref, frame_of(plane), tuning);
   g->target = target;
   return g;
 }

@@ -78,10 +78,17 @@ class Geometry {
   Target target = Target::Ideal;
 };
 
-// The geometry of a reference mesh for curves drawn in `plane`: a surface
-// when the mesh is not in z = 0 or the plane is tilted. ref outlives it.
+// The geometry of a reference mesh for curves drawn in `plane`: a plane
+// when the mesh lies in one (in z = c for curves in a plane normal to z, or
+// in a tilted plane for curves_in_plane's), else a surface. ref outlives it.
 std::unique_ptr<Geometry> make_geometry(const ReferenceMesh& ref, const CurvePlane& plane,
                                         const Tuning& tuning, Target target = Target::Ideal);
+
+// The curves of a tilted plane mesh (ReferenceMesh::frame) in its plane's
+// coordinates: each point lifted from its curve's plane P along P's normal
+// onto the mesh's plane, as on a surface; their plane is then z = 0. Throws
+// CurveError naming the curve when P is (nearly) perpendicular to the mesh.
+std::vector<CurveSpec> curves_in_plane(const ReferenceMesh& ref, std::vector<CurveSpec> specs);
 
 // The reference shape of triangle f seen from its vertex v (the target of
 // LocalMesh::add_target): appended to `out`.

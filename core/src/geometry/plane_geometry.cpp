@@ -1,6 +1,8 @@
-// A plane mesh: nodes live in z = 0, which is also the curves' plane.
+// A plane mesh: nodes live in its plane, which is also the curves' plane:
+// z = c in x and y, or a tilted plane in its frame's coordinates.
 #include "geometry/plane_geometry.hpp"
 
+#include <cmath>
 #include <sstream>
 
 #include "geometry/curve_network.hpp"
@@ -10,6 +12,10 @@ namespace ralign {
 
 PlaneGeometry::PlaneGeometry(const ReferenceMesh& ref, const Tuning& tuning)
     : ref_(ref), boundary_snap_(tuning.boundary_snap) {}
+
+Vec2 PlaneGeometry::in_plane(const Vec3& x) const {
+  return ref_.frame ? ref_.frame->to_plane(x) : Vec2(x.head<2>());
+}
 
 Chart PlaneGeometry::chart_of(const MeshState&, int) const { return {}; }
 
@@ -34,23 +40,27 @@ bool PlaneGeometry::place(MeshState& s, int v, const Chart&, const Vec2& x) cons
 
 void PlaneGeometry::put(MeshState& s, int v, const Vec3& x) const {
   s.touch(v);
-  s.pos[v] = x.head<2>();
+  s.pos[v] = in_plane(x);
 }
 
 void PlaneGeometry::load(MeshState& s, const std::vector<Vec3>& positions) const {
   s.pos.resize(positions.size());
-  for (size_t v = 0; v < positions.size(); ++v) s.pos[v] = positions[v].head<2>();
+  for (size_t v = 0; v < positions.size(); ++v) s.pos[v] = in_plane(positions[v]);
   s.pos3.clear();
   s.face.clear();
 }
 
-void PlaneGeometry::load_node(MeshState& s, int v, const Vec3& x) const { s.pos[v] = x.head<2>(); }
+void PlaneGeometry::load_node(MeshState& s, int v, const Vec3& x) const { s.pos[v] = in_plane(x); }
 
+// Each node keeps its own height over the plane (z, or along the frame's
+// normal), within kPlaneTolerance of it.
 Vec3 PlaneGeometry::position(const MeshState& s, int v) const {
-  return {s.pos[v].x(), s.pos[v].y(), ref_.mesh.nodes[v].z()};
+  if (!ref_.frame) return {s.pos[v].x(), s.pos[v].y(), ref_.mesh.nodes[v].z()};
+  const PlaneFrame& f = *ref_.frame;
+  return f.to_space(s.pos[v]) + f.n * f.n.dot(ref_.position(v) - f.origin);
 }
 
-Vec2 PlaneGeometry::to_curve_plane(const Vec3& x) const { return x.head<2>(); }
+Vec2 PlaneGeometry::to_curve_plane(const Vec3& x) const { return in_plane(x); }
 
 double PlaneGeometry::quality(const MeshState& s, int f) const {
   const Triangle& t = ref_.mesh.triangles[f];
@@ -81,5 +91,24 @@ void PlaneGeometry::check_curves(const std::vector<Curve>& curves) const {
 }
 
 double PlaneGeometry::move_tolerance(const AlignOptions& o) const { return o.tolerance; }
+
+std::vector<CurveSpec> curves_in_plane(const ReferenceMesh& ref, std::vector<CurveSpec> specs) {
+  if (!ref.frame) return specs;
+  const PlaneFrame& m = *ref.frame;
+  for (CurveSpec& c : specs) {
+    const PlaneFrame p = frame_of(c.plane);
+    const double facing = m.n.dot(p.n);
+    if (!(std::abs(facing) > 1e-3))
+      throw CurveError("curve '" + c.id +
+                       "': its plane is perpendicular to the plane the mesh lies in, so its "
+                       "points have no place on the mesh");
+    for (Vec2& q : c.points) {
+      const Vec3 x = p.to_space(q);
+      q = m.to_plane(x + p.n * (m.n.dot(m.origin - x) / facing));
+    }
+    c.plane = CurvePlane{};
+  }
+  return specs;
+}
 
 }  // namespace ralign

@@ -28,6 +28,7 @@ class PlaneGeometry final : public Geometry {
   using Geometry::place;
 
  private:
+  Vec2 in_plane(const Vec3& x) const;  // a point of space in the plane's coordinates
   const ReferenceMesh& ref_;
   double boundary_snap_;
 };

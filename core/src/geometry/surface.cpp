@@ -6,6 +6,8 @@
 
 namespace ralign {
 
+PlaneFrame frame_of(const CurvePlane& p) { return PlaneFrame::at(p.origin, p.normal); }
+
 namespace {
 
 Vec3 face_normal(const Mesh& m, const Triangle& t) {

@@ -14,6 +14,9 @@
 
 namespace ralign {
 
+// The frame of a curve plane P (PlaneFrame::at's axes).
+PlaneFrame frame_of(const CurvePlane& p);
+
 struct SurfacePoint {
   Vec3 x;
   int face = -1;

@@ -23,7 +23,7 @@ std::optional<Mesh> relaxed_mesh(const ReferenceMesh& ref, const AlignOptions& o
   MeshState s = mesh_state_from(start);
   geometry->load(s, start.positions);
   const GlobalPhase g = smooth_globally(p, s, -1, {});
-  Mesh out = ref.mesh;
+  Mesh out = ref.in_space();
   if (!g.smoothed()) return out;
   for (int v = 0; v < s.num_nodes(); ++v) out.nodes[v] = geometry->position(s, v);
   return out;

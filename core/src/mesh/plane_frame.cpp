@@ -15,8 +15,6 @@ PlaneFrame PlaneFrame::at(const Vec3& origin, const Vec3& normal) {
   return f;
 }
 
-PlaneFrame PlaneFrame::from(const CurvePlane& p) { return at(p.origin, p.normal); }
-
 std::optional<PlaneFrame> plane_of(const Mesh& mesh, double tolerance) {
   Vec3 normal = Vec3::Zero();
   double edges = 0;

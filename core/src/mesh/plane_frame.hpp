@@ -5,7 +5,6 @@
 
 #include <optional>
 
-#include "ralign/curve_spec.hpp"
 #include "ralign/mesh.hpp"
 
 namespace ralign {
@@ -14,16 +13,10 @@ namespace ralign {
 struct PlaneFrame {
   Vec3 origin{0, 0, 0}, e1{1, 0, 0}, e2{0, 1, 0}, n{0, 0, 1};
 
-  static PlaneFrame from(const CurvePlane& p);
   // The axes of a plane with normal +z are x and y.
   static PlaneFrame at(const Vec3& origin, const Vec3& normal);
   Vec2 to_plane(const Vec3& x) const { return {(x - origin).dot(e1), (x - origin).dot(e2)}; }
   Vec3 to_space(const Vec2& q) const { return origin + q.x() * e1 + q.y() * e2; }
-  // e1 = x, e2 = y and the origin on the z axis: the plane z = origin.z(),
-  // whose coordinates are x and y as they are.
-  bool horizontal() const {
-    return e1 == Vec3(1, 0, 0) && e2 == Vec3(0, 1, 0) && origin.x() == 0 && origin.y() == 0;
-  }
 };
 
 // The plane a mesh lies in: every node of a triangle within `tolerance`

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "mesh/feature_nodes.hpp"
+#include "mesh/plane_frame.hpp"
 #include "ralign/errors.hpp"
 
 namespace ralign {
@@ -15,6 +16,14 @@ Mesh checked(Mesh mesh) {
   return mesh;
 }
 
+// In z = 0 or in another plane z = c (within kPlaneTolerance): the same
+// plane mesh wherever it is written, each node keeping its z.
+bool in_horizontal_plane(const Mesh& mesh) {
+  if (is_planar(mesh)) return true;
+  const std::optional<PlaneFrame> p = plane_of(mesh, kPlaneTolerance);
+  return p && std::abs(p->n.x()) <= kPlaneTolerance && std::abs(p->n.y()) <= kPlaneTolerance;
+}
+
 std::vector<double> qualities(const Mesh& mesh, bool planar) {
   if (planar) return triangle_qualities(mesh);
   std::vector<double> q;  // a surface: each triangle in its own plane
@@ -24,6 +33,26 @@ std::vector<double> qualities(const Mesh& mesh, bool planar) {
 }
 
 }  // namespace
+
+// The checked mesh, and for a tilted plane mesh its plane's frame, the mesh
+// in that plane's coordinates and the mesh as given.
+struct ReferenceMesh::Placed {
+  Mesh mesh;
+  std::optional<PlaneFrame> frame;
+  std::optional<Mesh> space;
+};
+
+ReferenceMesh::Placed ReferenceMesh::place(Mesh mesh) {
+  Placed out;
+  if (!in_horizontal_plane(mesh))
+    if (std::optional<PlaneFrame> f = plane_of(mesh, kPlaneTolerance)) {
+      out.frame = f;
+      out.space = mesh;
+      for (Vec3& x : mesh.nodes) x << f->to_plane(x), 0;
+    }
+  out.mesh = std::move(mesh);
+  return out;
+}
 
 std::vector<double> node_sizes(const Mesh& mesh, const Topology& topo) {
   std::vector<double> size(mesh.num_nodes(), 1.0);
@@ -37,11 +66,16 @@ std::vector<double> node_sizes(const Mesh& mesh, const Topology& topo) {
 }
 
 ReferenceMesh::ReferenceMesh(Mesh m, const Tuning& tuning)
-    : mesh(checked(std::move(m))),
+    : ReferenceMesh(place(checked(std::move(m))), tuning) {}
+
+ReferenceMesh::ReferenceMesh(Placed p, const Tuning& tuning)
+    : mesh(std::move(p.mesh)),
+      frame(p.frame),
+      space(std::move(p.space)),
       topo(build_topology(mesh)),
       node_size(node_sizes(mesh, topo)),
       boundary(mesh, topo, tuning.boundary_corner_angle),
-      planar(is_planar(mesh)),
+      planar(frame || in_horizontal_plane(mesh)),
       locator(mesh) {
   triangle_quality = qualities(mesh, planar);
   quality = summarize_quality(triangle_quality);
@@ -59,7 +93,7 @@ NodeRole rest_role(const ReferenceMesh& ref, const AlignOptions& options, int v)
 
 AlignmentState reference_state(const ReferenceMesh& ref, const AlignOptions& options) {
   AlignmentState s;
-  s.positions = ref.mesh.nodes;
+  s.positions = ref.in_space().nodes;
   s.quality = ref.quality;
   s.triangle_quality = ref.triangle_quality;
   s.has_quality = true;

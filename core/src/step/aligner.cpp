@@ -74,8 +74,10 @@ Aligner::Impl::Prepared Aligner::Impl::prepare(const std::vector<CurveSpec>& spe
   check_curves(specs);
   Prepared out;
   out.plane = common_plane(specs);
+  const std::vector<CurveSpec> in_plane = curves_in_plane(solves_ref(), specs);
+  if (solves_ref().frame) out.plane = CurvePlane{};
   out.geometry = make_geometry(solves_ref(), out.plane, options.tuning, options.target);
-  out.net = connect_curves(specs, solves_ref(), out.geometry->is_plane(), options.tuning);
+  out.net = connect_curves(in_plane, solves_ref(), out.geometry->is_plane(), options.tuning);
   out.geometry->check_curves(out.net.curves);
   return out;
 }
@@ -185,7 +187,7 @@ void Aligner::set_options(const AlignOptions& o) {
   m.relax();
 }
 
-const Mesh& Aligner::reference() const { return impl_->ref.mesh; }
+const Mesh& Aligner::reference() const { return impl_->ref.in_space(); }
 const AlignOptions& Aligner::options() const { return impl_->options; }
 const AlignmentState& Aligner::state() const { return impl_->state; }
 int Aligner::reference_inverted() const { return impl_->ref.inverted; }

@@ -120,7 +120,7 @@ void drop_inadmissible(const Problem& p, MeshState& s, const std::vector<int>& c
       if (!s.on_curve(v)) continue;
       p.geometry.local_mesh(s, v, local);
       if (min_sigma(local, s.pos[v]) > keep * sigma_scale(local, s.pos[v])) continue;
-      p.geometry.put(s, v, p.ref.mesh.nodes[v]);
+      p.geometry.put(s, v, p.ref.position(v));
       s.role[v] = rest_role(p.ref, p.options, v);
       s.place[v] = {};
       changed = true;
@@ -153,7 +153,7 @@ int carry_to_moved_curves(const Problem& p, MeshState& s, Schedule& sched) {
       carry_place(old_curves[s.place[v].curve], nc, it->second, s.place[v]);
       s.role[v] = s.place[v].pin >= 0 ? NodeRole::Pinned : NodeRole::OnCurve;
       const Vec2 to = place_point(nc, s.place[v]);
-      const Vec2 ref = p.geometry.to_curve_plane(p.ref.mesh.nodes[v]);
+      const Vec2 ref = p.geometry.to_curve_plane(p.ref.position(v));
       // A node drifted too far from its reference position lets go (Tuning::Warm::slip).
       if ((to - ref).norm() <= t.slip * p.size(v)) {
         const Vec2 from = s.pos[v];
@@ -181,7 +181,7 @@ int carry_to_moved_curves(const Problem& p, MeshState& s, Schedule& sched) {
   std::vector<int> depth;
   std::vector<int> reset = free_rings(p, s, released, t.reset_rings, depth);
   reset.insert(reset.end(), released.begin(), released.end());
-  for (int v : reset) p.geometry.put(s, v, p.ref.mesh.nodes[v]);
+  for (int v : reset) p.geometry.put(s, v, p.ref.position(v));
   drop_inadmissible(p, s, carried);
   // The carried nodes' motion is spread over a band that grows with it.
   const int rings =

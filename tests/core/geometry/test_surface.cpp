@@ -46,7 +46,7 @@ double off_surface(const ReferenceSurface& ref, const Vec3& x, int near_face) {
 }  // namespace
 
 TEST(Surface, PlaneFrameOfZ0KeepsCoordinates) {
-  const PlaneFrame f = PlaneFrame::from(CurvePlane{});
+  const PlaneFrame f = frame_of(CurvePlane{});
   EXPECT_EQ(f.to_plane(Vec3(0.3, -2, 5)), Vec2(0.3, -2));
   const PlaneFrame g = PlaneFrame::at(Vec3(1, 2, 3), Vec3(1, 1, 0));
   const Vec3 x(0.4, 0.7, -1);
@@ -57,7 +57,7 @@ TEST(Surface, PlaneFrameOfZ0KeepsCoordinates) {
 TEST(Surface, LiftInterpolatesTheTerrain) {
   const Mesh m = terrain_mesh(20);
   const Topology t = build_topology(m);
-  const ReferenceSurface ref(m, t, PlaneFrame::from(CurvePlane{}));
+  const ReferenceSurface ref(m, t, frame_of(CurvePlane{}));
   SurfacePoint p;
   ASSERT_EQ(ref.lift(m.xy(45), p), 1);
   EXPECT_NEAR(p.x.z(), m.nodes[45].z(), 1e-14);
@@ -70,10 +70,10 @@ TEST(Surface, LiftThroughAClosedSurfaceIsAmbiguous) {
   const Mesh m = sphere_mesh(2);
   const Topology t = build_topology(m);
   SurfacePoint p;
-  const ReferenceSurface from_centre(m, t, PlaneFrame::from(CurvePlane{}));
+  const ReferenceSurface from_centre(m, t, frame_of(CurvePlane{}));
   EXPECT_EQ(from_centre.lift(Vec2(0.2, 0.1), p), 1);
   EXPECT_GT(p.x.z(), 0.0);
-  const ReferenceSurface from_below(m, t, PlaneFrame::from({Vec3(0, 0, -2), Vec3(0, 0, 1)}));
+  const ReferenceSurface from_below(m, t, frame_of({Vec3(0, 0, -2), Vec3(0, 0, 1)}));
   EXPECT_EQ(from_below.lift(Vec2(0.2, 0.1), p), 2);
 }
 
@@ -121,7 +121,7 @@ TEST(Surface, TerrainWithAClosedCurve) {
   EXPECT_DOUBLE_EQ(r.curves[0].coverage, 1.0);
   const Mesh m = al.current_mesh();
   const Topology topo = build_topology(terrain);
-  const ReferenceSurface ref(terrain, topo, PlaneFrame::from(CurvePlane{}));
+  const ReferenceSurface ref(terrain, topo, frame_of(CurvePlane{}));
   const auto q = surface_qualities(m, ref);
   EXPECT_GT(min_over(q), 0.0) << "a triangle is flipped";
   const auto q0 = surface_qualities(terrain, ref);
@@ -164,7 +164,7 @@ TEST(Surface, SphereCap) {
   EXPECT_EQ(r.quality_after.inverted, 0);
   const Mesh m = al.current_mesh();
   const Topology topo = build_topology(sphere);
-  const ReferenceSurface ref(sphere, topo, PlaneFrame::from(CurvePlane{}));
+  const ReferenceSurface ref(sphere, topo, frame_of(CurvePlane{}));
   EXPECT_GT(min_over(surface_qualities(m, ref)), 0.0);
   for (int v = 0; v < m.num_nodes(); ++v)
     EXPECT_LT(off_surface(ref, m.nodes[v], ref.face_of_node(v)), 1e-9 * 0.05) << "node " << v;

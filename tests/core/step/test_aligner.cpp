@@ -3,6 +3,7 @@
 #include <cmath>
 #include <type_traits>
 
+#include "mesh/plane_frame.hpp"
 #include "ralign/aligner.hpp"
 #include "ralign/demo_cases.hpp"
 #include "ralign/errors.hpp"
@@ -203,4 +204,58 @@ TEST(Aligner, ARejectedStepReportsTheMeshItLeaves) {
   EXPECT_EQ(s.change.size(), 0);
   EXPECT_EQ(al.solve({circle("c", Vec2(0.45, 0.5), 0.2, 12)}, Start::Cold).state.positions,
             al.state().positions);
+}
+
+// A plane mesh off z = 0 (issue 27, finding 3) is the same plane mesh: at
+// z = 1 it is aligned in its plane, node for node as at z = 0, in as many
+// sweeps, and every node keeps its z.
+TEST(Aligner, APlaneMeshOffZeroIsAlignedAsAPlane) {
+  const Mesh flat = triangulated_grid(30, 30, 0, 1, 0, 1);
+  Mesh lifted = flat;
+  for (Vec3& p : lifted.nodes) p.z() = 1;
+  const CurveSpec c = circle("c", Vec2(0.5, 0.5), 0.27, 24);
+  Aligner at0(flat), at1(lifted);
+  EXPECT_TRUE(at1.impl().ref.planar);
+  const Alignment a0 = at0.solve({c}, Start::Cold), a1 = at1.solve({c}, Start::Cold);
+  expect_aligned(at1, a1.report);
+  EXPECT_EQ(a1.report.iterations, a0.report.iterations);
+  EXPECT_LT(a1.report.iterations, AlignOptions{}.max_iterations);
+  EXPECT_EQ(a1.report.quality_after.min, a0.report.quality_after.min);
+  ASSERT_EQ(a1.state.positions.size(), a0.state.positions.size());
+  for (size_t v = 0; v < a0.state.positions.size(); ++v) {
+    EXPECT_EQ(a1.state.positions[v].head<2>(), a0.state.positions[v].head<2>()) << v;
+    EXPECT_EQ(a1.state.positions[v].z(), 1.0) << v;
+  }
+}
+
+// A plane mesh in a tilted plane is aligned in that plane's coordinates, as
+// the same grid and curve in z = 0 are: every node stays in the plane, the
+// curve is covered in as many sweeps (give or take one), and the nodes sit
+// where the z = 0 alignment puts them, carried into the plane, to a
+// twentieth of an element (rounding in other coordinates takes other paths).
+TEST(Aligner, APlaneMeshInATiltedPlaneIsAlignedAsAPlane) {
+  const Mesh flat = triangulated_grid(30, 30, 0, 1, 0, 1);
+  const CurveSpec c = circle("c", Vec2(0.5, 0.5), 0.27, 24);
+  const PlaneFrame tilt = PlaneFrame::at(Vec3(1, 2, 2) * 0.4, Vec3(1, 2, 2));
+  Mesh tilted = flat;
+  for (Vec3& p : tilted.nodes) p = tilt.to_space(p.head<2>());
+  CurveSpec in_tilt = c;
+  in_tilt.plane = {tilt.origin, tilt.n};
+  Aligner at0(flat), at1(tilted);
+  ASSERT_TRUE(at1.impl().ref.planar);
+  ASSERT_TRUE(at1.impl().ref.frame.has_value());
+  const Alignment a0 = at0.solve({c}, Start::Cold), a1 = at1.solve({in_tilt}, Start::Cold);
+  EXPECT_EQ(a1.report.status, AlignStatus::Aligned) << a1.report.message;
+  EXPECT_EQ(a1.report.quality_after.inverted, 0);
+  EXPECT_NEAR(a1.report.iterations, a0.report.iterations, 1);
+  EXPECT_NEAR(a1.report.quality_after.min, a0.report.quality_after.min, 1e-6);
+  EXPECT_EQ(at1.reference().nodes, tilted.nodes);
+  double off_plane = 0, apart = 0;
+  for (size_t v = 0; v < a0.state.positions.size(); ++v) {
+    const Vec3& x = a1.state.positions[v];
+    off_plane = std::max(off_plane, std::abs(tilt.n.dot(x - tilt.origin)));
+    apart = std::max(apart, (tilt.to_plane(x) - a0.state.positions[v].head<2>()).norm());
+  }
+  EXPECT_LT(off_plane, 1e-12);
+  EXPECT_LT(apart, 0.05 / 30);
 }
