@@ -136,8 +136,8 @@ AlignReport to_report(const v1::StepReport& r, v1::StepResult::Status status,
                        Vec3(s.to_x(), s.to_y(), 0), s.distance(), s.onto()});
   a.meetings = r.meetings();
   for (const v1::QualityWarning& w : r.warnings())
-    a.warnings.push_back({w.triangle(), w.quality(), Vec3(w.x(), w.y(), w.z()), w.why(),
-                          w.sliver()});
+    a.warnings.push_back(
+        {w.triangle(), w.quality(), Vec3(w.x(), w.y(), w.z()), w.why(), w.sliver()});
   a.warm_start = r.warm_start();
   a.fell_back_to_cold = r.fell_back_to_cold();
   a.relaxed_epsilon = r.relaxed_epsilon();

@@ -59,7 +59,7 @@ void add_quality(CLI::App& app, ralign::cli::QualityArgs& a) {
   cmd->add_option("mesh", a.mesh, "Mesh file")->required();
   cmd->add_option("--reference", a.reference,
                   "The mesh it was aligned from: a triangle is inverted when turned against the "
-                  "reference's (on a surface; without it, against the surface around it)");
+                  "reference's (on a surface; without it none counts as inverted there)");
   cmd->add_flag("--json", a.json, "Print JSON instead of text");
 }
 

@@ -41,9 +41,9 @@ class SurfaceReports : public ::testing::Test {
     nlohmann::json pts = nlohmann::json::array();
     for (int k = 0; k < 24; ++k)
       pts.push_back({0.55 * std::cos(2 * M_PI * k / 24), 0.4 * std::sin(2 * M_PI * k / 24)});
-    write_text(dir_ / "cap.json",
-               nlohmann::json{{"curves", {{{"id", "cap"}, {"points", pts}, {"closed", true}}}}}
-                   .dump());
+    write_text(
+        dir_ / "cap.json",
+        nlohmann::json{{"curves", {{{"id", "cap"}, {"points", pts}, {"closed", true}}}}}.dump());
   }
   void TearDown() override { fs::remove_all(dir_); }
   RunResult run(const std::string& args) { return run_ralign(args, dir_); }
@@ -58,8 +58,7 @@ class SurfaceReports : public ::testing::Test {
 TEST_F(SurfaceReports, AClosedSurfaceHasNoInvertedTriangleWhenRead) {
   const io::ReadResult in = io::read_mesh((dir_ / "blob.obj").string());
   EXPECT_EQ(in.inverted, 0);
-  for (const std::string& w : in.warnings)
-    EXPECT_EQ(w.find("inverted"), std::string::npos) << w;
+  for (const std::string& w : in.warnings) EXPECT_EQ(w.find("inverted"), std::string::npos) << w;
   const nlohmann::json q = quality_of("blob.obj");
   EXPECT_EQ(q["inverted"], 0);
   EXPECT_GT(q["min"].get<double>(), 0.5);
@@ -92,11 +91,14 @@ TEST_F(SurfaceReports, QualityOfAnAlignedSurfaceIsWhatTheAlignmentReported) {
   EXPECT_NEAR(on_surface.min, after["min"].get<double>(), 1e-9);
 }
 
+// The whole blob is smoothed, slowly: given room (60 sweeps) the run stops
+// when no node moves more than the plane's tolerance, well before the cap.
 TEST_F(SurfaceReports, ASurfaceRunStopsWhenNothingMoves) {
-  const RunResult r = run("align --mesh blob.obj --curves cap.json --report r.json");
+  const RunResult r = run(
+      "align --mesh blob.obj --curves cap.json --out out.obj --report r.json --max-iterations 60");
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const nlohmann::json rep = nlohmann::json::parse(read_text(dir_ / "r.json"));
-  EXPECT_LT(rep["iterations"].get<int>(), AlignOptions{}.max_iterations);
+  EXPECT_LT(rep["iterations"].get<int>(), 50);
   EXPECT_GE(rep["quality_after"]["mean"].get<double>(),
             rep["quality_before"]["mean"].get<double>() - 1e-3);
   std::printf("[ figures  ] blob cap: %d sweeps, min q %.3f -> %.3f, mean %.4f -> %.4f\n",

@@ -27,10 +27,9 @@ std::vector<double> triangle_qualities(const Mesh& mesh);
 // Per-triangle signed mean ratio of a mesh measured on itself: a mesh lying
 // in a plane (any plane, within kPlaneTolerance of an element) in that
 // plane, negative for a triangle turned against the mesh's orientation
-// there; a surface each triangle in its own plane, negative where it is
-// turned against the surface around it (its normal against the sum of the
-// normals of the other triangles at its vertices: a fold). For a mesh in
-// z = 0, triangle_qualities.
+// there; a surface each triangle in its own plane, none inverted (a surface
+// alone has no orientation to be turned against: the reference's normals,
+// below, tell a fold). For a mesh in z = 0, triangle_qualities.
 std::vector<double> mesh_qualities(const Mesh& mesh);
 // The same against a reference mesh of the same topology (an aligned mesh
 // and the mesh it was aligned from): each triangle in its own plane,

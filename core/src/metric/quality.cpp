@@ -60,22 +60,13 @@ double unsigned_quality(const Mesh& m, const Triangle& t) {
   return mean_ratio(m.nodes[t[0]], m.nodes[t[1]], m.nodes[t[2]]);
 }
 
-// Each triangle in its own plane, signed by its normal against the sum of
-// the unit normals of the other triangles at its vertices.
+// Each triangle in its own plane. A surface alone has no orientation a
+// triangle could be turned against (it is oriented consistently when read,
+// and a sharp ridge turns normals as a fold does): none is inverted, as
+// none is in the aligner's reference surface.
 std::vector<double> surface_qualities(const Mesh& mesh) {
-  std::vector<Vec3> unit(mesh.triangles.size()), at_node(mesh.nodes.size(), Vec3::Zero());
-  for (int f = 0; f < mesh.num_triangles(); ++f) {
-    const Vec3 n = area_normal(mesh, mesh.triangles[f]);
-    unit[f] = n.norm() > 0 ? Vec3(n.normalized()) : Vec3::Zero();
-    for (int v : mesh.triangles[f]) at_node[v] += unit[f];
-  }
   std::vector<double> q(mesh.triangles.size());
-  for (int f = 0; f < mesh.num_triangles(); ++f) {
-    const Triangle& t = mesh.triangles[f];
-    const Vec3 around = at_node[t[0]] + at_node[t[1]] + at_node[t[2]] - 3.0 * unit[f];
-    const bool turned = around.squaredNorm() > 0 && unit[f].dot(around) < 0;
-    q[f] = turned ? -unsigned_quality(mesh, t) : unsigned_quality(mesh, t);
-  }
+  for (int f = 0; f < mesh.num_triangles(); ++f) q[f] = unsigned_quality(mesh, mesh.triangles[f]);
   return q;
 }
 

@@ -71,8 +71,8 @@ RunStats run_projecting_smoothing(const Problem& p, MeshState& s, Schedule& sche
     // a node that moves more than surface_tolerance still wakes its
     // neighbours (the whole mesh is smoothed), no node moved more than the
     // plane's tolerance, so that a surface run stops as a plane run does.
-    const bool quiet =
-        !any_forced(s) && (sched.idle() || ss.largest_move <= p.options.tolerance);
+    const bool settled = !p.geometry.is_plane() && ss.largest_move <= p.options.tolerance;
+    const bool quiet = !any_forced(s) && (sched.idle() || settled);
     // Validity matters once the curves are covered, and only for the first
     // covered state (kept in case later sweeps lose it) and at the end.
     const int inverted = covered && (!best.covered || quiet) ? count_inverted(p, s) : -1;
@@ -83,8 +83,10 @@ RunStats run_projecting_smoothing(const Problem& p, MeshState& s, Schedule& sche
     if (trace)
       std::fprintf(
           stderr,
-          "sweep %d: visited %d moved %d projected %d extracted %d covered %d inverted %d\n", it,
-          ss.visited, ss.moved, ss.projected, ss.extracted, covered, inverted);
+          "sweep %d: visited %d moved %d projected %d extracted %d covered %d inverted %d largest "
+          "move %.3g forced %d\n",
+          it, ss.visited, ss.moved, ss.projected, ss.extracted, covered, inverted, ss.largest_move,
+          any_forced(s));
     at_rest = inverted == 0 && quiet;
     if (at_rest) break;
     if (!covered) {
