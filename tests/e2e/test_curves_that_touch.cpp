@@ -216,3 +216,46 @@ TEST(CurvesThatTouch, ASplineStrayingOutsideTheWallIsReportedNotCovered) {
 }
 
 }  // namespace ralign::e2e
+
+namespace ralign::e2e {
+
+// A figure eight given as one curve (issue 27, finding 6) is refused at its
+// crossing, the aligner as it was; its two-curve form, two loops meeting in
+// an X, aligns.
+TEST(CurvesThatTouch, AFigureEightIsRefusedAndItsTwoCurveFormAligns) {
+  const Mesh mesh = jittered_grid(40, 40, 0.25, 4u);
+  const Vec2 o(0.5, 0.5);
+  std::vector<Vec2> eight, upper, lower;
+  for (int k = 0; k < 32; ++k) {
+    const double t = 2 * M_PI * (k + 0.5) / 32;
+    eight.push_back(o + Vec2(0.3 * std::sin(t), 0.2 * std::sin(t) * std::cos(t)));
+  }
+  CurveSpec one = open_curve("eight", eight);
+  one.closed = true;
+  Aligner al(mesh);
+  try {
+    al.align({one});
+    ADD_FAILURE() << "a figure eight was accepted";
+  } catch (const CurveError& e) {
+    EXPECT_NE(std::string(e.what()).find("curve 'eight': crosses itself near (0.5, 0.5)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(al.state().aligned);
+  // The same geometry as two curves crossing at the waist in an X, joined at
+  // their ends (the eight's leftmost and rightmost points).
+  const Vec2 left = o + Vec2(-0.3, 0), right = o + Vec2(0.3, 0);
+  upper = {left};
+  for (int k = 24; k < 40; ++k) upper.push_back(eight[k % 32]);
+  upper.push_back(right);
+  lower = {right};
+  for (int k = 8; k < 24; ++k) lower.push_back(eight[k]);
+  lower.push_back(left);
+  const CurveSpec a = open_curve("rising", upper), b = open_curve("falling", lower);
+  const AlignReport r = al.align({a, b});
+  const Figures f = expect_aligned("figure eight as two curves", mesh, al, r);
+  EXPECT_GE(f.min_quality, 0.2);
+  EXPECT_LT(r.iterations, AlignOptions{}.max_iterations);
+}
+
+}  // namespace ralign::e2e

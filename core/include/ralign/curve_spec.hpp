@@ -36,7 +36,9 @@ struct CurveDocument {
 // coordinates, no repeated consecutive points (closer than 1e-12 of the
 // curve's size; for a closed curve, last and first count as consecutive, so a
 // closed curve must not repeat its first point at the end), corner and
-// prescribed indices in range, ids non-empty and unique. Throws CurveError
+// prescribed indices in range, ids non-empty and unique, no curve crossing
+// itself (the polygon of its points; a figure eight is two curves that meet,
+// and the message names the place). Throws CurveError
 // naming the curve id (its index if the id is empty) and the point index.
 void check_curves(const std::vector<CurveSpec>& curves);
 

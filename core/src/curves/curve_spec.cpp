@@ -2,8 +2,11 @@
 // built from, with messages that name the curve and the point.
 #include "ralign/curve_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
+#include <sstream>
 #include <string>
 
 #include "ralign/errors.hpp"
@@ -83,6 +86,48 @@ void check_distinct(const CurveSpec& c, size_t index) {
   }
 }
 
+// Where segments a-b and c-d of a polygon cross (each strictly between its
+// ends, so adjacent segments, which share a point, never do).
+bool cross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, Vec2& at) {
+  const auto side = [](const Vec2& p, const Vec2& q, const Vec2& r) {
+    return (q.x() - p.x()) * (r.y() - p.y()) - (q.y() - p.y()) * (r.x() - p.x());
+  };
+  const double c1 = side(a, b, c), c2 = side(a, b, d), c3 = side(c, d, a), c4 = side(c, d, b);
+  if (!((c1 > 0 && c2 < 0) || (c1 < 0 && c2 > 0)) || !((c3 > 0 && c4 < 0) || (c3 < 0 && c4 > 0)))
+    return false;
+  at = a + (b - a) * (c3 / (c3 - c4));
+  return true;
+}
+
+// A curve that crosses itself (a figure eight, a loop) has no place in the
+// curve network, which meets only distinct curves (section 4.2's junctions):
+// refused, naming the place, so that it is given as two curves meeting there.
+// The polygon of the interpolating points is checked, segments swept in x.
+void check_no_self_crossing(const CurveSpec& c, size_t index) {
+  const int n = static_cast<int>(c.points.size());
+  const int segments = c.closed ? n : n - 1;
+  const auto lo = [&](int s) { return std::min(c.points[s].x(), c.points[(s + 1) % n].x()); };
+  const auto hi = [&](int s) { return std::max(c.points[s].x(), c.points[(s + 1) % n].x()); };
+  std::vector<int> order(segments);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return lo(a) < lo(b); });
+  for (int i = 0; i < segments; ++i) {
+    const int s = order[i];
+    for (int j = i + 1; j < segments && lo(order[j]) <= hi(s); ++j) {
+      const int t = order[j];
+      Vec2 at;
+      if (!cross(c.points[s], c.points[(s + 1) % n], c.points[t], c.points[(t + 1) % n], at))
+        continue;
+      const int first = std::min(s, t), second = std::max(s, t);
+      std::ostringstream m;
+      m << "crosses itself near (" << at.x() << ", " << at.y() << "), between its points " << first
+        << "-" << (first + 1) % n << " and " << second << "-" << (second + 1) % n
+        << "; give it as two curves that meet there";
+      fail(c, index, m.str());
+    }
+  }
+}
+
 void check_indices(const CurveSpec& c, size_t index, const std::vector<int>& list,
                    const char* what) {
   const int n = static_cast<int>(c.points.size());
@@ -104,6 +149,7 @@ void check_curves(const std::vector<CurveSpec>& curves) {
     check_count(c, i);
     check_finite(c, i);
     check_distinct(c, i);
+    check_no_self_crossing(c, i);
     check_indices(c, i, c.corners, "corner");
     check_indices(c, i, c.prescribed, "prescribed");
   }

@@ -127,5 +127,19 @@ TEST(CurveSpec, RefusesPrescribedOutOfRange) {
   expect_refused({c}, "curve 'p': prescribed index 7 out of range [0, 2]");
 }
 
+// A figure eight (issue 27, finding 6) is refused at its crossing, naming the
+// two segments; a curve that only turns back near itself is not.
+TEST(CurveSpec, RefusesACurveThatCrossesItselfNamingThePlace) {
+  CurveSpec eight = polyline("eight", {{0, 0}, {1, 1}, {1, 0}, {0, 1}});
+  eight.closed = true;
+  expect_refused({eight},
+                 "curve 'eight': crosses itself near (0.5, 0.5), between its points 0-1 "
+                 "and 2-3");
+  expect_refused({polyline("loop", {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, -1}})},
+                 "curve 'loop': crosses itself near (1, 0)");
+  EXPECT_EQ(refusal({polyline("hook", {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 0.1}})}), "");
+  EXPECT_EQ(refusal({square("box")}), "");
+}
+
 }  // namespace
 }  // namespace ralign
