@@ -133,7 +133,7 @@ TEST(CurveJson, PlaneOfTheDocumentAppliesToItsCurves) {
 
 TEST(CurveJson, DefaultsThirdCoordinateUnknownKeysAndPlane) {
   CurveDocument d = parse_curve_document(
-      R"({"curves": [{"id": "a", "points": [[0, 0, 0], [1, 2, 5.5]], "color": "red",
+      R"({"curves": [{"id": "a", "points": [[0, 0, 0], [1, 2, 0]], "color": "red",
                       "plane": {"origin": [0, 0, 0], "normal": [0, 0, 1]}}],
           "plane": {"origin": [0, 0, 0], "normal": [0, 0, 1]}, "comment": null})",
       "v.json");
@@ -251,6 +251,28 @@ TEST(CurveJsonErrors, MissingFile) {
   EXPECT_TRUE(
       contains(error_of<CurveError>([] { read_curve_stream("/nonexistent-ralign/c.jsonl"); }),
                "cannot open /nonexistent-ralign/c.jsonl"));
+}
+
+}  // namespace
+}  // namespace ralign::io
+
+namespace ralign::io {
+namespace {
+
+// Points given in 3-D are never flattened (issue 27, finding 5): a z is
+// taken only where the point lies in the curve's plane z = c; a point off it
+// is refused with the curve, the point and the distance, and so is any z
+// with a plane whose normal is not along z.
+TEST(CurveJsonErrors, APointOffTheCurvesPlaneIsRefusedNotFlattened) {
+  EXPECT_TRUE(contains(curve_error(with_curve(R"("points": [[0, 0, 0], [1, 0, 0.5]])")),
+                       "naca.json: curve 'wing' point 1: is 0.5 off the curve's plane z = 0"));
+  EXPECT_TRUE(contains(curve_error(with_curve(
+                           R"("points": [[0, 0, 0], [1, 0, 0]], "plane": {"normal": [0, 1, 1]})")),
+                       "curve 'wing' point 0: has a z, but the curve's plane is not z = c"));
+  const CurveDocument d = parse_curve_document(
+      R"({"plane": {"origin": [0, 0, 2]}, "curves": [{"id": "a", "points": [[0, 0, 2], [1, 3, 2]]}]})",
+      "v.json");
+  EXPECT_EQ(d.curves[0].points[1], Vec2(1, 3));
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <climits>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -33,7 +34,8 @@ std::string curve_name(const json& curve, std::size_t index) {
   return "curve " + std::to_string(index);
 }
 
-Vec2 parse_point(const json& p, const std::string& where) {
+// A point [x, y], or [x, y, z] (z checked against the plane by check_in_plane).
+Vec3 parse_point(const json& p, const std::string& where, bool& has_z) {
   if (!p.is_array()) fail(where, "not an array [x, y]");
   if (p.size() != 2 && p.size() != 3) {
     fail(where, "has " + std::to_string(p.size()) + " coordinates, expected [x, y] or [x, y, z]");
@@ -42,18 +44,53 @@ Vec2 parse_point(const json& p, const std::string& where) {
   for (std::size_t k = 0; k < p.size(); ++k) {
     if (!p[k].is_number()) fail(where, std::string(kNames[k]) + " is not a number");
   }
-  return {p[0].get<double>(), p[1].get<double>()};
+  has_z = p.size() == 3;
+  return {p[0].get<double>(), p[1].get<double>(), has_z ? p[2].get<double>() : 0.0};
 }
 
-std::vector<Vec2> parse_points(const json& curve, const std::string& where) {
+// The points, and which were given with a z.
+struct ParsedPoints {
+  std::vector<Vec2> xy;
+  std::vector<std::pair<std::size_t, double>> z;
+};
+
+ParsedPoints parse_points(const json& curve, const std::string& where) {
   auto points = curve.find("points");
   if (points == curve.end()) fail(where, "missing \"points\"");
   if (!points->is_array()) fail(where, "points is not an array");
-  std::vector<Vec2> result;
+  ParsedPoints result;
   for (std::size_t i = 0; i < points->size(); ++i) {
-    result.push_back(parse_point((*points)[i], where + " point " + std::to_string(i)));
+    bool has_z = false;
+    const Vec3 p = parse_point((*points)[i], where + " point " + std::to_string(i), has_z);
+    result.xy.push_back(p.head<2>());
+    if (has_z) result.z.emplace_back(i, p.z());
   }
   return result;
+}
+
+// Curve points are in the curve's plane, in its coordinates. A z is taken
+// only where it says nothing new: the plane is z = c (normal along z) and
+// the point lies in it. Otherwise the point is refused, never flattened.
+void check_in_plane(const ParsedPoints& points, const CurvePlane& plane, const std::string& where) {
+  if (points.z.empty()) return;
+  const Vec3 n = plane.normal.normalized();
+  const bool horizontal = n.x() == 0 && n.y() == 0;
+  for (const auto& [i, z] : points.z) {
+    const std::string at = where + " point " + std::to_string(i);
+    if (!horizontal)
+      fail(at,
+           "has a z, but the curve's plane is not z = c: give [x, y] in the plane's own "
+           "axes (docs/formats.md)");
+    const double off = std::abs(z - plane.origin.z());
+    const double scale = 1 + points.xy[i].cwiseAbs().maxCoeff() + std::abs(z);
+    if (!(off <= 1e-9 * scale)) {
+      std::ostringstream m;
+      m << "is " << off << " off the curve's plane z = " << plane.origin.z()
+        << ": points are given in the curve's plane, [x, y] (a curve in space on a surface is "
+           "not supported; docs/formats.md)";
+      fail(at, m.str());
+    }
+  }
 }
 
 std::vector<int> parse_indices(const json& curve, const char* key, const std::string& where) {
@@ -99,7 +136,8 @@ CurveSpec parse_curve(const json& curve, std::size_t index, const std::string& s
     if (!id->is_string()) fail(where, "id is not a string");
     spec.id = id->get<std::string>();
   }
-  spec.points = parse_points(curve, where);
+  const ParsedPoints points = parse_points(curve, where);
+  spec.points = points.xy;
   if (auto closed = curve.find("closed"); closed != curve.end()) {
     if (!closed->is_boolean()) fail(where, "closed is not true or false");
     spec.closed = closed->get<bool>();
@@ -107,6 +145,7 @@ CurveSpec parse_curve(const json& curve, std::size_t index, const std::string& s
   spec.corners = parse_indices(curve, "corners", where);
   spec.prescribed = parse_indices(curve, "prescribed", where);
   spec.plane = parse_plane(curve, where, doc_plane);
+  check_in_plane(points, spec.plane, where);
   return spec;
 }
 
