@@ -202,6 +202,12 @@ Step covering_all(AlignStatus status, double min_after) {
   return a;
 }
 
+// Warm, cold and relaxed solves that cover every curve below the floor.
+FakeSolves below_floor(double warm, double cold, double relaxed) {
+  return {covering_all(AlignStatus::Incomplete, warm), covering_all(AlignStatus::Incomplete, cold),
+          covering_all(AlignStatus::Incomplete, relaxed)};
+}
+
 Step uncovered(double min_after) {
   Step a = result(AlignStatus::Incomplete, 0.8, min_after, 1);
   CurveReport c;
@@ -234,8 +240,7 @@ TEST(StepPolicy, AQualityFloorIsNamedAndTheBestMeshIsKept) {
 
   // A curve left uncovered, then covered but below the floor: the covering
   // one is kept (its warnings are of the floor, not slivers), said so.
-  FakeSolves gap{uncovered(0.201), uncovered(0.201),
-                 covering_all(AlignStatus::Incomplete, 0.310)};
+  FakeSolves gap{uncovered(0.201), uncovered(0.201), covering_all(AlignStatus::Incomplete, 0.310)};
   a = solve_step(gap.fn(), Start::Cold, t);
   EXPECT_EQ(a.report.quality_after.min, 0.310);
   EXPECT_TRUE(a.report.relaxed_epsilon);
@@ -243,15 +248,11 @@ TEST(StepPolicy, AQualityFloorIsNamedAndTheBestMeshIsKept) {
       << a.report.relaxed_reason;
 
   // Both below the floor: the higher minimum is kept, whichever solve it came from.
-  FakeSolves worse{covering_all(AlignStatus::Incomplete, 0.31),
-                   covering_all(AlignStatus::Incomplete, 0.31),
-                   covering_all(AlignStatus::Incomplete, 0.20)};
+  FakeSolves worse = below_floor(0.31, 0.31, 0.20);
   a = solve_step(worse.fn(), Start::Cold, t);
   EXPECT_EQ(a.report.quality_after.min, 0.31);
   EXPECT_FALSE(a.report.relaxed_epsilon);
-  FakeSolves warm{covering_all(AlignStatus::Incomplete, 0.28),
-                  covering_all(AlignStatus::Incomplete, 0.31),
-                  covering_all(AlignStatus::Incomplete, 0.20)};
+  FakeSolves warm = below_floor(0.28, 0.31, 0.20);
   a = solve_step(warm.fn(), Start::Warm, t);
   EXPECT_EQ(a.report.quality_after.min, 0.31);
   EXPECT_TRUE(a.report.fell_back_to_cold);
