@@ -82,8 +82,25 @@ TEST(TetAlignment, ASphereIsCoveredWithNothingInvertedAndTheReportSaysWhatIsLeft
   EXPECT_EQ(r.euler, 2);
   // Aligned only when watertight; otherwise incomplete, saying so.
   EXPECT_EQ(a.report.status == AlignStatus::Aligned, r.watertight) << a.report.message;
-  if (!r.watertight) EXPECT_NE(a.report.message.find("watertight"), std::string::npos);
+  if (!r.watertight) {
+    EXPECT_NE(a.report.message.find("watertight"), std::string::npos);
+  }
   expect_consistent(al, a, doc);
+}
+
+// The box's flat faces take tetrahedra with all four nodes on one face:
+// not inverted, but of no volume, and never called a success.
+TEST(TetAlignment, FlatTetrahedraAreNeverCalledAligned) {
+  TetAligner al(cube());
+  const Alignment a = al.solve(surfaces("box").surfaces);
+  EXPECT_EQ(a.report.quality_after.inverted, 0);
+  const double flat = AlignOptions{}.tuning.flat_quality;
+  if (a.report.quality_after.min < flat) {
+    EXPECT_EQ(a.report.status, AlignStatus::Incomplete);
+    EXPECT_NE(a.report.message.find("flat"), std::string::npos) << a.report.message;
+  } else {
+    EXPECT_EQ(a.report.status, AlignStatus::Aligned) << a.report.message;
+  }
 }
 
 TEST(TetAlignment, ASurfaceOutsideTheMeshIsRefusedNamingItsVertex) {
