@@ -54,7 +54,8 @@ nlohmann::json warnings_json(const std::vector<QualityWarning>& warnings) {
     out.push_back({{"triangle", w.triangle},
                    {"quality", w.quality},
                    {"where", point_json(w.where)},
-                   {"why", w.why}});
+                   {"why", w.why},
+                   {"sliver", w.sliver}});
   return out;
 }
 
@@ -105,6 +106,7 @@ nlohmann::json report_json(const AlignReport& r) {
                         {"warm_start", r.warm_start},
                         {"fell_back_to_cold", r.fell_back_to_cold},
                         {"relaxed_epsilon", r.relaxed_epsilon},
+                        {"relaxed_reason", r.relaxed_reason},
                         {"seconds", r.seconds},
                         {"largest_node_move", r.largest_node_move},
                         {"largest_curve_move", r.largest_curve_move},

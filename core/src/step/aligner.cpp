@@ -24,6 +24,18 @@ CurvePlane common_plane(const std::vector<CurveSpec>& specs) {
   return specs.front().plane;
 }
 
+// The change that leaves `state` as it is (its small parts are a change's
+// whole, so an empty change would clear them).
+StateChange no_change(const AlignmentState& state) {
+  StateChange c;
+  c.extra_places = state.extra_places;
+  c.curves = state.curves;
+  c.aligned = state.aligned;
+  c.quality = state.quality;
+  c.has_quality = state.has_quality;
+  return c;
+}
+
 // The largest move of a node from `from` to where `change` puts it.
 double largest_node_move(const AlignmentState& from, const StateChange& change) {
   double out = 0;
@@ -62,8 +74,10 @@ Aligner::Impl::Prepared Aligner::Impl::prepare(const std::vector<CurveSpec>& spe
   check_curves(specs);
   Prepared out;
   out.plane = common_plane(specs);
+  const std::vector<CurveSpec> in_plane = curves_in_plane(solves_ref(), specs);
+  if (solves_ref().frame) out.plane = CurvePlane{};
   out.geometry = make_geometry(solves_ref(), out.plane, options.tuning, options.target);
-  out.net = connect_curves(specs, solves_ref(), out.geometry->is_plane(), options.tuning);
+  out.net = connect_curves(in_plane, solves_ref(), out.geometry->is_plane(), options.tuning);
   out.geometry->check_curves(out.net.curves);
   return out;
 }
@@ -106,6 +120,12 @@ Step Aligner::Impl::step(const std::vector<CurveSpec>& specs, Start start, const
                largest_curve_move(state.curves, s.change.curves), s.report);
   s.report.snaps = prep.net.snaps;
   s.report.meetings = prep.net.meetings;
+  if (s.report.status == AlignStatus::Rejected) {
+    // Nothing changes, and the report gives the figures of the mesh the step
+    // leaves, not those of the tangled one it reached.
+    s.change = no_change(state);
+    if (state.has_quality) s.report.quality_after = state.quality;
+  }
   return s;
 }
 
@@ -167,7 +187,7 @@ void Aligner::set_options(const AlignOptions& o) {
   m.relax();
 }
 
-const Mesh& Aligner::reference() const { return impl_->ref.mesh; }
+const Mesh& Aligner::reference() const { return impl_->ref.in_space(); }
 const AlignOptions& Aligner::options() const { return impl_->options; }
 const AlignmentState& Aligner::state() const { return impl_->state; }
 int Aligner::reference_inverted() const { return impl_->ref.inverted; }
