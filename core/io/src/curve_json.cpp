@@ -158,15 +158,7 @@ CurveDocument parse_document(const json& j, const std::string& source) {
   const CurvePlane plane = parse_plane(j, source, CurvePlane{});
   for (std::size_t i = 0; i < curves->size(); ++i)
     doc.curves.push_back(parse_curve((*curves)[i], i, source, plane));
-  if (auto step = j.find("step"); step != j.end()) {
-    if (!step->is_number_integer() || !fits(*step, LONG_MIN, LONG_MAX))
-      fail(source, "step is not an integer");
-    doc.step = step->get<long>();
-  }
-  if (auto time = j.find("time"); time != j.end()) {
-    if (!time->is_number()) fail(source, "time is not a number");
-    doc.time = time->get<double>();
-  }
+  detail::parse_step_and_time<CurveError>(j, source, doc);
   return doc;  // unknown keys: ignored
 }
 

@@ -2,6 +2,7 @@
 // a user can read, and integer range checks.
 #pragma once
 
+#include <climits>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -33,6 +34,21 @@ inline bool fits(const nlohmann::json& v, long long lo, long long hi) {
     return v.get<unsigned long long>() <= static_cast<unsigned long long>(hi);
   long long x = v.get<long long>();
   return x >= lo && x <= hi;
+}
+
+// A stream document's optional "step" (an integer) and "time" (a number)
+// into doc.step and doc.time; E("source: ...") when one is of another kind.
+template <class E, class Document>
+void parse_step_and_time(const nlohmann::json& j, const std::string& source, Document& doc) {
+  if (auto step = j.find("step"); step != j.end()) {
+    if (!step->is_number_integer() || !fits(*step, LONG_MIN, LONG_MAX))
+      throw E(source + ": step is not an integer");
+    doc.step = step->get<long>();
+  }
+  if (auto time = j.find("time"); time != j.end()) {
+    if (!time->is_number()) throw E(source + ": time is not a number");
+    doc.time = time->get<double>();
+  }
 }
 
 }  // namespace ralign::io::detail

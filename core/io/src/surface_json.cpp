@@ -209,18 +209,6 @@ SurfaceSpec parse_surface(const json& s, std::size_t index, const std::string& s
   return spec;
 }
 
-void parse_step_and_time(const json& j, const std::string& source, SurfaceDocument& doc) {
-  if (auto step = j.find("step"); step != j.end()) {
-    if (!step->is_number_integer() || !fits(*step, LONG_MIN, LONG_MAX))
-      fail(source, "step is not an integer");
-    doc.step = step->get<long>();
-  }
-  if (auto time = j.find("time"); time != j.end()) {
-    if (!time->is_number()) fail(source, "time is not a number");
-    doc.time = time->get<double>();
-  }
-}
-
 const json& surfaces_of(const json& j, const std::string& source) {
   if (!j.is_object()) fail(source, "a surface document is a JSON object with \"surfaces\"");
   auto surfaces = j.find("surfaces");
@@ -241,7 +229,7 @@ SurfaceDocument parse_document(const json& j, const std::string& source,
       fail(source, "surface " + std::to_string(i) + ": id '" + it->first + "' is surface " +
                        std::to_string(it->second) + "'s too");
   }
-  parse_step_and_time(j, source, doc);
+  detail::parse_step_and_time<InputError>(j, source, doc);
   return doc;
 }
 
@@ -314,7 +302,7 @@ SurfaceDocument parse_frame(const json& j, const std::string& source,
     if (!given[i]) fail(where, "is missing (every frame gives each declared surface's vertices)");
     doc.surfaces.push_back(frame_surface(*given[i], declared.surfaces[i], where));
   }
-  parse_step_and_time(j, source, doc);
+  detail::parse_step_and_time<InputError>(j, source, doc);
   return doc;
 }
 
