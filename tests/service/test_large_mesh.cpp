@@ -14,6 +14,13 @@ class LargeMeshTest : public ServiceTest {
   std::vector<std::string> server_args() const override {
     return {"--max-message-mb", "4", "--state-dir", ""};
   }
+  // Freeing a session of two million nodes under AddressSanitizer on a
+  // busy machine can take longer than the usual 20 s to stop.
+  void TearDown() override {
+    if (server_ && server_->running()) {
+      EXPECT_EQ(server_->terminate(std::chrono::seconds(120)), 0);
+    }
+  }
 };
 
 TEST_F(LargeMeshTest, TwoMillionNodesGoUpAndComeBackInParts) {
