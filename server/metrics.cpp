@@ -42,6 +42,12 @@ void sample(std::string& out, const std::string& name, const std::string& labels
   out += ' ' + number(v) + '\n';
 }
 
+// A family of one sample without labels.
+void single(std::string& out, const char* name, const char* type, const char* help, double v) {
+  family(out, name, type, help);
+  sample(out, name, "", v);
+}
+
 }  // namespace
 
 void Histogram::observe(double seconds) {
@@ -99,10 +105,10 @@ void Metrics::store(StoreOp op, double seconds, bool failed) {
 std::string Metrics::render(const Gauges& g) const {
   std::string out;
   out.reserve(8192);
-  family(out, "ralign_up", "gauge", "1 while the server serves, 0 once it drains.");
-  sample(out, "ralign_up", "", g.serving ? 1 : 0);
-  family(out, "ralign_sessions", "gauge", "Sessions this server holds.");
-  sample(out, "ralign_sessions", "", static_cast<double>(g.sessions));
+  single(out, "ralign_up", "gauge", "1 while the server serves, 0 once it drains.",
+         g.serving ? 1 : 0);
+  single(out, "ralign_sessions", "gauge", "Sessions this server holds.",
+         static_cast<double>(g.sessions));
   family(out, "ralign_steps_total", "counter",
          "Steps by how they ended: solved (aligned, incomplete, rejected) or not (refused: a "
          "bad window, curves or base; cancelled; failed).");
@@ -112,24 +118,24 @@ std::string Metrics::render(const Gauges& g) const {
   }
   family(out, "ralign_step_seconds", "histogram", "A step's time in the server, call to answer.");
   step_seconds_.render(out, "ralign_step_seconds", "");
-  family(out, "ralign_fallbacks_total", "counter",
-         "Warm steps whose result is a cold alignment from the reference mesh.");
-  sample(out, "ralign_fallbacks_total", "", static_cast<double>(fallbacks_.load()));
-  family(out, "ralign_relaxed_epsilon_total", "counter",
-         "Steps solved once more with epsilon relaxed, which covered more.");
-  sample(out, "ralign_relaxed_epsilon_total", "", static_cast<double>(relaxed_.load()));
-  family(out, "ralign_lease_takeovers_total", "counter",
-         "Sessions this server loaded from the shared store and took the lease of.");
-  sample(out, "ralign_lease_takeovers_total", "", static_cast<double>(g.takeovers));
-  family(out, "ralign_leases_lost_total", "counter",
-         "Writes refused because another replica had taken the session over.");
-  sample(out, "ralign_leases_lost_total", "", static_cast<double>(leases_lost_.load()));
-  family(out, "ralign_unrouted_calls_total", "counter",
-         "Calls of a session without the x-ralign-session header, which a proxy cannot route.");
-  sample(out, "ralign_unrouted_calls_total", "", static_cast<double>(unrouted_.load()));
-  family(out, "ralign_sessions_restored_total", "counter",
-         "Sessions restored from the state directory at start.");
-  sample(out, "ralign_sessions_restored_total", "", static_cast<double>(restored_.load()));
+  single(out, "ralign_fallbacks_total", "counter",
+         "Warm steps whose result is a cold alignment from the reference mesh.",
+         static_cast<double>(fallbacks_.load()));
+  single(out, "ralign_relaxed_epsilon_total", "counter",
+         "Steps solved once more with epsilon relaxed, which covered more.",
+         static_cast<double>(relaxed_.load()));
+  single(out, "ralign_lease_takeovers_total", "counter",
+         "Sessions this server loaded from the shared store and took the lease of.",
+         static_cast<double>(g.takeovers));
+  single(out, "ralign_leases_lost_total", "counter",
+         "Writes refused because another replica had taken the session over.",
+         static_cast<double>(leases_lost_.load()));
+  single(out, "ralign_unrouted_calls_total", "counter",
+         "Calls of a session without the x-ralign-session header, which a proxy cannot route.",
+         static_cast<double>(unrouted_.load()));
+  single(out, "ralign_sessions_restored_total", "counter",
+         "Sessions restored from the state directory at start.",
+         static_cast<double>(restored_.load()));
   family(out, "ralign_store_seconds", "histogram", "The session store's calls by operation.");
   for (std::size_t k = 0; k < kOps; ++k) {
     store_seconds_[k].render(out, "ralign_store_seconds",
@@ -140,11 +146,11 @@ std::string Metrics::render(const Gauges& g) const {
     sample(out, "ralign_store_errors_total", std::string("op=\"") + kOpNames[k] + "\"",
            static_cast<double>(store_errors_[k].load()));
   }
-  family(out, "ralign_memory_estimate_bytes", "gauge",
-         "The memory admission counts: the server's own, a message in flight, every session.");
-  sample(out, "ralign_memory_estimate_bytes", "", static_cast<double>(g.memory_bytes));
-  family(out, "ralign_memory_limit_bytes", "gauge", "--max-memory-mb; 0: no limit.");
-  sample(out, "ralign_memory_limit_bytes", "", static_cast<double>(g.memory_limit_bytes));
+  single(out, "ralign_memory_estimate_bytes", "gauge",
+         "The memory admission counts: the server's own, a message in flight, every session.",
+         static_cast<double>(g.memory_bytes));
+  single(out, "ralign_memory_limit_bytes", "gauge", "--max-memory-mb; 0: no limit.",
+         static_cast<double>(g.memory_limit_bytes));
   return out;
 }
 
